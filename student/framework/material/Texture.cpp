@@ -1,0 +1,52 @@
+#include "material/Texture.h"
+
+#include <cmath>
+#include <stb_image.h>
+
+#include "core/InputError.h"
+
+Texture Texture::load(const std::string &path)
+{
+    int w = 0, h = 0, channels = 0;
+    unsigned char *data = stbi_load(path.c_str(), &w, &h, &channels, 3);
+    if (!data)
+        throw InputError(SourcePos{path}, std::string("cannot read texture image: ") +
+                                              stbi_failure_reason());
+    std::vector<vec3> texels(static_cast<size_t>(w) * h);
+    for (size_t i = 0; i < texels.size(); i++)
+        texels[i] = vec3(data[3 * i], data[3 * i + 1], data[3 * i + 2]) / Real(255);
+    stbi_image_free(data);
+    return Texture(w, h, std::move(texels));
+}
+
+Texture::Texture(int width, int height, std::vector<vec3> texels)
+    : m_Width(width), m_Height(height), m_Texels(std::move(texels))
+{
+}
+
+vec3 Texture::texel(int x, int y) const
+{
+    x %= m_Width;
+    y %= m_Height;
+    if (x < 0)
+        x += m_Width;
+    if (y < 0)
+        y += m_Height;
+    return m_Texels[static_cast<size_t>(y) * m_Width + x];
+}
+
+vec3 Texture::sample(const vec2 &uv) const
+{
+    if (!std::isfinite(uv.x) || !std::isfinite(uv.y))
+        return vec3(0);
+    // Texel centres sit at half-integer positions; v = 1 is the top row.
+    const Real fx = (uv.x - std::floor(uv.x)) * m_Width - Real(0.5);
+    const Real fy = (1 - (uv.y - std::floor(uv.y))) * m_Height - Real(0.5);
+    const int x0 = static_cast<int>(std::floor(fx));
+    const int y0 = static_cast<int>(std::floor(fy));
+    const Real tx = fx - x0;
+    const Real ty = fy - y0;
+    const vec3 top = glm::mix(texel(x0, y0), texel(x0 + 1, y0), tx);
+    const vec3 bottom = glm::mix(texel(x0, y0 + 1), texel(x0 + 1, y0 + 1), tx);
+    return glm::mix(top, bottom, ty);
+}

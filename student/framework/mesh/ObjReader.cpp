@@ -1,0 +1,398 @@
+// Wavefront OBJ reader.
+//
+// Details beyond the header's summary:
+// - 'v x y z [w]' (w and any vertex colours after it are ignored), 'vt u [v [w]]'
+//   (v defaults to 0), 'vn x y z'. Every number used must be finite.
+// - Face corners v, v/vt, v//vn, v/vt/vn; negative indices count back from the last
+//   element defined so far. Positive indices may refer to elements defined later in
+//   the file; they are checked once the whole file is read.
+// - When some corners have a vt (or vn) and others do not, the missing ones get
+//   texcoord (0,0) (normal (0,0,0)). When no corner has one, the corner array stays empty.
+// - '#' starts a comment at the beginning of a line or of a token. A backslash at
+//   the end of a line joins the next line to it. Line ends: LF, CRLF or lone CR.
+// - A file without faces gives an empty mesh.
+#include "mesh/ObjReader.h"
+
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include "core/InputError.h"
+#include "mesh/MeshText.h"
+#include "mesh/ReadFile.h"
+
+using meshtext::isBlank;
+using meshtext::isLineEnd;
+
+namespace {
+
+constexpr uint32_t kNoIndex = std::numeric_limits<uint32_t>::max();
+
+struct LineCol
+{
+    long line = 0;
+    long column = 0;
+};
+
+// One face corner: 0-based indices, kNoIndex where the corner has no vt / vn.
+struct Corner
+{
+    uint32_t v, vt, vn;
+};
+
+// One kind of element (v, vt or vn) as seen by face indices.
+struct IndexKind
+{
+    IndexKind(const char *name_, const char *keyword_) : name(name_), keyword(keyword_) {}
+
+    const char *name;    // "vertex", "texture coordinate", "normal"
+    const char *keyword; // "v", "vt", "vn"
+    // The largest index that was past the end when it was read, and where it was.
+    bool anyForward = false;
+    uint32_t maxForward = 0;
+    LineCol maxForwardPos;
+};
+
+class ObjParser
+{
+public:
+    ObjParser(std::string_view text, const std::string &fileName)
+        : m_P(text.data()), m_End(text.data() + text.size()), m_LineStart(m_P), m_File(fileName)
+    {
+    }
+
+    MeshData parse();
+
+private:
+    const char *m_P;
+    const char *m_End;
+    const char *m_LineStart;
+    long m_Line = 1;
+    const std::string &m_File;
+
+    MeshData m_Mesh;
+    std::vector<vec2> m_Texcoords;
+    std::vector<vec3> m_Normals;
+    // Per-corner vt / vn indices, kept only from the first face that has them on.
+    std::vector<uint32_t> m_CornerVt, m_CornerVn;
+    bool m_TrackVt = false, m_TrackVn = false;
+    std::vector<Corner> m_Face; // the face being read, reused
+    IndexKind m_V{"vertex", "v"}, m_Vt{"texture coordinate", "vt"}, m_Vn{"normal", "vn"};
+
+    LineCol posOf(const char *p) const { return {m_Line, static_cast<long>(p - m_LineStart) + 1}; }
+    [[noreturn]] void fail(LineCol pos, const std::string &message) const
+    {
+        throw InputError(SourcePos{m_File, pos.line, pos.column}, message);
+    }
+    [[noreturn]] void fail(const char *p, const std::string &message) const { fail(posOf(p), message); }
+
+    bool isContinuation(const char *p) const
+    {
+        return *p == '\\' && (p + 1 == m_End || isLineEnd(p[1]));
+    }
+    bool atTokenEnd(const char *p) const
+    {
+        return p == m_End || isBlank(*p) || isLineEnd(*p) || *p == '#' || isContinuation(p);
+    }
+    bool atStatementEnd() const { return m_P == m_End || isLineEnd(*m_P) || *m_P == '#'; }
+    std::string_view tokenAt(const char *p) const;
+
+    void consumeLineEnd();
+    void skipBlanks();
+    void skipComment();
+    void skipRestOfStatement();
+
+    double readNumber(const char *component, const char *keyword);
+    uint32_t readIndex(IndexKind &kind, size_t defined, const char *cornerStart);
+    Corner readCorner();
+
+    void parseStatement();
+    void parseVertex();
+    void parseTexcoord();
+    void parseNormal();
+    void parseFace(const char *keyword);
+    void addFace();
+    void pushCorner(const Corner &c);
+
+    void checkForward(const IndexKind &kind, size_t defined) const;
+    void buildCornerAttributes();
+};
+
+std::string_view ObjParser::tokenAt(const char *p) const
+{
+    const char *q = p;
+    while (!atTokenEnd(q))
+        ++q;
+    return std::string_view(p, static_cast<size_t>(q - p));
+}
+
+void ObjParser::consumeLineEnd()
+{
+    if (m_P == m_End)
+        return;
+    // CRLF counts as one line end, a lone CR as one too.
+    if (*m_P == '\r' && m_P + 1 != m_End && m_P[1] == '\n')
+        ++m_P;
+    ++m_P;
+    ++m_Line;
+    m_LineStart = m_P;
+}
+
+void ObjParser::skipBlanks()
+{
+    for (;;) {
+        if (m_P == m_End)
+            return;
+        if (isBlank(*m_P)) {
+            ++m_P;
+        } else if (isContinuation(m_P)) {
+            ++m_P; // the backslash; the line end follows
+            consumeLineEnd();
+        } else {
+            return;
+        }
+    }
+}
+
+void ObjParser::skipComment()
+{
+    while (m_P != m_End && !isLineEnd(*m_P))
+        ++m_P;
+}
+
+void ObjParser::skipRestOfStatement()
+{
+    while (m_P != m_End && !isLineEnd(*m_P)) {
+        if (*m_P == '#') {
+            skipComment();
+        } else if (isContinuation(m_P)) {
+            ++m_P;
+            consumeLineEnd();
+        } else {
+            ++m_P;
+        }
+    }
+    consumeLineEnd();
+}
+
+double ObjParser::readNumber(const char *component, const char *keyword)
+{
+    skipBlanks();
+    double value = 0;
+    const char *next = atStatementEnd() ? nullptr : meshtext::parseReal(m_P, m_End, value);
+    if (!next || !atTokenEnd(next) || !std::isfinite(value)) {
+        const std::string what = std::string("the ") + component + " of '" + keyword + "'";
+        if (atStatementEnd())
+            fail(m_P, "expected a number for " + what + ", found end of line");
+        if (!next || !atTokenEnd(next))
+            fail(m_P, "expected a number for " + what + ", found " + meshtext::quote(tokenAt(m_P)));
+        fail(m_P, what + " must be a finite number, found " + meshtext::quote(tokenAt(m_P)));
+    }
+    m_P = next;
+    return value;
+}
+
+MeshData ObjParser::parse()
+{
+    // A UTF-8 byte order mark is not part of the first statement.
+    if (m_End - m_P >= 3 && m_P[0] == '\xEF' && m_P[1] == '\xBB' && m_P[2] == '\xBF') {
+        m_P += 3;
+        m_LineStart = m_P;
+    }
+    while (m_P != m_End)
+        parseStatement();
+
+    checkForward(m_V, m_Mesh.m_Positions.size());
+    checkForward(m_Vt, m_Texcoords.size());
+    checkForward(m_Vn, m_Normals.size());
+    buildCornerAttributes();
+    return std::move(m_Mesh);
+}
+
+void ObjParser::parseStatement()
+{
+    skipBlanks();
+    if (atStatementEnd()) {
+        skipComment();
+        consumeLineEnd();
+        return;
+    }
+    const char *keyword = m_P;
+    while (!atTokenEnd(m_P))
+        ++m_P;
+    const size_t length = static_cast<size_t>(m_P - keyword);
+    if (length == 1 && keyword[0] == 'v')
+        parseVertex();
+    else if (length == 1 && keyword[0] == 'f')
+        parseFace(keyword);
+    else if (length == 2 && keyword[0] == 'v' && keyword[1] == 't')
+        parseTexcoord();
+    else if (length == 2 && keyword[0] == 'v' && keyword[1] == 'n')
+        parseNormal();
+    else
+        skipRestOfStatement(); // mtllib, usemtl, o, g, s, l, p, ...
+}
+
+void ObjParser::parseVertex()
+{
+    const double x = readNumber("x coordinate", "v");
+    const double y = readNumber("y coordinate", "v");
+    const double z = readNumber("z coordinate", "v");
+    m_Mesh.m_Positions.emplace_back(x, y, z);
+    skipRestOfStatement(); // w, vertex colours
+}
+
+void ObjParser::parseTexcoord()
+{
+    const double u = readNumber("u coordinate", "vt");
+    skipBlanks();
+    const double v = atStatementEnd() ? 0.0 : readNumber("v coordinate", "vt");
+    m_Texcoords.emplace_back(u, v);
+    skipRestOfStatement(); // w
+}
+
+void ObjParser::parseNormal()
+{
+    const double x = readNumber("x component", "vn");
+    const double y = readNumber("y component", "vn");
+    const double z = readNumber("z component", "vn");
+    m_Normals.emplace_back(x, y, z);
+    skipRestOfStatement();
+}
+
+uint32_t ObjParser::readIndex(IndexKind &kind, size_t defined, const char *cornerStart)
+{
+    const char *start = m_P;
+    long long value = 0;
+    std::from_chars_result r = std::from_chars(m_P, m_End, value);
+    if (r.ec == std::errc::invalid_argument)
+        fail(cornerStart, "expected a vertex reference (v, v/vt, v//vn or v/vt/vn) in 'f', found " +
+                              meshtext::quote(tokenAt(cornerStart)));
+    const long long limit = std::numeric_limits<uint32_t>::max() - 1LL;
+    if (r.ec == std::errc::result_out_of_range || value > limit || value < -limit)
+        fail(start, std::string(kind.name) + " index " + std::string(start, r.ptr) + " is too large");
+    if (value == 0)
+        fail(start, std::string(kind.name) + " index 0 is invalid: OBJ indices start at 1 (or count back from -1)");
+    m_P = r.ptr;
+
+    if (value < 0) {
+        // Relative: -1 is the last element defined so far.
+        const long long resolved = static_cast<long long>(defined) + value;
+        if (resolved < 0)
+            fail(start, "relative " + std::string(kind.name) + " index " + std::to_string(value) +
+                            " reaches before the first '" + kind.keyword + "': only " + std::to_string(defined) +
+                            " are defined so far");
+        return static_cast<uint32_t>(resolved);
+    }
+    const uint32_t resolved = static_cast<uint32_t>(value - 1);
+    if (resolved >= defined && (!kind.anyForward || resolved > kind.maxForward)) {
+        kind.anyForward = true;
+        kind.maxForward = resolved;
+        kind.maxForwardPos = posOf(start);
+    }
+    return resolved;
+}
+
+Corner ObjParser::readCorner()
+{
+    const char *start = m_P;
+    Corner c{kNoIndex, kNoIndex, kNoIndex};
+    c.v = readIndex(m_V, m_Mesh.m_Positions.size(), start);
+    if (m_P != m_End && *m_P == '/') {
+        ++m_P;
+        if (m_P != m_End && *m_P != '/' && !atTokenEnd(m_P))
+            c.vt = readIndex(m_Vt, m_Texcoords.size(), start);
+        if (m_P != m_End && *m_P == '/') {
+            ++m_P;
+            if (!atTokenEnd(m_P))
+                c.vn = readIndex(m_Vn, m_Normals.size(), start);
+        }
+    }
+    if (!atTokenEnd(m_P))
+        fail(start, "expected a vertex reference (v, v/vt, v//vn or v/vt/vn) in 'f', found " +
+                        meshtext::quote(tokenAt(start)));
+    return c;
+}
+
+void ObjParser::parseFace(const char *keyword)
+{
+    const LineCol keywordPos = posOf(keyword);
+    m_Face.clear();
+    for (;;) {
+        skipBlanks();
+        if (atStatementEnd())
+            break;
+        m_Face.push_back(readCorner());
+    }
+    if (m_Face.size() < 3)
+        fail(keywordPos, "a face ('f') needs at least 3 vertices, found " + std::to_string(m_Face.size()));
+    addFace();
+    skipRestOfStatement();
+}
+
+void ObjParser::addFace()
+{
+    // From the first corner with a vt (vn) on, every corner records one; earlier ones get none.
+    for (const Corner &c : m_Face) {
+        if (c.vt != kNoIndex && !m_TrackVt) {
+            m_TrackVt = true;
+            m_CornerVt.assign(m_Mesh.m_Indices.size(), kNoIndex);
+        }
+        if (c.vn != kNoIndex && !m_TrackVn) {
+            m_TrackVn = true;
+            m_CornerVn.assign(m_Mesh.m_Indices.size(), kNoIndex);
+        }
+    }
+    // Fan: (0, i, i+1).
+    for (size_t i = 1; i + 1 < m_Face.size(); ++i) {
+        pushCorner(m_Face[0]);
+        pushCorner(m_Face[i]);
+        pushCorner(m_Face[i + 1]);
+    }
+}
+
+void ObjParser::pushCorner(const Corner &c)
+{
+    m_Mesh.m_Indices.push_back(c.v);
+    if (m_TrackVt)
+        m_CornerVt.push_back(c.vt);
+    if (m_TrackVn)
+        m_CornerVn.push_back(c.vn);
+}
+
+void ObjParser::checkForward(const IndexKind &kind, size_t defined) const
+{
+    if (kind.anyForward && kind.maxForward >= defined)
+        fail(kind.maxForwardPos, std::string(kind.name) + " index " + std::to_string(kind.maxForward + 1ULL) +
+                                     " is out of range: the file defines only " + std::to_string(defined) + " '" +
+                                     kind.keyword + "'");
+}
+
+void ObjParser::buildCornerAttributes()
+{
+    if (m_TrackVt) {
+        m_Mesh.m_CornerTexcoords.reserve(m_CornerVt.size());
+        for (uint32_t t : m_CornerVt)
+            m_Mesh.m_CornerTexcoords.push_back(t == kNoIndex ? vec2(0.0) : m_Texcoords[t]);
+    }
+    if (m_TrackVn) {
+        m_Mesh.m_CornerNormals.reserve(m_CornerVn.size());
+        for (uint32_t n : m_CornerVn)
+            m_Mesh.m_CornerNormals.push_back(n == kNoIndex ? vec3(0.0) : m_Normals[n]);
+    }
+}
+
+} // namespace
+
+MeshData parseObj(std::string_view text, const std::string &fileName)
+{
+    return ObjParser(text, fileName).parse();
+}
+
+MeshData readObj(const std::string &path)
+{
+    const std::string text = readWholeFile(path);
+    return parseObj(text, path);
+}

@@ -1,0 +1,263 @@
+#include "mesh/PlyHeader.h"
+
+#include <charconv>
+
+#include "core/InputError.h"
+#include "mesh/MeshText.h"
+
+namespace {
+
+struct TypeName
+{
+    const char *name;
+    PlyType type;
+};
+
+const TypeName kTypeNames[] = {
+    {"char", PlyType::Int8},     {"int8", PlyType::Int8},       {"uchar", PlyType::UInt8},
+    {"uint8", PlyType::UInt8},   {"short", PlyType::Int16},     {"int16", PlyType::Int16},
+    {"ushort", PlyType::UInt16}, {"uint16", PlyType::UInt16},   {"int", PlyType::Int32},
+    {"int32", PlyType::Int32},   {"uint", PlyType::UInt32},     {"uint32", PlyType::UInt32},
+    {"float", PlyType::Float32}, {"float32", PlyType::Float32}, {"double", PlyType::Float64},
+    {"float64", PlyType::Float64},
+};
+
+struct Token
+{
+    std::string_view text;
+    long column;
+};
+
+class HeaderParser
+{
+public:
+    HeaderParser(std::string_view bytes, const std::string &fileName) : m_Bytes(bytes), m_File(fileName) {}
+
+    PlyHeader parse();
+
+private:
+    std::string_view m_Bytes;
+    const std::string &m_File;
+    size_t m_Pos = 0; // start of the next line
+    long m_Line = 0;
+    std::vector<Token> m_Tokens; // of the current line
+    long m_LineEndColumn = 1;
+    PlyHeader m_Header;
+    bool m_HaveFormat = false;
+
+    [[noreturn]] void fail(long column, const std::string &message) const
+    {
+        throw InputError(SourcePos{m_File, m_Line, column}, message);
+    }
+    // Column of token i, or of the line end when the line has fewer tokens.
+    long columnOf(size_t i) const { return i < m_Tokens.size() ? m_Tokens[i].column : m_LineEndColumn; }
+    std::string found(size_t i) const
+    {
+        return i < m_Tokens.size() ? meshtext::quote(m_Tokens[i].text) : std::string("end of line");
+    }
+
+    bool nextLine();
+    void expectTokenCount(size_t n, const char *what) const;
+    void parseFormat();
+    void parseElement();
+    void parseProperty();
+    PlyType parseType(size_t i) const;
+};
+
+bool HeaderParser::nextLine()
+{
+    if (m_Pos >= m_Bytes.size())
+        return false;
+    ++m_Line;
+    size_t end = m_Pos;
+    while (end < m_Bytes.size() && !meshtext::isLineEnd(m_Bytes[end]))
+        ++end;
+
+    m_Tokens.clear();
+    size_t i = m_Pos;
+    while (i < end) {
+        if (meshtext::isBlank(m_Bytes[i])) {
+            ++i;
+            continue;
+        }
+        const size_t start = i;
+        while (i < end && !meshtext::isBlank(m_Bytes[i]))
+            ++i;
+        m_Tokens.push_back({m_Bytes.substr(start, i - start), static_cast<long>(start - m_Pos) + 1});
+    }
+    m_LineEndColumn = static_cast<long>(end - m_Pos) + 1;
+
+    // LF, CRLF or a lone CR ends the line.
+    if (end < m_Bytes.size() && m_Bytes[end] == '\r' && end + 1 < m_Bytes.size() && m_Bytes[end + 1] == '\n')
+        ++end;
+    m_Pos = end < m_Bytes.size() ? end + 1 : end;
+    return true;
+}
+
+void HeaderParser::expectTokenCount(size_t n, const char *what) const
+{
+    if (m_Tokens.size() < n)
+        fail(columnOf(m_Tokens.size()), std::string("expected ") + what + ", found end of line");
+    if (m_Tokens.size() > n)
+        fail(columnOf(n), std::string("unexpected ") + found(n) + " after " + what);
+}
+
+PlyHeader HeaderParser::parse()
+{
+    if (!nextLine() || m_Tokens.size() != 1 || m_Tokens[0].text != "ply")
+        fail(1, "not a PLY file: the first line must be 'ply'");
+
+    for (;;) {
+        if (!nextLine())
+            fail(1, "the header has no 'end_header' line (the file ends in the header)");
+        if (m_Tokens.empty())
+            continue;
+        const std::string_view keyword = m_Tokens[0].text;
+        if (keyword == "format") {
+            parseFormat();
+        } else if (keyword == "comment" || keyword == "obj_info") {
+            continue;
+        } else if (keyword == "element") {
+            parseElement();
+        } else if (keyword == "property") {
+            parseProperty();
+        } else if (keyword == "end_header") {
+            expectTokenCount(1, "'end_header'");
+            break;
+        } else {
+            fail(m_Tokens[0].column, "unknown header keyword " + found(0) +
+                                         ": expected format, comment, obj_info, element, property or end_header");
+        }
+    }
+    if (!m_HaveFormat)
+        fail(1, "the header has no 'format' line");
+    m_Header.bodyOffset = m_Pos;
+    m_Header.bodyLine = m_Line + 1;
+    return std::move(m_Header);
+}
+
+void HeaderParser::parseFormat()
+{
+    if (m_HaveFormat)
+        fail(m_Tokens[0].column, "a second 'format' line");
+    if (m_Tokens.size() < 2)
+        fail(columnOf(1), "expected ascii, binary_little_endian or binary_big_endian after 'format'");
+    const std::string_view name = m_Tokens[1].text;
+    if (name == "ascii")
+        m_Header.format = PlyFormat::Ascii;
+    else if (name == "binary_little_endian")
+        m_Header.format = PlyFormat::BinaryLittleEndian;
+    else if (name == "binary_big_endian")
+        m_Header.format = PlyFormat::BinaryBigEndian;
+    else
+        fail(m_Tokens[1].column,
+             "unknown format " + found(1) + ": expected ascii, binary_little_endian or binary_big_endian");
+    if (m_Tokens.size() < 3)
+        fail(columnOf(2), "expected a version number (1.0) after the format name");
+    if (m_Tokens[2].text != "1.0" && m_Tokens[2].text != "1")
+        fail(m_Tokens[2].column, "unsupported PLY version " + found(2) + ": expected 1.0");
+    expectTokenCount(3, "the version number");
+    m_HaveFormat = true;
+}
+
+void HeaderParser::parseElement()
+{
+    if (m_Tokens.size() < 2)
+        fail(columnOf(1), "expected an element name after 'element'");
+    if (m_Tokens.size() < 3)
+        fail(columnOf(2), "expected the number of '" + std::string(m_Tokens[1].text) + "' elements");
+    PlyElement element;
+    element.name = std::string(m_Tokens[1].text);
+    element.line = m_Line;
+    element.nameColumn = m_Tokens[1].column;
+    element.countColumn = m_Tokens[2].column;
+
+    const std::string_view count = m_Tokens[2].text;
+    if (!count.empty() && count[0] == '-')
+        fail(m_Tokens[2].column, "the number of '" + element.name + "' elements must not be negative, found " +
+                                     found(2));
+    std::from_chars_result r = std::from_chars(count.data(), count.data() + count.size(), element.count);
+    if (r.ec == std::errc::result_out_of_range)
+        fail(m_Tokens[2].column, "the number of '" + element.name + "' elements is too large: " + found(2));
+    if (r.ec != std::errc() || r.ptr != count.data() + count.size())
+        fail(m_Tokens[2].column, "expected the number of '" + element.name + "' elements, found " + found(2));
+    expectTokenCount(3, "the element count");
+
+    for (const PlyElement &other : m_Header.elements)
+        if (other.name == element.name)
+            fail(m_Tokens[1].column, "a second element named '" + element.name + "'");
+    m_Header.elements.push_back(std::move(element));
+}
+
+PlyType HeaderParser::parseType(size_t i) const
+{
+    if (i >= m_Tokens.size())
+        fail(columnOf(i), "expected a property type, found end of line");
+    for (const TypeName &t : kTypeNames)
+        if (m_Tokens[i].text == t.name)
+            return t.type;
+    fail(m_Tokens[i].column, "unknown property type " + found(i) +
+                                 ": expected char, uchar, short, ushort, int, uint, float, double, int8, uint8, "
+                                 "int16, uint16, int32, uint32, float32 or float64");
+}
+
+void HeaderParser::parseProperty()
+{
+    if (m_Header.elements.empty())
+        fail(m_Tokens[0].column, "a 'property' line before any 'element' line");
+    PlyProperty property;
+    property.line = m_Line;
+    size_t nameIndex = 2;
+    if (m_Tokens.size() >= 2 && m_Tokens[1].text == "list") {
+        property.isList = true;
+        property.countType = parseType(2);
+        if (!plyTypeIsInteger(property.countType))
+            fail(m_Tokens[2].column, "a list count type must be an integer type, found " + found(2));
+        property.type = parseType(3);
+        nameIndex = 4;
+    } else {
+        property.type = parseType(1);
+    }
+    if (nameIndex >= m_Tokens.size())
+        fail(columnOf(nameIndex), "expected a property name, found end of line");
+    property.name = std::string(m_Tokens[nameIndex].text);
+    property.nameColumn = m_Tokens[nameIndex].column;
+    expectTokenCount(nameIndex + 1, "the property name");
+    m_Header.elements.back().properties.push_back(std::move(property));
+}
+
+} // namespace
+
+size_t plyTypeSize(PlyType type)
+{
+    switch (type) {
+    case PlyType::Int8:
+    case PlyType::UInt8:
+        return 1;
+    case PlyType::Int16:
+    case PlyType::UInt16:
+        return 2;
+    case PlyType::Int32:
+    case PlyType::UInt32:
+    case PlyType::Float32:
+        return 4;
+    case PlyType::Float64:
+        return 8;
+    }
+    return 1;
+}
+
+bool plyTypeIsInteger(PlyType type) { return type != PlyType::Float32 && type != PlyType::Float64; }
+
+const char *plyTypeName(PlyType type)
+{
+    for (const TypeName &t : kTypeNames)
+        if (t.type == type)
+            return t.name;
+    return "?";
+}
+
+PlyHeader parsePlyHeader(std::string_view bytes, const std::string &fileName)
+{
+    return HeaderParser(bytes, fileName).parse();
+}

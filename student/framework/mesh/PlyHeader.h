@@ -1,0 +1,67 @@
+// The header of a PLY file: format, elements and their properties, as declared.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+enum class PlyFormat
+{
+    Ascii,
+    BinaryLittleEndian,
+    BinaryBigEndian
+};
+
+enum class PlyType : unsigned char
+{
+    Int8,
+    UInt8,
+    Int16,
+    UInt16,
+    Int32,
+    UInt32,
+    Float32,
+    Float64
+};
+
+// Size in bytes of one value in binary encodings.
+size_t plyTypeSize(PlyType type);
+bool plyTypeIsInteger(PlyType type);
+// The short spelling ("uchar", "float", ...).
+const char *plyTypeName(PlyType type);
+
+struct PlyProperty
+{
+    std::string name;
+    PlyType type = PlyType::Float32; // the value type; for a list, the type of its items
+    bool isList = false;
+    PlyType countType = PlyType::UInt8; // lists only
+    long line = 0;
+    long nameColumn = 0;
+};
+
+struct PlyElement
+{
+    std::string name;
+    uint64_t count = 0; // as declared; not yet checked against the file size
+    std::vector<PlyProperty> properties;
+    long line = 0;
+    long nameColumn = 0;
+    long countColumn = 0;
+};
+
+struct PlyHeader
+{
+    PlyFormat format = PlyFormat::Ascii;
+    std::vector<PlyElement> elements;
+    size_t bodyOffset = 0; // first byte after the end_header line
+    long bodyLine = 0;     // line number of that byte (meaningful for ascii bodies)
+};
+
+// Parses the header at the start of bytes. Throws InputError with line:column on a
+// malformed header: a missing "ply" magic line or "format" line, an unknown keyword
+// or type name, a property before any element, a negative or non-numeric count,
+// a float list count type, or no end_header.
+PlyHeader parsePlyHeader(std::string_view bytes, const std::string &fileName);

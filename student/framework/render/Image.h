@@ -1,0 +1,28 @@
+// A linear-RGB image in memory, and writing it as PNG.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/Real.h"
+
+struct Image
+{
+    int m_Width = 0;
+    int m_Height = 0;
+    std::vector<vec3> m_Pixels; // row-major, row 0 at the top
+
+    Image() = default;
+    Image(int width, int height) : m_Width(width), m_Height(height), m_Pixels(size_t(width) * height) {}
+
+    vec3 &at(int x, int y) { return m_Pixels[size_t(y) * m_Width + x]; }
+    const vec3 &at(int x, int y) const { return m_Pixels[size_t(y) * m_Width + x]; }
+
+    // 8-bit RGB: each channel clamped to [0, 1], times 255, rounded. NaN becomes 0.
+    std::vector<unsigned char> toRgb8() const;
+};
+
+// Writes img as an 8-bit RGB PNG. The file appears complete or not at all: the data
+// goes to a temporary file beside path, renamed over path on success.
+// Throws std::runtime_error on failure.
+void writePng(const std::string &path, const Image &img);

@@ -1,0 +1,114 @@
+#include "render/Renderer.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <thread>
+#include <unistd.h>
+
+#include "render/RecursiveRayTracer.h"
+
+namespace {
+
+constexpr int kTileSize = 16;
+
+// Position of sample i of n inside a pixel, in [0, 1)^2: the cell centres of a
+// sqrt(n) x sqrt(n) grid when n is a square, else a golden-ratio lattice. It depends
+// only on (i, n), so every pixel uses the same fixed pattern.
+vec2 samplePosition(int i, int n)
+{
+    if (n == 1)
+        return vec2(0.5, 0.5);
+    int side = 1;
+    while (side * side < n)
+        side++;
+    if (side * side == n)
+        return vec2((i % side + 0.5) / side, (i / side + 0.5) / side);
+    // Fibonacci-like lattice: x = (i + 0.5)/n, y = frac(i * golden ratio + 0.5).
+    const Real golden = 0.6180339887498949;
+    const Real y = (i + 0.5) * golden;
+    return vec2((i + 0.5) / n, y - static_cast<int>(y));
+}
+
+vec3 renderPixel(const Scene &scene, const RecursiveRayTracer &tracer, int x, int y)
+{
+    const int n = std::max(1, scene.m_Image.m_SamplesPerPixel);
+    vec3 sum(0);
+    for (int i = 0; i < n; i++) {
+        const vec2 s = samplePosition(i, n);
+        const Ray r = scene.m_Camera.ray((x + s.x) / scene.m_Image.m_Width,
+                                         (y + s.y) / scene.m_Image.m_Height);
+        vec3 c = tracer.traceRec(r, 0);
+        // A NaN or infinity from a material never reaches the image.
+        for (int k = 0; k < 3; k++)
+            if (!std::isfinite(c[k]))
+                c[k] = 0;
+        sum += c;
+    }
+    return sum / Real(n);
+}
+
+} // namespace
+
+Image render(const Scene &scene, const RenderOptions &options)
+{
+    const int width = scene.m_Image.m_Width;
+    const int height = scene.m_Image.m_Height;
+    Image image(width, height);
+    const RecursiveRayTracer tracer(scene);
+
+    const int tilesX = (width + kTileSize - 1) / kTileSize;
+    const int tilesY = (height + kTileSize - 1) / kTileSize;
+    const int numTiles = tilesX * tilesY;
+    std::atomic<int> nextTile{0};
+    std::atomic<int> tilesDone{0};
+
+    auto worker = [&]() {
+        for (int tile; (tile = nextTile.fetch_add(1)) < numTiles;) {
+            const int x0 = (tile % tilesX) * kTileSize;
+            const int y0 = (tile / tilesX) * kTileSize;
+            for (int y = y0; y < std::min(y0 + kTileSize, height); y++)
+                for (int x = x0; x < std::min(x0 + kTileSize, width); x++)
+                    image.at(x, y) = renderPixel(scene, tracer, x, y);
+            tilesDone.fetch_add(1);
+        }
+    };
+
+    int threads = options.m_Threads > 0 ? options.m_Threads
+                                        : static_cast<int>(std::thread::hardware_concurrency());
+    threads = std::max(1, std::min(threads, numTiles));
+    std::vector<std::thread> pool;
+    for (int i = 1; i < threads; i++)
+        pool.emplace_back(worker);
+
+    // The calling thread works too; progress is reported between tiles once the
+    // render has taken more than a second.
+    const bool showProgress = options.m_ShowProgress && ::isatty(STDERR_FILENO);
+    const auto start = std::chrono::steady_clock::now();
+    bool printed = false;
+    if (!showProgress) {
+        worker();
+    } else {
+        std::thread progress([&]() {
+            while (tilesDone.load() < numTiles) {
+                std::this_thread::sleep_for(std::chrono::milliseconds(200));
+                const double secs = std::chrono::duration<double>(
+                                        std::chrono::steady_clock::now() - start).count();
+                if (secs > 1.0) {
+                    std::fprintf(stderr, "\rrendering %3d%%  %.1f s", 100 * tilesDone.load() / numTiles, secs);
+                    printed = true;
+                }
+            }
+        });
+        worker();
+        progress.join();
+    }
+    for (auto &t : pool)
+        t.join();
+    if (printed)
+        std::fprintf(stderr, "\rrendering 100%%  %.1f s\n",
+                     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    return image;
+}

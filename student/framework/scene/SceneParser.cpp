@@ -1,0 +1,635 @@
+// Reads scene text into a SceneSyntax tree. See SceneSyntax.h for the grammar.
+//
+// Two layers: a Lexer that turns bytes into tokens (skipping whitespace and
+// comments and keeping track of line and column), and a Parser that checks the
+// order of the tokens and builds the statements. Both report problems as
+// InputError at the exact place the problem starts.
+//
+// Positions: lines start at 1 and end at LF, CRLF or a lone CR. Columns start
+// at 1 and count characters (UTF-8 code points), so a Japanese character in a
+// comment or string moves the column by one, as does a tab.
+
+#include "scene/SceneSyntax.h"
+
+#include <cerrno>
+#include <charconv>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <optional>
+#include <system_error>
+#include <utility>
+
+namespace
+{
+
+constexpr int kMaxBlockDepth = 64;
+
+bool isNameStart(char c)
+{
+    return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || c == '_';
+}
+
+bool isDigit(char c) { return c >= '0' && c <= '9'; }
+
+bool isNameChar(char c) { return isNameStart(c) || isDigit(c); }
+
+bool isSpace(char c)
+{
+    return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v';
+}
+
+// UTF-8 continuation bytes (10xxxxxx) belong to the character before them, so
+// they do not move the column.
+bool isContinuationByte(unsigned char c) { return (c & 0xC0) == 0x80; }
+
+std::string hex(std::uint32_t value, int digits)
+{
+    char buffer[16];
+    std::snprintf(buffer, sizeof buffer, "%0*X", digits, static_cast<unsigned>(value));
+    return buffer;
+}
+
+// ---------------------------------------------------------------------------
+// Explaining a stray non-ASCII character.
+
+struct DecodedChar
+{
+    std::uint32_t codePoint = 0;
+    std::size_t length = 0; // bytes; 0 when the bytes are not valid UTF-8
+};
+
+// Decodes the UTF-8 sequence at the start of bytes (which is not empty).
+DecodedChar decodeUtf8(std::string_view bytes)
+{
+    const auto lead = static_cast<unsigned char>(bytes[0]);
+    std::size_t length = 0;
+    std::uint32_t cp = 0;
+    std::uint32_t minimum = 0; // smallest code point allowed for this length (no overlong forms)
+    if (lead >= 0xC2 && lead <= 0xDF) {
+        length = 2, cp = lead & 0x1F, minimum = 0x80;
+    } else if (lead >= 0xE0 && lead <= 0xEF) {
+        length = 3, cp = lead & 0x0F, minimum = 0x800;
+    } else if (lead >= 0xF0 && lead <= 0xF4) {
+        length = 4, cp = lead & 0x07, minimum = 0x10000;
+    } else {
+        return {};
+    }
+    if (bytes.size() < length)
+        return {};
+    for (std::size_t i = 1; i < length; ++i) {
+        const auto c = static_cast<unsigned char>(bytes[i]);
+        if (!isContinuationByte(c))
+            return {};
+        cp = (cp << 6) | (c & 0x3F);
+    }
+    const bool surrogate = cp >= 0xD800 && cp <= 0xDFFF;
+    if (cp < minimum || cp > 0x10FFFF || surrogate)
+        return {};
+    return {cp, length};
+}
+
+// The ASCII character someone most likely meant by a look-alike, or 0.
+char asciiLookalike(std::uint32_t cp)
+{
+    if (cp >= 0xFF01 && cp <= 0xFF5E) // full-width forms of '!' .. '~'
+        return static_cast<char>(cp - 0xFF01 + '!');
+    switch (cp) {
+    case 0x3000: // ideographic (full-width) space
+    case 0x00A0: // no-break space, often pasted from web pages
+        return ' ';
+    case 0x3001: return ','; // 、
+    case 0x3002: return '.'; // 。
+    case 0x201C: case 0x201D: return '"'; // curly double quotes
+    case 0x2212: case 0x2013: case 0x2014: return '-'; // minus sign, dashes
+    default: return 0;
+    }
+}
+
+std::string describeAsciiChar(char c)
+{
+    if (c == ' ')
+        return "an ASCII space";
+    return std::string("ASCII '") + c + "'";
+}
+
+// The message for a non-ASCII byte sequence found outside comments and strings.
+std::string describeNonAscii(std::string_view rest)
+{
+    const DecodedChar decoded = decodeUtf8(rest);
+    if (decoded.length == 0) {
+        const auto byte = static_cast<unsigned char>(rest[0]);
+        return "unexpected byte 0x" + hex(byte, 2) +
+               ", which is not valid UTF-8 (save the scene file as UTF-8)";
+    }
+    const std::string shown(rest.substr(0, decoded.length));
+    const std::string code = "U+" + hex(decoded.codePoint, 4);
+    const char ascii = asciiLookalike(decoded.codePoint);
+    const bool fullWidth = decoded.codePoint == 0x3000 ||
+                           (decoded.codePoint >= 0xFF01 && decoded.codePoint <= 0xFF5E);
+    if (fullWidth)
+        return "unexpected full-width character '" + shown + "' (" + code + "); use " +
+               describeAsciiChar(ascii);
+    if (ascii != 0)
+        return "unexpected character '" + shown + "' (" + code + "); use " +
+               describeAsciiChar(ascii);
+    return "unexpected character '" + shown + "' (" + code +
+           "); only ASCII is allowed outside comments and strings";
+}
+
+std::string describeAsciiByte(char c)
+{
+    const auto byte = static_cast<unsigned char>(c);
+    if (byte < 0x20 || byte == 0x7F)
+        return "unexpected control character U+" + hex(byte, 4);
+    if (c == '\'')
+        return "unexpected character '''; strings are written in double quotes \"...\"";
+    return std::string("unexpected character '") + c + "'";
+}
+
+// ---------------------------------------------------------------------------
+// Tokens.
+
+struct Token
+{
+    enum class Kind { Name, Number, String, LBrace, RBrace, Semicolon, Equals, LParen, RParen, Comma, End };
+
+    Kind kind = Kind::End;
+    std::string text;  // Name: the name; Number: as written; String: unquoted, escapes resolved
+    double number = 0; // Number
+    SourcePos pos;     // first character
+    SourcePos end;     // just after the last character
+};
+
+// How a token is named in "found ..." parts of messages.
+std::string describe(const Token &token)
+{
+    switch (token.kind) {
+    case Token::Kind::Name:
+    case Token::Kind::Number: return "'" + token.text + "'";
+    case Token::Kind::String: return "a string";
+    case Token::Kind::LBrace: return "'{'";
+    case Token::Kind::RBrace: return "'}'";
+    case Token::Kind::Semicolon: return "';'";
+    case Token::Kind::Equals: return "'='";
+    case Token::Kind::LParen: return "'('";
+    case Token::Kind::RParen: return "')'";
+    case Token::Kind::Comma: return "','";
+    case Token::Kind::End: return "end of file";
+    }
+    return "?";
+}
+
+// ---------------------------------------------------------------------------
+// The lexer.
+
+class Lexer
+{
+public:
+    Lexer(std::string_view text, const std::string &fileName) : m_Text(text), m_File(fileName)
+    {
+        if (m_Text.substr(0, 3) == "\xEF\xBB\xBF") // UTF-8 byte order mark: not part of line 1
+            m_Index = 3;
+    }
+
+    // The next token; Kind::End (positioned at the end of the text) when none is left.
+    Token next()
+    {
+        skipSpaceAndComments();
+        if (atEnd())
+            return punctuation(Token::Kind::End, 0);
+        const char c = peek();
+        if (isNameStart(c))
+            return lexName();
+        if (startsNumber())
+            return lexNumber();
+        if (c == '"')
+            return lexString();
+        return lexPunctuation();
+    }
+
+private:
+    std::string_view m_Text;
+    std::string m_File;
+    std::size_t m_Index = 0;
+    long m_Line = 1;
+    long m_Column = 1;
+
+    bool atEnd() const { return m_Index >= m_Text.size(); }
+
+    // The byte `ahead` places on, or '\0' past the end.
+    char peek(std::size_t ahead = 0) const
+    {
+        return m_Index + ahead < m_Text.size() ? m_Text[m_Index + ahead] : '\0';
+    }
+
+    SourcePos here() const { return SourcePos{m_File, m_Line, m_Column}; }
+
+    // Moves over one byte, keeping line and column up to date.
+    void advance()
+    {
+        const char c = m_Text[m_Index++];
+        if (c == '\n' || (c == '\r' && peek() != '\n')) { // the '\r' of CRLF is left to its '\n'
+            ++m_Line;
+            m_Column = 1;
+        } else if (c != '\r' && !isContinuationByte(static_cast<unsigned char>(c))) {
+            ++m_Column;
+        }
+    }
+
+    [[noreturn]] void fail(const SourcePos &pos, const std::string &message) const
+    {
+        throw InputError(pos, message);
+    }
+
+    void skipSpaceAndComments()
+    {
+        while (!atEnd()) {
+            if (isSpace(peek()))
+                advance();
+            else if (peek() == '/' && peek(1) == '/')
+                skipLineComment();
+            else if (peek() == '/' && peek(1) == '*')
+                skipBlockComment();
+            else
+                return;
+        }
+    }
+
+    void skipLineComment()
+    {
+        while (!atEnd() && peek() != '\n' && peek() != '\r')
+            advance();
+    }
+
+    void skipBlockComment()
+    {
+        const SourcePos start = here();
+        advance(), advance(); // "/*"
+        while (!(peek() == '*' && peek(1) == '/')) {
+            if (atEnd())
+                fail(start, "unterminated comment: '/*' has no matching '*/'");
+            advance();
+        }
+        advance(), advance(); // "*/"
+    }
+
+    // Makes a token of the next `length` bytes, all of them ASCII punctuation.
+    Token punctuation(Token::Kind kind, int length)
+    {
+        Token token;
+        token.kind = kind;
+        token.pos = here();
+        for (int i = 0; i < length; ++i)
+            advance();
+        token.end = here();
+        return token;
+    }
+
+    Token lexPunctuation()
+    {
+        switch (peek()) {
+        case '{': return punctuation(Token::Kind::LBrace, 1);
+        case '}': return punctuation(Token::Kind::RBrace, 1);
+        case ';': return punctuation(Token::Kind::Semicolon, 1);
+        case '=': return punctuation(Token::Kind::Equals, 1);
+        case '(': return punctuation(Token::Kind::LParen, 1);
+        case ')': return punctuation(Token::Kind::RParen, 1);
+        case ',': return punctuation(Token::Kind::Comma, 1);
+        default: break;
+        }
+        if (peek() == '*' && peek(1) == '/')
+            fail(here(), "unexpected '*/' with no comment open");
+        if (static_cast<unsigned char>(peek()) >= 0x80)
+            fail(here(), describeNonAscii(m_Text.substr(m_Index)));
+        fail(here(), describeAsciiByte(peek()));
+    }
+
+    Token lexName()
+    {
+        Token token;
+        token.kind = Token::Kind::Name;
+        token.pos = here();
+        while (!atEnd() && isNameChar(peek())) {
+            token.text += peek();
+            advance();
+        }
+        token.end = here();
+        return token;
+    }
+
+    // A number starts with a digit, or with a sign or '.' directly followed by one
+    // (or a sign and ".digit", as in -.5).
+    bool startsNumber() const
+    {
+        std::size_t i = 0;
+        if (peek(i) == '+' || peek(i) == '-')
+            ++i;
+        if (peek(i) == '.')
+            ++i;
+        return isDigit(peek(i));
+    }
+
+    // Moves over digits; returns how many.
+    int skipDigits()
+    {
+        int count = 0;
+        for (; isDigit(peek()); ++count)
+            advance();
+        return count;
+    }
+
+    // number := [sign] (digits ['.' digits*] | '.' digits) [('e'|'E') [sign] digits]
+    Token lexNumber()
+    {
+        Token token;
+        token.kind = Token::Kind::Number;
+        token.pos = here();
+        const std::size_t begin = m_Index;
+        if (peek() == '+' || peek() == '-')
+            advance();
+        skipDigits();
+        if (peek() == '.') {
+            advance();
+            skipDigits();
+        }
+        const bool signedExponent = peek(1) == '+' || peek(1) == '-';
+        if ((peek() == 'e' || peek() == 'E') && isDigit(peek(signedExponent ? 2 : 1))) {
+            advance();
+            if (signedExponent)
+                advance();
+            skipDigits();
+        }
+        failIfGlued(token.pos, begin);
+        token.text = std::string(m_Text.substr(begin, m_Index - begin));
+        token.number = convertNumber(token.text, token.pos);
+        token.end = here();
+        return token;
+    }
+
+    // "1.2.3", "12abc", "1e": letters, digits or dots right after a number mean it
+    // was not meant as one.
+    void failIfGlued(const SourcePos &pos, std::size_t begin)
+    {
+        const char c = peek();
+        if (!isNameChar(c) && c != '.')
+            return;
+        std::size_t end = m_Index;
+        while (end < m_Text.size() && (isNameChar(m_Text[end]) || m_Text[end] == '.' ||
+                                       m_Text[end] == '+' || m_Text[end] == '-'))
+            ++end;
+        fail(pos, "malformed number '" + std::string(m_Text.substr(begin, end - begin)) + "'");
+    }
+
+    double convertNumber(const std::string &text, const SourcePos &pos) const
+    {
+        // std::from_chars does not accept a leading '+' (and ignores the locale, which we want).
+        const char *first = text.data() + (text[0] == '+' ? 1 : 0);
+        const char *last = text.data() + text.size();
+        double value = 0;
+        const auto result = std::from_chars(first, last, value);
+        if (result.ec == std::errc::result_out_of_range)
+            fail(pos, "number '" + text + "' is out of range");
+        if (result.ec != std::errc() || result.ptr != last)
+            fail(pos, "malformed number '" + text + "'");
+        return value;
+    }
+
+    Token lexString()
+    {
+        Token token;
+        token.kind = Token::Kind::String;
+        token.pos = here();
+        advance(); // opening quote
+        while (peek() != '"') {
+            if (atEnd() || peek() == '\n' || peek() == '\r')
+                fail(token.pos, "unterminated string: missing closing '\"' before the end of the line");
+            if (peek() == '\\')
+                token.text += lexEscape(token.pos);
+            else {
+                token.text += peek();
+                advance();
+            }
+        }
+        advance(); // closing quote
+        token.end = here();
+        return token;
+    }
+
+    // Reads a backslash escape inside a string; returns the character it stands for.
+    char lexEscape(const SourcePos &stringStart)
+    {
+        const SourcePos pos = here();
+        advance(); // backslash
+        const char c = peek();
+        if (atEnd() || c == '\n' || c == '\r')
+            fail(stringStart, "unterminated string: missing closing '\"' before the end of the line");
+        advance();
+        switch (c) {
+        case '"': return '"';
+        case '\\': return '\\';
+        case 'n': return '\n';
+        case 't': return '\t';
+        default: break;
+        }
+        std::string shown(1, c);
+        if (static_cast<unsigned char>(c) >= 0x80 || static_cast<unsigned char>(c) < 0x20)
+            shown = "0x" + hex(static_cast<unsigned char>(c), 2);
+        fail(pos, "unknown escape '\\" + shown + "' in string; the escapes are \\\" \\\\ \\n \\t "
+                  "(write a backslash as \\\\, or use '/' in paths)");
+    }
+};
+
+// ---------------------------------------------------------------------------
+// The parser.
+
+class Parser
+{
+public:
+    Parser(std::string_view text, const std::string &fileName) : m_Lexer(text, fileName) {}
+
+    std::vector<SceneStatement> parseFile() { return parseStatements(nullptr, 0); }
+
+private:
+    Lexer m_Lexer;
+    std::optional<Token> m_Next; // one token of lookahead
+
+    const Token &peek()
+    {
+        if (!m_Next)
+            m_Next = m_Lexer.next();
+        return *m_Next;
+    }
+
+    Token take()
+    {
+        Token token = peek();
+        m_Next.reset();
+        return token;
+    }
+
+    bool peekIs(Token::Kind kind) { return peek().kind == kind; }
+
+    [[noreturn]] static void fail(const SourcePos &pos, const std::string &message)
+    {
+        throw InputError(pos, message);
+    }
+
+    // The block whose statements are being read, for the error when its '}' is missing.
+    struct OpenBlock
+    {
+        std::string name;
+        long braceLine = 0; // the line of its '{'
+    };
+
+    // Statements up to the end of the file (block == nullptr), or up to and
+    // including the '}' that closes *block.
+    std::vector<SceneStatement> parseStatements(const OpenBlock *block, int depth)
+    {
+        std::vector<SceneStatement> statements;
+        for (;;) {
+            if (peekIs(Token::Kind::End)) {
+                if (block == nullptr)
+                    return statements;
+                fail(peek().pos, "expected '}' to close block '" + block->name + "' opened at line " +
+                                     std::to_string(block->braceLine) + ", found end of file");
+            }
+            if (peekIs(Token::Kind::RBrace)) {
+                if (block == nullptr)
+                    fail(peek().pos, "unexpected '}' with no block open");
+                take();
+                return statements;
+            }
+            statements.push_back(parseStatement(depth));
+        }
+    }
+
+    SceneStatement parseStatement(int depth)
+    {
+        if (!peekIs(Token::Kind::Name))
+            fail(peek().pos, "expected a name at the start of a statement, found " + describe(peek()));
+        const Token name = take();
+        SceneStatement statement;
+        statement.m_Name = name.text;
+        statement.m_Pos = name.pos;
+        switch (peek().kind) {
+        case Token::Kind::LBrace: parseBlockRest(statement, depth + 1); break;
+        case Token::Kind::Equals: parseAssignmentRest(statement); break;
+        case Token::Kind::Semicolon:
+            take();
+            statement.m_Kind = SceneStatement::Kind::Bare;
+            break;
+        default:
+            // Placed just after the name, where the missing '{', '=' or ';' belongs
+            // (the token found may well be on a later line).
+            fail(name.end, "expected '{', '=' or ';' after '" + name.text + "', found " + describe(peek()));
+        }
+        return statement;
+    }
+
+    // After the name of a block: '{' statements '}' [';']. depth counts this block.
+    void parseBlockRest(SceneStatement &statement, int depth)
+    {
+        const Token open = take();
+        if (depth > kMaxBlockDepth)
+            fail(open.pos, "blocks nested too deeply (limit " + std::to_string(kMaxBlockDepth) + ")");
+        statement.m_Kind = SceneStatement::Kind::Block;
+        const OpenBlock block{statement.m_Name, open.pos.line};
+        statement.m_Children = parseStatements(&block, depth);
+        if (peekIs(Token::Kind::Semicolon))
+            take();
+    }
+
+    // After the name of an assignment: '=' value ';'.
+    void parseAssignmentRest(SceneStatement &statement)
+    {
+        take(); // '='
+        SourcePos valueEnd;
+        statement.m_Kind = SceneStatement::Kind::Assignment;
+        statement.m_Value = parseValue(statement.m_Name, valueEnd);
+        if (!peekIs(Token::Kind::Semicolon))
+            // Placed just after the value, where the ';' belongs.
+            fail(valueEnd, "expected ';' after the value of '" + statement.m_Name + "', found " +
+                               describe(peek()));
+        take();
+    }
+
+    SceneValue parseValue(const std::string &key, SourcePos &end)
+    {
+        SceneValue value;
+        value.m_Pos = peek().pos;
+        switch (peek().kind) {
+        case Token::Kind::Number: value.m_Kind = SceneValue::Kind::Number; break;
+        case Token::Kind::String: value.m_Kind = SceneValue::Kind::String; break;
+        case Token::Kind::Name: value.m_Kind = SceneValue::Kind::Identifier; break;
+        case Token::Kind::LParen:
+            value.m_Kind = SceneValue::Kind::Tuple;
+            value.m_Tuple = parseTuple(end);
+            return value;
+        default:
+            fail(peek().pos, "expected a value after '=' for '" + key +
+                                 "' (a number, \"string\", identifier or (tuple)), found " + describe(peek()));
+        }
+        Token token = take();
+        value.m_Number = token.number;
+        value.m_Text = std::move(token.text);
+        if (value.m_Kind == SceneValue::Kind::Number)
+            value.m_Text.clear(); // m_Text is only for strings and identifiers
+        end = token.end;
+        return value;
+    }
+
+    // '(' number (',' number)* ')'
+    std::vector<double> parseTuple(SourcePos &end)
+    {
+        take(); // '('
+        std::vector<double> numbers;
+        for (;;) {
+            if (!peekIs(Token::Kind::Number))
+                fail(peek().pos, "expected a number in tuple, found " + describe(peek()));
+            numbers.push_back(take().number);
+            if (peekIs(Token::Kind::RParen))
+                break;
+            if (!peekIs(Token::Kind::Comma))
+                fail(peek().pos, "expected ',' or ')' in tuple, found " + describe(peek()));
+            take();
+        }
+        end = take().end; // ')'
+        return numbers;
+    }
+};
+
+} // namespace
+
+SceneSyntax parseSceneText(std::string_view text, const std::string &fileName)
+{
+    SceneSyntax syntax;
+    syntax.m_File = fileName;
+    syntax.m_Statements = Parser(text, fileName).parseFile();
+    return syntax;
+}
+
+SceneSyntax parseSceneFile(const std::string &path)
+{
+    // C stdio rather than iostreams: it reports why a file cannot be read through
+    // errno, including reading a directory (EISDIR), without throwing.
+    const auto failure = [&path](int error) {
+        const std::string reason = error != 0 ? std::strerror(error) : "unknown error";
+        return InputError(SourcePos{path}, "cannot open scene file: " + reason);
+    };
+    errno = 0;
+    std::FILE *file = std::fopen(path.c_str(), "rb");
+    if (file == nullptr)
+        throw failure(errno);
+    std::string text;
+    char buffer[65536];
+    std::size_t count = 0;
+    while ((count = std::fread(buffer, 1, sizeof buffer, file)) > 0)
+        text.append(buffer, count);
+    const bool failed = std::ferror(file) != 0;
+    const int readError = errno; // before fclose, which may change it
+    std::fclose(file);
+    if (failed)
+        throw failure(readError);
+    return parseSceneText(text, path);
+}

@@ -1,0 +1,62 @@
+# Runs the public tests against the skeleton and checks that exactly the assignment
+# tests fail: every test whose suite starts with "assignment_" must fail (its TODO is
+# still open) and every other test must pass (the framework works without the TODOs).
+#
+# cmake -DTEST_BINARY=<public_tests_student> -DWORK_DIR=<dir> -P check_skeleton.cmake
+
+file(MAKE_DIRECTORY ${WORK_DIR})
+set(report ${WORK_DIR}/skeleton-results.json)
+file(REMOVE ${report})
+execute_process(COMMAND ${TEST_BINARY} --gtest_output=json:${report}
+                OUTPUT_VARIABLE out ERROR_VARIABLE out RESULT_VARIABLE rc)
+if(NOT EXISTS ${report})
+  message(FATAL_ERROR "the skeleton's test binary wrote no report (exit ${rc}):\n${out}")
+endif()
+
+file(READ ${report} json)
+string(JSON nsuites LENGTH "${json}" testsuites)
+set(problems "")
+set(assignment_failed 0)
+set(framework_passed 0)
+math(EXPR last_suite "${nsuites} - 1")
+foreach(i RANGE ${last_suite})
+  string(JSON suite GET "${json}" testsuites ${i} name)
+  string(JSON ntests LENGTH "${json}" testsuites ${i} testsuite)
+  math(EXPR last_test "${ntests} - 1")
+  foreach(j RANGE ${last_test})
+    string(JSON name GET "${json}" testsuites ${i} testsuite ${j} name)
+    string(JSON result GET "${json}" testsuites ${i} testsuite ${j} result)
+    # A test failed when it has a "failures" array.
+    string(JSON failures ERROR_VARIABLE no_failures GET "${json}" testsuites ${i} testsuite ${j} failures)
+    if(no_failures)
+      set(failed FALSE)
+    else()
+      set(failed TRUE)
+    endif()
+    if(result STREQUAL "SKIPPED")
+      continue()
+    endif()
+    if(suite MATCHES "^assignment_")
+      if(failed)
+        math(EXPR assignment_failed "${assignment_failed} + 1")
+      else()
+        string(APPEND problems "  ${suite}.${name} passed on the skeleton: it does not test a TODO\n")
+      endif()
+    else()
+      if(failed)
+        string(APPEND problems "  ${suite}.${name} failed on the skeleton: the framework is broken\n")
+      else()
+        math(EXPR framework_passed "${framework_passed} + 1")
+      endif()
+    endif()
+  endforeach()
+endforeach()
+
+if(assignment_failed EQUAL 0)
+  string(APPEND problems "  no assignment test failed\n")
+endif()
+if(problems)
+  message(FATAL_ERROR "skeleton check failed:\n${problems}")
+endif()
+message(STATUS "skeleton: ${assignment_failed} assignment tests fail (TODOs open), "
+               "${framework_passed} framework tests pass")
