@@ -300,9 +300,8 @@ def check_obj(rep, path, expect):
     rep.check(len(used) == len(v), "%s: unused vertices" % name)
     if closed:
         rep.check(er["boundary"] == 0 and er["inconsistent"] == 0, "%s: not closed and consistent" % name)
-        rep.check(len(v) - er["edges"] + len(faces) == 2, "%s: Euler characteristic != 2" % name
-                  if name != "torus.obj" else "") if name != "torus.obj" else \
-            rep.check(len(v) - er["edges"] + len(faces) == 0, "torus.obj: Euler characteristic != 0")
+        chi = 0 if name == "torus.obj" else 2          # genus 1 for the torus, 0 otherwise
+        rep.check(len(v) - er["edges"] + len(faces) == chi, "%s: Euler characteristic != %d" % (name, chi))
     if outward:
         rep.check(vol > 0, "%s: signed volume not positive" % name)
     if "normals" in extra:

@@ -176,7 +176,7 @@ def make_procedural(w):
     pos, tex, nrm, faces = procedural.torus(1.0, 0.35, 48, 24)
     w.put("torus.obj", procedural.obj_text_full(pos, tex, nrm, faces, [
         "raylab: torus around the y axis, major radius 1, minor radius 0.35, 48 x 24",
-        "u = angle around y / 2pi, v = angle around the tube / 2pi (0 on the outer equator)",
+        "u = angle around y / 2pi (0.5 faces +z), v = angle around the tube / 2pi (0 on the inner equator, 0.5 on the outer)",
         "%d vertices, %d texcoords, %d normals, %d triangles; made by models/tools/make_models.py"
         % (len(pos), len(tex), len(nrm), len(faces))]))
 

@@ -114,14 +114,16 @@ def uv_sphere(segments=32, rings=16):
 def torus(major=1.0, minor=0.35, nu=48, nv=24):
     """Torus around the y axis (lying in the xz-plane), centre at the origin.
 
-    u = angle around the y axis / 2pi (same sense as the sphere), v = angle around the tube / 2pi,
-    v = 0 on the outer equator and increasing upwards there. Seams exist in vt only.
+    u = angle around the y axis / 2pi (same sense as the sphere: u = 0.5 faces +z), v = angle around
+    the tube / 2pi starting on the inner equator (so both seams face away from a camera in front:
+    u = 0 at the back, v = 0 inside the hole); on the outside v = 0.5 at the equator and grows
+    upwards. Seams exist in vt only.
     """
     pos, tex, nrm, faces = [], [], [], []
     for i in range(nu):
         dx, dz = _around_y(2.0 * math.pi * i / nu)
         for j in range(nv):
-            t = 2.0 * math.pi * j / nv
+            t = math.pi + 2.0 * math.pi * j / nv
             ct, st = math.cos(t), math.sin(t)
             rr = major + minor * ct
             pos.append((rr * dx, minor * st, rr * dz))

@@ -19,6 +19,7 @@ Outline
       the faces on the edge), which rules out non-manifold edges, duplicate faces and pinches,
     - join two border vertices through an interior edge,
     - flip or strongly turn any surviving face (normal turns by more than MAX_TURN_DEG),
+    - fold a moved face sharply against a neighbour (normals more than MAX_FOLD_DEG apart),
     - create a zero-area face, or a sliver much worse than the face it replaces.
 """
 
@@ -27,9 +28,11 @@ import math
 
 MAX_TURN_DEG = 75.0          # largest allowed turn of a surviving face's normal
 MIN_QUALITY = 0.12           # faces below this shape quality must not get worse
+MAX_FOLD_DEG = 120.0         # largest allowed angle between the normals of two neighbouring faces
 BOUNDARY_WEIGHT = 1000.0     # weight of the border-preserving planes (times edge length^2)
 
 _COS_MAX_TURN = math.cos(math.radians(MAX_TURN_DEG))
+_COS_MAX_FOLD = math.cos(math.radians(MAX_FOLD_DEG))
 _SQRT3x4 = 4.0 * math.sqrt(3.0)
 
 
@@ -215,9 +218,10 @@ class Simplifier:
 
     def geometry_ok(self, a, b, shared, p):
         P, F = self.P, self.F
+        changed = {}
         for v in (a, b):
             for fi in self.vf[v]:
-                if fi in shared:
+                if fi in shared or fi in changed:
                     continue
                 f = F[fi]
                 old = [P[i] for i in f]
@@ -230,6 +234,30 @@ class Simplifier:
                     return False
                 if q_new < MIN_QUALITY and q_new < q_old:
                     return False
+                changed[fi] = (n_new, a_new)
+        # no sharp folds between a moved face and its neighbours (as they will be afterwards)
+        for fi in sorted(changed):
+            n1, l1 = changed[fi]
+            f = [a if i == b else i for i in F[fi]]
+            for k in range(3):
+                x, y = f[k], f[(k + 1) % 3]
+                if x == a or y == a:
+                    o = y if x == a else x
+                    around = (self.vf[a] | self.vf[b]) & self.vf[o]
+                else:
+                    around = self.vf[x] & self.vf[y]
+                for fj in around:
+                    if fj == fi or fj in shared:
+                        continue
+                    if fj in changed:
+                        if fj < fi:
+                            continue            # pair already checked from the other side
+                        n2, l2 = changed[fj]
+                    else:
+                        g = F[fj]
+                        n2, l2, _ = _quality(P[g[0]], P[g[1]], P[g[2]])
+                    if _dot(n1, n2) < _COS_MAX_FOLD * l1 * l2:
+                        return False
         return True
 
     # ------------------------------------------------------------------ queue

@@ -9,5 +9,5 @@
 // (distance at most max(1, word.size() / 3)).
 std::string nearestName(const std::string &word, const std::vector<std::string> &candidates);
 
-// ", did you mean 'x'?" or "" — ready to append to an error message.
+// "; did you mean 'x'?" or "" — ready to append to an error message.
 std::string didYouMean(const std::string &word, const std::vector<std::string> &candidates);

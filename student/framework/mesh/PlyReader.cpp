@@ -1,0 +1,627 @@
+// PLY reader.
+//
+// Details beyond the header's summary:
+// - Records are numbered from 0 in messages ("element 'face' #12 of 400"), like the
+//   vertex indices that faces use.
+// - Every number the mesh uses (coordinates, normals, texcoords) must be finite.
+// - Partial normals (nx without ny, ...) are ignored. Texcoord pairs are looked up in
+//   the order s/t, u/v, texture_u/texture_v, texture_s/texture_t; the first complete
+//   pair is used. A per-face "texcoord" list takes precedence over per-vertex texcoords.
+// - Elements other than "vertex" and "face" (edge, material, tristrips, ...) are
+//   skipped, so a file without a "face" element gives a mesh without triangles.
+// - Before reading the body, every element's declared count is checked against the
+//   bytes left in the file, so lying headers fail before any large allocation.
+// - Data after the last element is ignored.
+#include "mesh/PlyReader.h"
+
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+#include <vector>
+
+#include "core/InputError.h"
+#include "mesh/MeshText.h"
+#include "mesh/PlyHeader.h"
+#include "mesh/ReadFile.h"
+
+namespace {
+
+#if defined(__BYTE_ORDER__) && defined(__ORDER_BIG_ENDIAN__) && __BYTE_ORDER__ == __ORDER_BIG_ENDIAN__
+constexpr bool kHostBigEndian = true;
+#else
+constexpr bool kHostBigEndian = false;
+#endif
+
+// What the reader does with a property. X..V double as indices (minus 1) into
+// the per-record value slots.
+enum class Role : unsigned char
+{
+    Skip,
+    X,
+    Y,
+    Z,
+    NX,
+    NY,
+    NZ,
+    U,
+    V,
+    Indices,
+    FaceTexcoords
+};
+
+constexpr int kValueSlots = 8;
+
+struct Layout
+{
+    int vertexElement = -1;
+    int faceElement = -1;
+    std::vector<std::vector<Role>> roles; // per element, per property
+    bool hasNormals = false;
+    bool hasTexcoords = false;
+    bool hasFaceTexcoords = false;
+};
+
+// ---------------------------------------------------------------------------
+// Header checks
+
+[[noreturn]] void failHeader(const std::string &file, long line, long column, const std::string &message)
+{
+    throw InputError(SourcePos{file, line, column}, message);
+}
+
+int findProperty(const PlyElement &element, const char *name)
+{
+    for (size_t i = 0; i < element.properties.size(); ++i)
+        if (element.properties[i].name == name)
+            return static_cast<int>(i);
+    return -1;
+}
+
+// Index of the scalar property called name, or -1. A list of that name is an error.
+int findScalar(const PlyElement &element, const char *name, const std::string &file)
+{
+    const int i = findProperty(element, name);
+    if (i >= 0 && element.properties[i].isList)
+        failHeader(file, element.properties[i].line, element.properties[i].nameColumn,
+                   "property '" + std::string(name) + "' of element '" + element.name + "' must be a scalar, not a list");
+    return i;
+}
+
+void assignVertexRoles(const PlyElement &element, std::vector<Role> &roles, Layout &layout, const std::string &file)
+{
+    const char *coordinates[3] = {"x", "y", "z"};
+    for (int k = 0; k < 3; ++k) {
+        const int i = findScalar(element, coordinates[k], file);
+        if (i < 0)
+            failHeader(file, element.line, element.nameColumn,
+                       "element 'vertex' has no property '" + std::string(coordinates[k]) + "'");
+        roles[i] = static_cast<Role>(static_cast<int>(Role::X) + k);
+    }
+
+    const int nx = findScalar(element, "nx", file), ny = findScalar(element, "ny", file),
+              nz = findScalar(element, "nz", file);
+    if (nx >= 0 && ny >= 0 && nz >= 0) {
+        roles[nx] = Role::NX;
+        roles[ny] = Role::NY;
+        roles[nz] = Role::NZ;
+        layout.hasNormals = true;
+    }
+
+    const char *pairs[4][2] = {{"s", "t"}, {"u", "v"}, {"texture_u", "texture_v"}, {"texture_s", "texture_t"}};
+    for (const auto &pair : pairs) {
+        const int u = findScalar(element, pair[0], file), v = findScalar(element, pair[1], file);
+        if (u >= 0 && v >= 0) {
+            roles[u] = Role::U;
+            roles[v] = Role::V;
+            layout.hasTexcoords = true;
+            break;
+        }
+    }
+}
+
+void assignFaceRoles(const PlyElement &element, std::vector<Role> &roles, Layout &layout, const std::string &file)
+{
+    int i = findProperty(element, "vertex_indices");
+    if (i < 0)
+        i = findProperty(element, "vertex_index");
+    if (i < 0)
+        failHeader(file, element.line, element.nameColumn,
+                   "element 'face' has no list property 'vertex_indices' (or 'vertex_index')");
+    const PlyProperty &indices = element.properties[i];
+    if (!indices.isList)
+        failHeader(file, indices.line, indices.nameColumn, "property '" + indices.name + "' must be a list");
+    if (!plyTypeIsInteger(indices.type))
+        failHeader(file, indices.line, indices.nameColumn,
+                   "the vertex indices must have an integer type, not '" + std::string(plyTypeName(indices.type)) + "'");
+    roles[i] = Role::Indices;
+
+    const int t = findProperty(element, "texcoord");
+    if (t >= 0 && element.properties[t].isList) {
+        roles[t] = Role::FaceTexcoords;
+        layout.hasFaceTexcoords = true;
+    }
+}
+
+Layout buildLayout(const PlyHeader &header, const std::string &file)
+{
+    Layout layout;
+    for (size_t e = 0; e < header.elements.size(); ++e) {
+        const PlyElement &element = header.elements[e];
+        layout.roles.emplace_back(element.properties.size(), Role::Skip);
+        if (element.name == "vertex") {
+            layout.vertexElement = static_cast<int>(e);
+            assignVertexRoles(element, layout.roles.back(), layout, file);
+        } else if (element.name == "face") {
+            layout.faceElement = static_cast<int>(e);
+            assignFaceRoles(element, layout.roles.back(), layout, file);
+        }
+    }
+    return layout;
+}
+
+// The least a record of element can take up: bytes (binary) or numbers (ascii).
+// Faces need at least 3 indices.
+uint64_t minRecordUnits(const PlyElement &element, const std::vector<Role> &roles, bool binary)
+{
+    uint64_t units = 0;
+    for (size_t i = 0; i < element.properties.size(); ++i) {
+        const PlyProperty &p = element.properties[i];
+        const uint64_t minItems = roles[i] == Role::Indices ? 3 : 0;
+        if (binary)
+            units += p.isList ? plyTypeSize(p.countType) + minItems * plyTypeSize(p.type) : plyTypeSize(p.type);
+        else
+            units += p.isList ? 1 + minItems : 1;
+    }
+    return units;
+}
+
+// Refuses headers whose counts cannot fit in the rest of the file, before anything is allocated.
+void checkCountsAgainstSize(const PlyHeader &header, const Layout &layout, uint64_t bodyBytes, const std::string &file)
+{
+    const bool binary = header.format != PlyFormat::Ascii;
+    // An ascii number takes at least one character and one separator (except the last).
+    const uint64_t budget = binary ? bodyBytes : (bodyBytes + 1) / 2;
+    uint64_t used = 0;
+    for (size_t e = 0; e < header.elements.size(); ++e) {
+        const PlyElement &element = header.elements[e];
+        const uint64_t units = minRecordUnits(element, layout.roles[e], binary);
+        if (units == 0 || element.count == 0)
+            continue;
+        if (element.count > (budget - used) / units)
+            failHeader(file, element.line, element.countColumn,
+                       "element '" + element.name + "' declares " + std::to_string(element.count) +
+                           " entries of at least " + std::to_string(units) + (binary ? " bytes" : " numbers") +
+                           " each, more than the " + std::to_string(bodyBytes) +
+                           " bytes after the header can hold");
+        used += element.count * units;
+    }
+}
+
+// ---------------------------------------------------------------------------
+// Sources of values: one for ascii, one per byte order for binary. They share an
+// interface so that the body reader below is written once.
+
+// A position in the body, for messages.
+struct Mark
+{
+    const char *ptr = nullptr;
+    long line = 0;
+    const char *lineStart = nullptr;
+};
+
+std::string recordName(const PlyElement *element, uint64_t record)
+{
+    return "element '" + element->name + "' #" + std::to_string(record) + " of " + std::to_string(element->count);
+}
+
+template <class T, bool Swap>
+T load(const char *p)
+{
+    unsigned char b[sizeof(T)];
+    std::memcpy(b, p, sizeof(T));
+    if (Swap)
+        for (size_t i = 0; i < sizeof(T) / 2; ++i)
+            std::swap(b[i], b[sizeof(T) - 1 - i]);
+    T value;
+    std::memcpy(&value, b, sizeof(T));
+    return value;
+}
+
+template <class R, bool Swap>
+R loadAs(const char *p, PlyType type)
+{
+    switch (type) {
+    case PlyType::Int8:
+        return static_cast<R>(load<int8_t, Swap>(p));
+    case PlyType::UInt8:
+        return static_cast<R>(load<uint8_t, Swap>(p));
+    case PlyType::Int16:
+        return static_cast<R>(load<int16_t, Swap>(p));
+    case PlyType::UInt16:
+        return static_cast<R>(load<uint16_t, Swap>(p));
+    case PlyType::Int32:
+        return static_cast<R>(load<int32_t, Swap>(p));
+    case PlyType::UInt32:
+        return static_cast<R>(load<uint32_t, Swap>(p));
+    case PlyType::Float32:
+        return static_cast<R>(load<float, Swap>(p));
+    case PlyType::Float64:
+        return static_cast<R>(load<double, Swap>(p));
+    }
+    return R();
+}
+
+template <bool Swap>
+class BinarySource
+{
+public:
+    BinarySource(std::string_view bytes, size_t bodyOffset, const std::string &file)
+        : m_Begin(bytes.data()), m_P(bytes.data() + bodyOffset), m_End(bytes.data() + bytes.size()), m_File(file)
+    {
+    }
+
+    void beginRecord(const PlyElement &element, uint64_t record)
+    {
+        m_Element = &element;
+        m_Record = record;
+    }
+    std::string recordName() const { return ::recordName(m_Element, m_Record); }
+
+    double readReal(const PlyProperty &p) { return loadAs<double, Swap>(take(plyTypeSize(p.type)), p.type); }
+    // Only called for integer types (checked in the header).
+    int64_t readIndex(const PlyProperty &p) { return loadAs<int64_t, Swap>(take(plyTypeSize(p.type)), p.type); }
+    void skipScalar(const PlyProperty &p) { take(plyTypeSize(p.type)); }
+
+    uint64_t readListCount(const PlyProperty &p)
+    {
+        const int64_t n = loadAs<int64_t, Swap>(take(plyTypeSize(p.countType)), p.countType);
+        if (n < 0)
+            failAt(lastMark(), recordName() + ": list '" + p.name + "' has a negative count " + std::to_string(n));
+        const size_t itemSize = plyTypeSize(p.type);
+        const size_t left = static_cast<size_t>(m_End - m_P);
+        if (static_cast<uint64_t>(n) > left / itemSize)
+            failAt(lastMark(), recordName() + ": list '" + p.name + "' claims " + std::to_string(n) +
+                                   " entries of " + std::to_string(itemSize) + " bytes, more than the " +
+                                   std::to_string(left) + " bytes left in the file");
+        return static_cast<uint64_t>(n);
+    }
+    void skipList(const PlyProperty &p)
+    {
+        const uint64_t n = readListCount(p);
+        m_P += n * plyTypeSize(p.type);
+    }
+
+    Mark lastMark() const { return Mark{m_Last, 0, nullptr}; }
+    [[noreturn]] void failAt(const Mark &mark, const std::string &message) const
+    {
+        throw InputError(SourcePos{m_File, 0, 0},
+                         message + " (at byte offset " + std::to_string(mark.ptr - m_Begin) + ")");
+    }
+
+private:
+    const char *m_Begin;
+    const char *m_P;
+    const char *m_End;
+    const char *m_Last = nullptr; // start of the last value read
+    const std::string &m_File;
+    const PlyElement *m_Element = nullptr;
+    uint64_t m_Record = 0;
+
+    const char *take(size_t n)
+    {
+        if (static_cast<size_t>(m_End - m_P) < n)
+            failAt(Mark{m_End, 0, nullptr}, "file ends inside " + recordName());
+        m_Last = m_P;
+        m_P += n;
+        return m_Last;
+    }
+};
+
+class AsciiSource
+{
+public:
+    AsciiSource(std::string_view bytes, size_t bodyOffset, long bodyLine, const std::string &file)
+        : m_P(bytes.data() + bodyOffset), m_End(bytes.data() + bytes.size()), m_LineStart(m_P), m_Line(bodyLine),
+          m_File(file)
+    {
+    }
+
+    void beginRecord(const PlyElement &element, uint64_t record)
+    {
+        m_Element = &element;
+        m_Record = record;
+    }
+    std::string recordName() const { return ::recordName(m_Element, m_Record); }
+
+    double readReal(const PlyProperty &p)
+    {
+        const std::string_view t = token();
+        double value = 0;
+        if (meshtext::parseReal(t.data(), t.data() + t.size(), value) != t.data() + t.size())
+            failAt(m_Last, recordName() + ": expected a number for property '" + p.name + "', found " +
+                               meshtext::quote(t));
+        return value;
+    }
+    int64_t readIndex(const PlyProperty &p)
+    {
+        return readInteger([&] { return "an entry of list '" + p.name + "'"; });
+    }
+    void skipScalar(const PlyProperty &) { token(); }
+
+    uint64_t readListCount(const PlyProperty &p)
+    {
+        const int64_t n = readInteger([&] { return "the count of list '" + p.name + "'"; });
+        if (n < 0)
+            failAt(m_Last, recordName() + ": list '" + p.name + "' has a negative count " + std::to_string(n));
+        // Each entry needs at least one character and a separator.
+        const uint64_t left = static_cast<uint64_t>(m_End - m_P);
+        if (static_cast<uint64_t>(n) > (left + 1) / 2)
+            failAt(m_Last, recordName() + ": list '" + p.name + "' claims " + std::to_string(n) +
+                               " entries, more than the " + std::to_string(left) + " bytes left in the file can hold");
+        return static_cast<uint64_t>(n);
+    }
+    void skipList(const PlyProperty &p)
+    {
+        const uint64_t n = readListCount(p);
+        for (uint64_t i = 0; i < n; ++i)
+            token();
+    }
+
+    Mark lastMark() const { return m_Last; }
+    [[noreturn]] void failAt(const Mark &mark, const std::string &message) const
+    {
+        throw InputError(SourcePos{m_File, mark.line, static_cast<long>(mark.ptr - mark.lineStart) + 1}, message);
+    }
+
+private:
+    const char *m_P;
+    const char *m_End;
+    const char *m_LineStart;
+    long m_Line;
+    Mark m_Last;
+    const std::string &m_File;
+    const PlyElement *m_Element = nullptr;
+    uint64_t m_Record = 0;
+
+    // Next whitespace-separated token; records may span lines.
+    std::string_view token()
+    {
+        for (; m_P != m_End && meshtext::isSpace(*m_P); ++m_P) {
+            // CRLF is counted at its LF.
+            if (*m_P == '\n' || (*m_P == '\r' && (m_P + 1 == m_End || m_P[1] != '\n'))) {
+                ++m_Line;
+                m_LineStart = m_P + 1;
+            }
+        }
+        if (m_P == m_End)
+            failAt(Mark{m_P, m_Line, m_LineStart}, "file ends inside " + recordName());
+        m_Last = Mark{m_P, m_Line, m_LineStart};
+        const char *start = m_P;
+        while (m_P != m_End && !meshtext::isSpace(*m_P))
+            ++m_P;
+        return std::string_view(start, static_cast<size_t>(m_P - start));
+    }
+
+    // what() names the value; it is called only for a message, so only an error pays for it.
+    template <class What>
+    int64_t readInteger(const What &what)
+    {
+        const std::string_view t = token();
+        int64_t value = 0;
+        std::from_chars_result r = std::from_chars(t.data(), t.data() + t.size(), value);
+        if (r.ec != std::errc() || r.ptr != t.data() + t.size())
+            failAt(m_Last, recordName() + ": expected an integer for " + what() + ", found " + meshtext::quote(t));
+        return value;
+    }
+};
+
+// ---------------------------------------------------------------------------
+// The body: reads every element in file order into a MeshData.
+
+template <class Source>
+class BodyReader
+{
+public:
+    BodyReader(Source &source, const PlyHeader &header, const Layout &layout)
+        : m_Src(source), m_Header(header), m_Layout(layout)
+    {
+        if (layout.vertexElement >= 0)
+            m_VertexCount = header.elements[layout.vertexElement].count;
+    }
+
+    MeshData read()
+    {
+        for (size_t e = 0; e < m_Header.elements.size(); ++e) {
+            const PlyElement &element = m_Header.elements[e];
+            if (static_cast<int>(e) == m_Layout.vertexElement)
+                readVertices(element, m_Layout.roles[e]);
+            else if (static_cast<int>(e) == m_Layout.faceElement)
+                readFaces(element, m_Layout.roles[e]);
+            else if (!element.properties.empty())
+                skipElement(element);
+        }
+        expandPerVertexAttributes();
+        return std::move(m_Mesh);
+    }
+
+private:
+    Source &m_Src;
+    const PlyHeader &m_Header;
+    const Layout &m_Layout;
+    uint64_t m_VertexCount = 0;
+    MeshData m_Mesh;
+    std::vector<vec3> m_VertexNormals;
+    std::vector<vec2> m_VertexTexcoords;
+    std::vector<uint32_t> m_Polygon; // the face being read, reused
+    std::vector<double> m_PolygonTexcoords;
+
+    double readFinite(const PlyProperty &p)
+    {
+        const double value = m_Src.readReal(p);
+        if (!std::isfinite(value))
+            m_Src.failAt(m_Src.lastMark(), m_Src.recordName() + ": property '" + p.name +
+                                               "' is not a finite number (" + std::to_string(value) + ")");
+        return value;
+    }
+
+    void skip(const PlyProperty &p)
+    {
+        if (p.isList)
+            m_Src.skipList(p);
+        else
+            m_Src.skipScalar(p);
+    }
+
+    void readVertices(const PlyElement &element, const std::vector<Role> &roles)
+    {
+        // The count was checked against the file size, so these allocations are bounded.
+        m_Mesh.m_Positions.reserve(element.count);
+        if (m_Layout.hasNormals)
+            m_VertexNormals.reserve(element.count);
+        if (m_Layout.hasTexcoords)
+            m_VertexTexcoords.reserve(element.count);
+
+        const size_t n = element.properties.size();
+        for (uint64_t r = 0; r < element.count; ++r) {
+            m_Src.beginRecord(element, r);
+            double v[kValueSlots] = {};
+            for (size_t i = 0; i < n; ++i) {
+                if (roles[i] == Role::Skip)
+                    skip(element.properties[i]);
+                else
+                    v[static_cast<int>(roles[i]) - 1] = readFinite(element.properties[i]);
+            }
+            m_Mesh.m_Positions.emplace_back(v[0], v[1], v[2]);
+            if (m_Layout.hasNormals)
+                m_VertexNormals.emplace_back(v[3], v[4], v[5]);
+            if (m_Layout.hasTexcoords)
+                m_VertexTexcoords.emplace_back(v[6], v[7]);
+        }
+    }
+
+    void readIndexList(const PlyProperty &p)
+    {
+        const uint64_t n = m_Src.readListCount(p);
+        if (n < 3)
+            m_Src.failAt(m_Src.lastMark(), m_Src.recordName() + ": a face needs at least 3 vertices, found " +
+                                               std::to_string(n));
+        for (uint64_t k = 0; k < n; ++k) {
+            const int64_t index = m_Src.readIndex(p);
+            if (index < 0 || static_cast<uint64_t>(index) >= m_VertexCount)
+                m_Src.failAt(m_Src.lastMark(), m_Src.recordName() + ": vertex index " + std::to_string(index) +
+                                                   " is out of range: the file has " + std::to_string(m_VertexCount) +
+                                                   " vertices (valid indices 0 to " +
+                                                   std::to_string(static_cast<int64_t>(m_VertexCount) - 1) + ")");
+            m_Polygon.push_back(static_cast<uint32_t>(index));
+        }
+    }
+
+    void readTexcoordList(const PlyProperty &p, Mark &countMark)
+    {
+        const uint64_t n = m_Src.readListCount(p);
+        countMark = m_Src.lastMark();
+        for (uint64_t k = 0; k < n; ++k)
+            m_PolygonTexcoords.push_back(readFinite(p));
+    }
+
+    void readFaces(const PlyElement &element, const std::vector<Role> &roles)
+    {
+        m_Mesh.m_Indices.reserve(3 * element.count);
+        if (m_Layout.hasFaceTexcoords)
+            m_Mesh.m_CornerTexcoords.reserve(3 * element.count);
+
+        const size_t n = element.properties.size();
+        for (uint64_t r = 0; r < element.count; ++r) {
+            m_Src.beginRecord(element, r);
+            m_Polygon.clear();
+            m_PolygonTexcoords.clear();
+            Mark texcoordMark;
+            for (size_t i = 0; i < n; ++i) {
+                if (roles[i] == Role::Indices)
+                    readIndexList(element.properties[i]);
+                else if (roles[i] == Role::FaceTexcoords)
+                    readTexcoordList(element.properties[i], texcoordMark);
+                else
+                    skip(element.properties[i]);
+            }
+            if (m_Layout.hasFaceTexcoords && m_PolygonTexcoords.size() != 2 * m_Polygon.size())
+                m_Src.failAt(texcoordMark, m_Src.recordName() + ": list 'texcoord' has " +
+                                               std::to_string(m_PolygonTexcoords.size()) + " values, expected " +
+                                               std::to_string(2 * m_Polygon.size()) + " (2 per corner)");
+            addPolygon();
+        }
+    }
+
+    void addCorner(size_t k)
+    {
+        m_Mesh.m_Indices.push_back(m_Polygon[k]);
+        if (m_Layout.hasFaceTexcoords)
+            m_Mesh.m_CornerTexcoords.emplace_back(m_PolygonTexcoords[2 * k], m_PolygonTexcoords[2 * k + 1]);
+    }
+
+    // Fan: (0, k, k+1); texcoords follow their corners.
+    void addPolygon()
+    {
+        for (size_t k = 1; k + 1 < m_Polygon.size(); ++k) {
+            addCorner(0);
+            addCorner(k);
+            addCorner(k + 1);
+        }
+    }
+
+    void skipElement(const PlyElement &element)
+    {
+        for (uint64_t r = 0; r < element.count; ++r) {
+            m_Src.beginRecord(element, r);
+            for (const PlyProperty &p : element.properties)
+                skip(p);
+        }
+    }
+
+    void expandPerVertexAttributes()
+    {
+        const std::vector<unsigned int> &indices = m_Mesh.m_Indices;
+        if (m_Layout.hasNormals) {
+            m_Mesh.m_CornerNormals.reserve(indices.size());
+            for (unsigned int i : indices)
+                m_Mesh.m_CornerNormals.push_back(m_VertexNormals[i]);
+        }
+        if (m_Layout.hasTexcoords && !m_Layout.hasFaceTexcoords) {
+            m_Mesh.m_CornerTexcoords.reserve(indices.size());
+            for (unsigned int i : indices)
+                m_Mesh.m_CornerTexcoords.push_back(m_VertexTexcoords[i]);
+        }
+    }
+};
+
+template <class Source>
+MeshData readBody(Source source, const PlyHeader &header, const Layout &layout)
+{
+    return BodyReader<Source>(source, header, layout).read();
+}
+
+} // namespace
+
+MeshData parsePly(std::string_view bytes, const std::string &fileName)
+{
+    const PlyHeader header = parsePlyHeader(bytes, fileName);
+    const Layout layout = buildLayout(header, fileName);
+    checkCountsAgainstSize(header, layout, bytes.size() - header.bodyOffset, fileName);
+    switch (header.format) {
+    case PlyFormat::Ascii:
+        return readBody(AsciiSource(bytes, header.bodyOffset, header.bodyLine, fileName), header, layout);
+    case PlyFormat::BinaryLittleEndian:
+        return readBody(BinarySource<kHostBigEndian>(bytes, header.bodyOffset, fileName), header, layout);
+    case PlyFormat::BinaryBigEndian:
+        return readBody(BinarySource<!kHostBigEndian>(bytes, header.bodyOffset, fileName), header, layout);
+    }
+    return MeshData();
+}
+
+MeshData readPly(const std::string &path)
+{
+    const std::string bytes = readWholeFile(path);
+    return parsePly(bytes, path);
+}
