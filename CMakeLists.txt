@@ -80,3 +80,12 @@ add_test(NAME skeleton.fails_exactly_the_assignment_tests
          COMMAND ${CMAKE_COMMAND} -DTEST_BINARY=$<TARGET_FILE:public_tests_student>
                  -DWORK_DIR=${CMAKE_BINARY_DIR}/skeleton-check
                  -P ${CMAKE_SOURCE_DIR}/tools/check_skeleton.cmake)
+
+# The raytracer program's command line (both builds).
+foreach(impl solution student)
+  add_test(NAME cli.${impl}
+           COMMAND ${CMAKE_COMMAND} -DRAYTRACER=$<TARGET_FILE:raytracer_${impl}>
+                   -DWORK_DIR=${CMAKE_BINARY_DIR}/cli-test-${impl}
+                   -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
+                   -P ${CMAKE_SOURCE_DIR}/student/tests/cli_test.cmake)
+endforeach()

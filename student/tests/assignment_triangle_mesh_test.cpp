@@ -147,9 +147,9 @@ std::string orderText(const std::vector<Stacked> &stacked, const std::vector<int
 }
 
 const char *kHitTodo =
-    "is the TODO in assignment/TriangleMesh.cpp (TriangleMesh::hit) filled in?";
+    "Is the TODO in assignment/TriangleMesh.cpp (TriangleMesh::hit) filled in?";
 const char *kShadowTodo =
-    "is the TODO in assignment/TriangleMesh.cpp (TriangleMesh::shadowHit) filled in?";
+    "Is the TODO in assignment/TriangleMesh.cpp (TriangleMesh::shadowHit) filled in?";
 
 } // namespace
 

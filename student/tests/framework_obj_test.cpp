@@ -114,6 +114,19 @@ TEST(framework_obj, positive_indices_may_refer_forward)
     const MeshData m = obj("f 1 2 3\n" + kTriangle);
     EXPECT_EQ(m.m_Indices, indices({0, 1, 2}));
     EXPECT_EQ(m.m_Positions.size(), 3u);
+
+    // Texcoords and normals defined after the face are filled in too: vt 2 = (0.5, 1),
+    // vn 1 = (0, 0, 1).
+    const MeshData t = obj(kTriangle + "vt 0 0\nf 1/1/1 2/2/1 3/1/1\nvt 0.5 1\nvn 0 0 1\n");
+    EXPECT_EQ(t.m_CornerTexcoords, (std::vector<vec2>{{0, 0}, {0.5, 1}, {0, 0}}));
+    EXPECT_EQ(t.m_CornerNormals, (std::vector<vec3>{{0, 0, 1}, {0, 0, 1}, {0, 0, 1}}));
+}
+
+TEST(framework_obj, error_forward_reference_that_never_gets_defined)
+{
+    // The largest missing index is reported where it was read: "f 1 5 9" on line 1,
+    // the 9 at column 7; the file defines only 3 vertices.
+    expectObjError("f 1 5 9\n" + kTriangle, "1:7", "vertex index 9 is out of range: the file defines only 3 'v'");
 }
 
 // ---------------------------------------------------------------------------

@@ -101,6 +101,9 @@ int main(int argc, char **argv)
     } catch (const InputError &e) {
         std::fprintf(stderr, "%s\n", e.what());
         return 2;
+    } catch (const std::exception &e) {
+        std::fprintf(stderr, "%s: error: %s\n", args.scene.c_str(), e.what());
+        return 2;
     }
     if (args.width || args.height)
         setImageSize(scene, args.width ? args.width : scene.m_Image.m_Width,

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cctype>
 #include <climits>
+#include <stdexcept>
 
 #include "core/InputError.h"
 #include "mesh/ObjReader.h"
@@ -42,8 +43,10 @@ std::vector<Triangle> MeshLoader::makeTriangles(const MeshData &mesh, ShadingTyp
 {
     const size_t nTris = mesh.numTriangles();
     const size_t nVerts = mesh.m_Positions.size();
+    // computeSmoothNormals takes int counts (the handout's signature).
     if (nVerts > static_cast<size_t>(INT_MAX) || nTris > static_cast<size_t>(INT_MAX))
-        throw InputError(SourcePos{}, "mesh too large: " + std::to_string(nTris) + " triangles");
+        throw std::length_error("mesh too large: " + std::to_string(nTris) + " triangles, " +
+                                std::to_string(nVerts) + " vertices (at most 2^31-1 each)");
 
     // Vertex normals start as zero so that an unfinished computeSmoothNormals leaves
     // defined values behind.

@@ -13,10 +13,11 @@
 // - A file without faces gives an empty mesh.
 #include "mesh/ObjReader.h"
 
-#include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <limits>
+#include <utility>
 #include <vector>
 
 #include "core/InputError.h"
@@ -75,9 +76,10 @@ private:
     MeshData m_Mesh;
     std::vector<vec2> m_Texcoords;
     std::vector<vec3> m_Normals;
-    // Per-corner vt / vn indices, kept only from the first face that has them on.
-    std::vector<uint32_t> m_CornerVt, m_CornerVn;
+    // Corner attributes exist from the first face that has a vt (vn) on; earlier corners get zeros.
     bool m_TrackVt = false, m_TrackVn = false;
+    // Corners whose vt / vn was not yet defined when the face was read: filled in at the end.
+    std::vector<std::pair<size_t, uint32_t>> m_PendingVt, m_PendingVn;
     std::vector<Corner> m_Face; // the face being read, reused
     IndexKind m_V{"vertex", "v"}, m_Vt{"texture coordinate", "vt"}, m_Vn{"normal", "vn"};
 
@@ -116,8 +118,9 @@ private:
     void addFace();
     void pushCorner(const Corner &c);
 
+    void reserveStorage();
     void checkForward(const IndexKind &kind, size_t defined) const;
-    void buildCornerAttributes();
+    void fillPendingAttributes();
 };
 
 std::string_view ObjParser::tokenAt(const char *p) const
@@ -201,13 +204,14 @@ MeshData ObjParser::parse()
         m_P += 3;
         m_LineStart = m_P;
     }
+    reserveStorage();
     while (m_P != m_End)
         parseStatement();
 
     checkForward(m_V, m_Mesh.m_Positions.size());
     checkForward(m_Vt, m_Texcoords.size());
     checkForward(m_Vn, m_Normals.size());
-    buildCornerAttributes();
+    fillPendingAttributes();
     return std::move(m_Mesh);
 }
 
@@ -265,26 +269,32 @@ void ObjParser::parseNormal()
 uint32_t ObjParser::readIndex(IndexKind &kind, size_t defined, const char *cornerStart)
 {
     const char *start = m_P;
-    long long value = 0;
-    std::from_chars_result r = std::from_chars(m_P, m_End, value);
-    if (r.ec == std::errc::invalid_argument)
+    const bool negative = m_P != m_End && *m_P == '-';
+    const char *digits = negative ? m_P + 1 : m_P;
+    const char *p = digits;
+    // Indices are below 2^32; more than 10 digits are too many in any case.
+    uint64_t value = 0;
+    while (p != m_End && *p >= '0' && *p <= '9' && p - digits <= 10)
+        value = 10 * value + static_cast<uint64_t>(*p++ - '0');
+    if (p == digits)
         fail(cornerStart, "expected a vertex reference (v, v/vt, v//vn or v/vt/vn) in 'f', found " +
                               meshtext::quote(tokenAt(cornerStart)));
-    const long long limit = std::numeric_limits<uint32_t>::max() - 1LL;
-    if (r.ec == std::errc::result_out_of_range || value > limit || value < -limit)
-        fail(start, std::string(kind.name) + " index " + std::string(start, r.ptr) + " is too large");
+    if ((p != m_End && *p >= '0' && *p <= '9') || value >= kNoIndex) {
+        const std::string_view token = tokenAt(start);
+        fail(start, std::string(kind.name) + " index " + meshtext::quote(token.substr(0, token.find('/'))) +
+                        " is too large");
+    }
     if (value == 0)
         fail(start, std::string(kind.name) + " index 0 is invalid: OBJ indices start at 1 (or count back from -1)");
-    m_P = r.ptr;
+    m_P = p;
 
-    if (value < 0) {
+    if (negative) {
         // Relative: -1 is the last element defined so far.
-        const long long resolved = static_cast<long long>(defined) + value;
-        if (resolved < 0)
-            fail(start, "relative " + std::string(kind.name) + " index " + std::to_string(value) +
+        if (value > defined)
+            fail(start, "relative " + std::string(kind.name) + " index -" + std::to_string(value) +
                             " reaches before the first '" + kind.keyword + "': only " + std::to_string(defined) +
                             " are defined so far");
-        return static_cast<uint32_t>(resolved);
+        return static_cast<uint32_t>(defined - value);
     }
     const uint32_t resolved = static_cast<uint32_t>(value - 1);
     if (resolved >= defined && (!kind.anyForward || resolved > kind.maxForward)) {
@@ -338,11 +348,11 @@ void ObjParser::addFace()
     for (const Corner &c : m_Face) {
         if (c.vt != kNoIndex && !m_TrackVt) {
             m_TrackVt = true;
-            m_CornerVt.assign(m_Mesh.m_Indices.size(), kNoIndex);
+            m_Mesh.m_CornerTexcoords.assign(m_Mesh.m_Indices.size(), vec2(0.0));
         }
         if (c.vn != kNoIndex && !m_TrackVn) {
             m_TrackVn = true;
-            m_CornerVn.assign(m_Mesh.m_Indices.size(), kNoIndex);
+            m_Mesh.m_CornerNormals.assign(m_Mesh.m_Indices.size(), vec3(0.0));
         }
     }
     // Fan: (0, i, i+1).
@@ -356,10 +366,55 @@ void ObjParser::addFace()
 void ObjParser::pushCorner(const Corner &c)
 {
     m_Mesh.m_Indices.push_back(c.v);
-    if (m_TrackVt)
-        m_CornerVt.push_back(c.vt);
-    if (m_TrackVn)
-        m_CornerVn.push_back(c.vn);
+    const size_t corner = m_Mesh.m_Indices.size() - 1;
+    if (m_TrackVt) {
+        if (c.vt < m_Texcoords.size()) {
+            m_Mesh.m_CornerTexcoords.push_back(m_Texcoords[c.vt]);
+        } else {
+            m_Mesh.m_CornerTexcoords.emplace_back(0.0);
+            if (c.vt != kNoIndex)
+                m_PendingVt.emplace_back(corner, c.vt);
+        }
+    }
+    if (m_TrackVn) {
+        if (c.vn < m_Normals.size()) {
+            m_Mesh.m_CornerNormals.push_back(m_Normals[c.vn]);
+        } else {
+            m_Mesh.m_CornerNormals.emplace_back(0.0);
+            if (c.vn != kNoIndex)
+                m_PendingVn.emplace_back(corner, c.vn);
+        }
+    }
+}
+
+// Counts the v, vt, vn and f lines in a quick first pass, so that the arrays are
+// allocated once instead of growing (growing large arrays costs more than the pass).
+void ObjParser::reserveStorage()
+{
+    size_t v = 0, vt = 0, vn = 0, f = 0;
+    const char *p = m_P;
+    while (p != m_End) {
+        while (p != m_End && isBlank(*p))
+            ++p;
+        if (m_End - p >= 2 && isBlank(p[1])) {
+            v += p[0] == 'v';
+            f += p[0] == 'f';
+        } else if (m_End - p >= 3 && p[0] == 'v' && isBlank(p[2])) {
+            vt += p[1] == 't';
+            vn += p[1] == 'n';
+        }
+        const void *eol = std::memchr(p, '\n', static_cast<size_t>(m_End - p));
+        p = eol ? static_cast<const char *>(eol) + 1 : m_End;
+    }
+    m_Mesh.m_Positions.reserve(v);
+    m_Texcoords.reserve(vt);
+    m_Normals.reserve(vn);
+    // Assumes triangles; polygons make the array grow.
+    m_Mesh.m_Indices.reserve(3 * f);
+    if (vt > 0)
+        m_Mesh.m_CornerTexcoords.reserve(3 * f);
+    if (vn > 0)
+        m_Mesh.m_CornerNormals.reserve(3 * f);
 }
 
 void ObjParser::checkForward(const IndexKind &kind, size_t defined) const
@@ -370,18 +425,13 @@ void ObjParser::checkForward(const IndexKind &kind, size_t defined) const
                                      kind.keyword + "'");
 }
 
-void ObjParser::buildCornerAttributes()
+// Runs after checkForward, so every pending index is in range.
+void ObjParser::fillPendingAttributes()
 {
-    if (m_TrackVt) {
-        m_Mesh.m_CornerTexcoords.reserve(m_CornerVt.size());
-        for (uint32_t t : m_CornerVt)
-            m_Mesh.m_CornerTexcoords.push_back(t == kNoIndex ? vec2(0.0) : m_Texcoords[t]);
-    }
-    if (m_TrackVn) {
-        m_Mesh.m_CornerNormals.reserve(m_CornerVn.size());
-        for (uint32_t n : m_CornerVn)
-            m_Mesh.m_CornerNormals.push_back(n == kNoIndex ? vec3(0.0) : m_Normals[n]);
-    }
+    for (const auto &[corner, t] : m_PendingVt)
+        m_Mesh.m_CornerTexcoords[corner] = m_Texcoords[t];
+    for (const auto &[corner, n] : m_PendingVn)
+        m_Mesh.m_CornerNormals[corner] = m_Normals[n];
 }
 
 } // namespace

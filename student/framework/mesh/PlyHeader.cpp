@@ -104,8 +104,10 @@ void HeaderParser::expectTokenCount(size_t n, const char *what) const
 
 PlyHeader HeaderParser::parse()
 {
-    if (!nextLine() || m_Tokens.size() != 1 || m_Tokens[0].text != "ply")
+    if (!nextLine() || m_Tokens.size() != 1 || m_Tokens[0].text != "ply") {
+        m_Line = 1; // also for an empty file
         fail(1, "not a PLY file: the first line must be 'ply'");
+    }
 
     for (;;) {
         if (!nextLine())
@@ -227,27 +229,6 @@ void HeaderParser::parseProperty()
 }
 
 } // namespace
-
-size_t plyTypeSize(PlyType type)
-{
-    switch (type) {
-    case PlyType::Int8:
-    case PlyType::UInt8:
-        return 1;
-    case PlyType::Int16:
-    case PlyType::UInt16:
-        return 2;
-    case PlyType::Int32:
-    case PlyType::UInt32:
-    case PlyType::Float32:
-        return 4;
-    case PlyType::Float64:
-        return 8;
-    }
-    return 1;
-}
-
-bool plyTypeIsInteger(PlyType type) { return type != PlyType::Float32 && type != PlyType::Float64; }
 
 const char *plyTypeName(PlyType type)
 {

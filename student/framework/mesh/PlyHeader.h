@@ -27,8 +27,27 @@ enum class PlyType : unsigned char
 };
 
 // Size in bytes of one value in binary encodings.
-size_t plyTypeSize(PlyType type);
-bool plyTypeIsInteger(PlyType type);
+inline size_t plyTypeSize(PlyType type)
+{
+    switch (type) {
+    case PlyType::Int8:
+    case PlyType::UInt8:
+        return 1;
+    case PlyType::Int16:
+    case PlyType::UInt16:
+        return 2;
+    case PlyType::Int32:
+    case PlyType::UInt32:
+    case PlyType::Float32:
+        return 4;
+    case PlyType::Float64:
+        return 8;
+    }
+    return 1;
+}
+
+inline bool plyTypeIsInteger(PlyType type) { return type != PlyType::Float32 && type != PlyType::Float64; }
+
 // The short spelling ("uchar", "float", ...).
 const char *plyTypeName(PlyType type);
 

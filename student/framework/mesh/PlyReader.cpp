@@ -151,6 +151,9 @@ Layout buildLayout(const PlyHeader &header, const std::string &file)
         const PlyElement &element = header.elements[e];
         layout.roles.emplace_back(element.properties.size(), Role::Skip);
         if (element.name == "vertex") {
+            if (element.count > std::numeric_limits<unsigned int>::max())
+                failHeader(file, element.line, element.countColumn,
+                           "too many vertices for one mesh: " + std::to_string(element.count));
             layout.vertexElement = static_cast<int>(e);
             assignVertexRoles(element, layout.roles.back(), layout, file);
         } else if (element.name == "face") {
@@ -192,9 +195,9 @@ void checkCountsAgainstSize(const PlyHeader &header, const Layout &layout, uint6
         if (element.count > (budget - used) / units)
             failHeader(file, element.line, element.countColumn,
                        "element '" + element.name + "' declares " + std::to_string(element.count) +
-                           " entries of at least " + std::to_string(units) + (binary ? " bytes" : " numbers") +
-                           " each, more than the " + std::to_string(bodyBytes) +
-                           " bytes after the header can hold");
+                           " entries of at least " + std::to_string(units) +
+                           (binary ? " bytes" : " numbers (of at least 2 bytes)") + " each, more than the " +
+                           std::to_string(bodyBytes) + " bytes after the header can hold");
         used += element.count * units;
     }
 }
@@ -257,6 +260,9 @@ template <bool Swap>
 class BinarySource
 {
 public:
+    static constexpr bool kBinary = true;
+    static constexpr bool kSwap = Swap;
+
     BinarySource(std::string_view bytes, size_t bodyOffset, const std::string &file)
         : m_Begin(bytes.data()), m_P(bytes.data() + bodyOffset), m_End(bytes.data() + bytes.size()), m_File(file)
     {
@@ -292,6 +298,27 @@ public:
         const uint64_t n = readListCount(p);
         m_P += n * plyTypeSize(p.type);
     }
+    // The items of a list whose count readListCount has just checked.
+    const char *takeListItems(uint64_t n, const PlyProperty &p)
+    {
+        const char *items = m_P;
+        m_P += n * plyTypeSize(p.type);
+        return items;
+    }
+
+    // The start of all count records of element, each recordSize bytes (no lists);
+    // the file must hold them all.
+    const char *takeRecords(const PlyElement &element, size_t recordSize)
+    {
+        const size_t left = static_cast<size_t>(m_End - m_P);
+        if (element.count > left / recordSize) {
+            beginRecord(element, left / recordSize);
+            failAt(Mark{m_End, 0, nullptr}, "file ends inside " + recordName());
+        }
+        const char *start = m_P;
+        m_P += element.count * recordSize;
+        return start;
+    }
 
     Mark lastMark() const { return Mark{m_Last, 0, nullptr}; }
     [[noreturn]] void failAt(const Mark &mark, const std::string &message) const
@@ -322,6 +349,8 @@ private:
 class AsciiSource
 {
 public:
+    static constexpr bool kBinary = false;
+
     AsciiSource(std::string_view bytes, size_t bodyOffset, long bodyLine, const std::string &file)
         : m_P(bytes.data() + bodyOffset), m_End(bytes.data() + bytes.size()), m_LineStart(m_P), m_Line(bodyLine),
           m_File(file)
@@ -474,6 +503,57 @@ private:
             m_Src.skipScalar(p);
     }
 
+    // Binary vertices without list properties: every record has the same layout, so
+    // the used properties are read at fixed offsets and the rest is jumped over.
+    void readFixedSizeVertices(const PlyElement &element, const std::vector<Role> &roles)
+    {
+        struct Field
+        {
+            size_t offset;
+            PlyType type;
+            int slot;
+            const std::string *name;
+        };
+        std::vector<Field> fields;
+        size_t recordSize = 0;
+        for (size_t i = 0; i < element.properties.size(); ++i) {
+            const PlyProperty &p = element.properties[i];
+            if (roles[i] != Role::Skip)
+                fields.push_back({recordSize, p.type, static_cast<int>(roles[i]) - 1, &p.name});
+            recordSize += plyTypeSize(p.type);
+        }
+        const char *data = m_Src.takeRecords(element, recordSize);
+        for (uint64_t r = 0; r < element.count; ++r) {
+            const char *record = data + r * recordSize;
+            double v[kValueSlots] = {};
+            for (const Field &f : fields) {
+                v[f.slot] = loadAs<double, Source::kSwap>(record + f.offset, f.type);
+                if (!std::isfinite(v[f.slot]))
+                    m_Src.failAt(Mark{record + f.offset, 0, nullptr},
+                                 recordName(&element, r) + ": property '" + *f.name + "' is not a finite number (" +
+                                     std::to_string(v[f.slot]) + ")");
+            }
+            addVertex(v);
+        }
+    }
+
+    void addVertex(const double *v)
+    {
+        m_Mesh.m_Positions.emplace_back(v[0], v[1], v[2]);
+        if (m_Layout.hasNormals)
+            m_VertexNormals.emplace_back(v[3], v[4], v[5]);
+        if (m_Layout.hasTexcoords)
+            m_VertexTexcoords.emplace_back(v[6], v[7]);
+    }
+
+    static bool hasLists(const PlyElement &element)
+    {
+        for (const PlyProperty &p : element.properties)
+            if (p.isList)
+                return true;
+        return false;
+    }
+
     void readVertices(const PlyElement &element, const std::vector<Role> &roles)
     {
         // The count was checked against the file size, so these allocations are bounded.
@@ -482,6 +562,10 @@ private:
             m_VertexNormals.reserve(element.count);
         if (m_Layout.hasTexcoords)
             m_VertexTexcoords.reserve(element.count);
+        if constexpr (Source::kBinary) {
+            if (!hasLists(element))
+                return readFixedSizeVertices(element, roles);
+        }
 
         const size_t n = element.properties.size();
         for (uint64_t r = 0; r < element.count; ++r) {
@@ -493,12 +577,18 @@ private:
                 else
                     v[static_cast<int>(roles[i]) - 1] = readFinite(element.properties[i]);
             }
-            m_Mesh.m_Positions.emplace_back(v[0], v[1], v[2]);
-            if (m_Layout.hasNormals)
-                m_VertexNormals.emplace_back(v[3], v[4], v[5]);
-            if (m_Layout.hasTexcoords)
-                m_VertexTexcoords.emplace_back(v[6], v[7]);
+            addVertex(v);
         }
+    }
+
+    void checkIndex(int64_t index, const Mark &mark) const
+    {
+        if (index < 0 || static_cast<uint64_t>(index) >= m_VertexCount)
+            m_Src.failAt(mark, m_Src.recordName() + ": vertex index " + std::to_string(index) +
+                                   " is out of range: the file has " + std::to_string(m_VertexCount) +
+                                   " vertices" +
+                                   (m_VertexCount > 0 ? " (indices 0 to " + std::to_string(m_VertexCount - 1) + ")"
+                                                      : std::string()));
     }
 
     void readIndexList(const PlyProperty &p)
@@ -507,14 +597,21 @@ private:
         if (n < 3)
             m_Src.failAt(m_Src.lastMark(), m_Src.recordName() + ": a face needs at least 3 vertices, found " +
                                                std::to_string(n));
-        for (uint64_t k = 0; k < n; ++k) {
-            const int64_t index = m_Src.readIndex(p);
-            if (index < 0 || static_cast<uint64_t>(index) >= m_VertexCount)
-                m_Src.failAt(m_Src.lastMark(), m_Src.recordName() + ": vertex index " + std::to_string(index) +
-                                                   " is out of range: the file has " + std::to_string(m_VertexCount) +
-                                                   " vertices (valid indices 0 to " +
-                                                   std::to_string(static_cast<int64_t>(m_VertexCount) - 1) + ")");
-            m_Polygon.push_back(static_cast<uint32_t>(index));
+        if constexpr (Source::kBinary) {
+            // The count check above guarantees that the items are in the file.
+            const size_t size = plyTypeSize(p.type);
+            const char *items = m_Src.takeListItems(n, p);
+            for (uint64_t k = 0; k < n; ++k) {
+                const int64_t index = loadAs<int64_t, Source::kSwap>(items + k * size, p.type);
+                checkIndex(index, Mark{items + k * size, 0, nullptr});
+                m_Polygon.push_back(static_cast<uint32_t>(index));
+            }
+        } else {
+            for (uint64_t k = 0; k < n; ++k) {
+                const int64_t index = m_Src.readIndex(p);
+                checkIndex(index, m_Src.lastMark());
+                m_Polygon.push_back(static_cast<uint32_t>(index));
+            }
         }
     }
 

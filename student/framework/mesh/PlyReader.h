@@ -13,8 +13,9 @@
 #include "mesh/MeshData.h"
 
 // Parses PLY bytes. fileName is used only in error messages.
-// Throws InputError on malformed input: header errors carry line:column; errors in
-// binary data carry the byte offset in the message.
+// Throws InputError on malformed input: header errors and errors in ascii data carry
+// line:column; errors in binary data have no line and give the byte offset in the
+// message ("... (at byte offset 1234)"). Records are numbered from 0 in messages.
 MeshData parsePly(std::string_view bytes, const std::string &fileName);
 
 // Reads and parses a PLY file. Throws InputError (also when the file cannot be read).

@@ -29,15 +29,17 @@ std::string readWholeFile(const std::string &path)
         failRead(path, "cannot open the file", errno);
     FileCloser closer{f};
 
-    // The size is only a hint for the first allocation; reading goes on to the real end.
+    // Read straight into the string when the size is known.
     std::string data;
     if (std::fseek(f, 0, SEEK_END) == 0) {
-        long size = std::ftell(f);
-        if (size > 0)
-            data.reserve(static_cast<size_t>(size));
+        const long size = std::ftell(f);
         std::fseek(f, 0, SEEK_SET);
+        if (size > 0) {
+            data.resize(static_cast<size_t>(size));
+            data.resize(std::fread(&data[0], 1, data.size(), f));
+        }
     }
-
+    // Whatever lies beyond that size (a file that grew, or one whose size is unknown).
     char buffer[1 << 16];
     size_t n;
     while ((n = std::fread(buffer, 1, sizeof buffer, f)) > 0)

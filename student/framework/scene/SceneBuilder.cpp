@@ -6,6 +6,7 @@
 #include <functional>
 #include <map>
 
+#include "accel/Bvh.h"
 #include "geometry/MeshLoader.h"
 #include "geometry/Sphere.h"
 #include "geometry/TriangleMesh.h"
@@ -314,7 +315,10 @@ private:
         const SceneStatement *filenameStatement = nullptr;
         bool normalize = true;
         vec3 scale(1), rotate(0), translate(0);
+        // none: the student's brute-force TriangleMesh; bvh: the framework's BvhMesh.
+        std::string accelerator = "none";
         std::map<std::string, Handler> keys = {
+            {"accelerator", [&](const SceneStatement &c) { accelerator = choice(c, {"none", "bvh"}); }},
             {"shading_type", [&](const SceneStatement &c) {
                  shading = choice(c, {"flat", "smooth"}) == "smooth" ? ShadingType::Smooth
                                                                      : ShadingType::Flat;
@@ -327,6 +331,8 @@ private:
                      scale = vec3(number(c, -1e12, 1e12));
                  else
                      scale = tuple3(c);
+                 if (scale.x == 0 || scale.y == 0 || scale.z == 0)
+                     fail(c.m_Value.m_Pos, "'scale' must not be 0: it would flatten the mesh");
              }},
             {"rotate", [&](const SceneStatement &c) { rotate = tuple3(c); }},
             {"translate", [&](const SceneStatement &c) { translate = tuple3(c); }},
@@ -336,11 +342,18 @@ private:
         if (!filenameStatement)
             fail(s.m_Pos, "triangle_mesh needs a mesh file: filename = \"bunny_409.obj\";");
 
+        const std::string ext = fs::path(filename).extension().string();
+        if (ext != ".obj" && ext != ".ply" && ext != ".OBJ" && ext != ".PLY")
+            fail(filenameStatement->m_Value.m_Pos, "unsupported mesh format of '" + filename +
+                                                       "'; expected a .obj or .ply file");
         const MeshLoader loader;
         MeshData mesh = loader.read(resolve(*filenameStatement, filename));
         transformMesh(mesh, normalize, scale, rotate, translate);
-        m_Scene.m_Objects.push_back(
-            std::make_unique<TriangleMesh>(loader.makeTriangles(mesh, shading, material)));
+        std::vector<Triangle> triangles = loader.makeTriangles(mesh, shading, material);
+        if (accelerator == "bvh")
+            m_Scene.m_Objects.push_back(std::make_unique<BvhMesh>(std::move(triangles)));
+        else
+            m_Scene.m_Objects.push_back(std::make_unique<TriangleMesh>(std::move(triangles)));
     }
 
     // normalize: centre the bounding box at the origin and fit its longest side to 1;
@@ -380,7 +393,7 @@ private:
     {
         const fs::path p(name);
         if (p.is_absolute()) {
-            if (fs::exists(p))
+            if (fs::is_regular_file(p))
                 return p.string();
             fail(s.m_Value.m_Pos, "file '" + name + "' not found");
         }

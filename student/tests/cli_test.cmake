@@ -1,0 +1,210 @@
+# Tests of the raytracer program's command line (student/framework/app/main.cpp).
+#
+#   cmake -DRAYTRACER=<raytracer executable> -DWORK_DIR=<scratch folder>
+#         -DSOURCE_DIR=<repository root> -P cli_test.cmake
+#
+# Each check runs the program once and stops with a FATAL_ERROR saying what was
+# expected and what happened. WORK_DIR is emptied first; the scenes the checks need
+# are written into it. The renders are tiny (16x16), so the whole script takes well
+# under a second.
+
+foreach(var RAYTRACER WORK_DIR SOURCE_DIR)
+  if(NOT DEFINED ${var} OR "${${var}}" STREQUAL "")
+    message(FATAL_ERROR "cli_test.cmake needs -D${var}=...")
+  endif()
+endforeach()
+if(NOT EXISTS "${RAYTRACER}")
+  message(FATAL_ERROR "the program to test does not exist: ${RAYTRACER}")
+endif()
+
+file(REMOVE_RECURSE "${WORK_DIR}")
+file(MAKE_DIRECTORY "${WORK_DIR}")
+
+# run(<name> <args>...): runs the program in WORK_DIR, with a time limit; sets
+# <name>_rc, <name>_out (stdout) and <name>_err (stderr) in the caller.
+function(run name)
+  execute_process(COMMAND "${RAYTRACER}" ${ARGN}
+                  WORKING_DIRECTORY "${WORK_DIR}"
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err
+                  TIMEOUT 60)
+  set(${name}_rc "${rc}" PARENT_SCOPE)
+  set(${name}_out "${out}" PARENT_SCOPE)
+  set(${name}_err "${err}" PARENT_SCOPE)
+endfunction()
+
+# fail(<what was checked> <name of the run>): stops with everything about the run.
+function(fail what name)
+  message(FATAL_ERROR "${what}\n"
+                      "  exit status: ${${name}_rc}\n"
+                      "  stdout:\n${${name}_out}\n"
+                      "  stderr:\n${${name}_err}")
+endfunction()
+
+function(expect_rc name expected what)
+  if(NOT "${${name}_rc}" STREQUAL "${expected}")
+    fail("${what}: expected exit status ${expected}" ${name})
+  endif()
+endfunction()
+
+# expect_contains(<name> <out|err> <regex> <what>)
+function(expect_contains name stream regex what)
+  if(NOT "${${name}_${stream}}" MATCHES "${regex}")
+    fail("${what}: expected std${stream} to match '${regex}'" ${name})
+  endif()
+endfunction()
+
+# No file of the render's output (nor a temporary file beside it) may be left in dir.
+function(expect_no_image dir stem what)
+  file(GLOB left "${dir}/${stem}*")
+  if(left)
+    message(FATAL_ERROR "${what}: expected no image, but found: ${left}")
+  endif()
+endfunction()
+
+# ---------------------------------------------------------------------------
+# --help: exit 0, the usage text on stdout.
+run(help --help)
+expect_rc(help 0 "raytracer --help")
+expect_contains(help out "usage:" "raytracer --help")
+
+run(help_short -h)
+expect_rc(help_short 0 "raytracer -h")
+expect_contains(help_short out "usage:" "raytracer -h")
+
+# No argument at all: a usage error, exit 2, a message on stderr.
+run(noarg)
+expect_rc(noarg 2 "raytracer without arguments")
+expect_contains(noarg err "." "raytracer without arguments")
+
+# An unknown option: exit 2, naming the option.
+run(badopt --no-such-option)
+expect_rc(badopt 2 "raytracer --no-such-option")
+expect_contains(badopt err "--no-such-option" "raytracer --no-such-option")
+
+# A bad option value: exit 2.
+file(WRITE "${WORK_DIR}/good.cfg" "")
+run(badwidth good.cfg --width zero)
+expect_rc(badwidth 2 "raytracer good.cfg --width zero")
+
+# A scene file that does not exist: exit 2, naming it.
+run(missing no_such_scene.cfg -o missing.png)
+expect_rc(missing 2 "raytracer no_such_scene.cfg")
+expect_contains(missing err "no_such_scene\\.cfg" "raytracer no_such_scene.cfg")
+expect_no_image("${WORK_DIR}" "missing.png" "raytracer no_such_scene.cfg")
+
+# ---------------------------------------------------------------------------
+# A scene with a typo. 'widht' is on line 6, column 5 (after four spaces):
+#   1 sphere {
+#   2     radius = 0.5;
+#   3     pseudo_normal_color_material;
+#   4 }
+#   5 image {
+#   6     widht = 16;
+#   7 }
+file(WRITE "${WORK_DIR}/typo.cfg"
+  "sphere {\n"
+  "    radius = 0.5;\n"
+  "    pseudo_normal_color_material;\n"
+  "}\n"
+  "image {\n"
+  "    widht = 16;\n"
+  "}\n")
+run(typo typo.cfg -o typo.png)
+expect_rc(typo 2 "a scene with a typo")
+expect_contains(typo err "typo\\.cfg:6:5" "a scene with a typo (file:line:column)")
+expect_contains(typo err "did you mean 'width'" "a scene with a typo (suggestion)")
+expect_no_image("${WORK_DIR}" "typo.png" "a scene with a typo")
+
+# ---------------------------------------------------------------------------
+# A good tiny scene: exit 0 and a PNG at the -o path, nothing else beside it.
+file(WRITE "${WORK_DIR}/good.cfg"
+  "// one sphere, 16 x 16\n"
+  "camera { position = (0, 0, 3); target = (0, 0, 0); }\n"
+  "image { width = 16; height = 16; }\n"
+  "sphere { center = (0, 0, 0); radius = 0.5; pseudo_normal_color_material; }\n")
+run(good good.cfg -o good_out.png --threads 2 -q)
+expect_rc(good 0 "rendering a good scene")
+if(NOT EXISTS "${WORK_DIR}/good_out.png")
+  fail("rendering a good scene: expected ${WORK_DIR}/good_out.png" good)
+endif()
+file(READ "${WORK_DIR}/good_out.png" signature LIMIT 8 HEX)
+if(NOT signature STREQUAL "89504e470d0a1a0a")
+  message(FATAL_ERROR "good_out.png is not a PNG file (first bytes ${signature})")
+endif()
+# The IHDR chunk holds the size: width and height as 4-byte big-endian numbers at
+# byte offsets 16 and 20: 16 = 0x00000010.
+file(READ "${WORK_DIR}/good_out.png" size LIMIT 8 OFFSET 16 HEX)
+if(NOT size STREQUAL "0000001000000010")
+  message(FATAL_ERROR "good_out.png should be 16x16, IHDR says ${size}")
+endif()
+file(GLOB leftovers "${WORK_DIR}/good_out.png?*")
+if(leftovers)
+  message(FATAL_ERROR "rendering a good scene left temporary files: ${leftovers}")
+endif()
+
+# Without -o: the scene's file name with .png, in the working folder.
+run(default_name good.cfg -q)
+expect_rc(default_name 0 "rendering a good scene without -o")
+if(NOT EXISTS "${WORK_DIR}/good.png")
+  fail("rendering good.cfg without -o: expected ${WORK_DIR}/good.png" default_name)
+endif()
+
+# --width / --height override the scene's size: 8 x 4 = 0x00000008, 0x00000004.
+run(resized good.cfg -o resized.png --width 8 --height 4 -q)
+expect_rc(resized 0 "rendering with --width 8 --height 4")
+file(READ "${WORK_DIR}/resized.png" size LIMIT 8 OFFSET 16 HEX)
+if(NOT size STREQUAL "0000000800000004")
+  message(FATAL_ERROR "resized.png should be 8x4, IHDR says ${size}")
+endif()
+
+# ---------------------------------------------------------------------------
+# The handout's block exactly as SPEC section 4 prints it, alone in a file named as in
+# the handout ("mesh test.cfg", with its space): it must render with the defaults, the
+# mesh bunny_409.obj coming from the lab's models/ folder (SOURCE_DIR/models), and the
+# image named after the scene file.
+if(NOT EXISTS "${SOURCE_DIR}/models/bunny_409.obj")
+  message(FATAL_ERROR "${SOURCE_DIR}/models/bunny_409.obj is missing (the handout's scene names it)")
+endif()
+file(WRITE "${WORK_DIR}/mesh test.cfg" [=[
+triangle_mesh
+{
+pseudo_normal_color_material; // 法線ベクトルを疑似カラーとして表示するマテリアル
+/*
+phong_material {
+ambient = (0,0,0);
+diffuse = (0.5,1,0.5);
+specular = (0,1,0);
+shininess = 32;
+};
+*/
+// シェーディングの方法 … flat または smooth
+shading_type = flat;
+// shading_type = smooth;
+filename = "bunny_409.obj"; // ファイル名 … obj 形式か ply 形式をサポート
+}
+]=])
+set(ENV{RAYLAB_MODELS_DIR} "${SOURCE_DIR}/models")
+run(handout "mesh test.cfg" --width 16 --height 16 -q)
+unset(ENV{RAYLAB_MODELS_DIR})
+expect_rc(handout 0 "rendering the handout's block")
+if(NOT EXISTS "${WORK_DIR}/mesh test.png")
+  fail("rendering the handout's block: expected '${WORK_DIR}/mesh test.png'" handout)
+endif()
+
+# ---------------------------------------------------------------------------
+# -o into a folder that does not exist: a non-zero exit, nothing written anywhere.
+run(nodir good.cfg -o no_such_dir/out.png -q)
+if("${nodir_rc}" STREQUAL "0")
+  fail("writing into a missing folder: expected a non-zero exit status" nodir)
+endif()
+expect_contains(nodir err "no_such_dir" "writing into a missing folder")
+if(EXISTS "${WORK_DIR}/no_such_dir")
+  message(FATAL_ERROR "writing into a missing folder created ${WORK_DIR}/no_such_dir")
+endif()
+file(GLOB stray "${WORK_DIR}/*out.png*")
+list(FILTER stray EXCLUDE REGEX "/good_out\\.png$")
+if(stray)
+  message(FATAL_ERROR "writing into a missing folder left files behind: ${stray}")
+endif()
+
+message(STATUS "cli_test: all command-line checks passed")
