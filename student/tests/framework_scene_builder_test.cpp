@@ -668,6 +668,15 @@ TEST_F(framework_scene_builder, UnsupportedMeshFormat)
     }
 }
 
+TEST_F(framework_scene_builder, MeshPathThatIsAFolderIsAnError)
+{
+    // A folder named like a mesh, given by absolute path: an InputError, not a crash.
+    fs::create_directory(m_Dir / "d.obj");
+    const std::string path = write("scene.cfg", replaceOnce(kHandoutBlock, "bunny_409.obj",
+                                                            (m_Dir / "d.obj").string()));
+    EXPECT_THROW(loadScene(path), InputError);
+}
+
 TEST_F(framework_scene_builder, MissingSceneFile)
 {
     const std::string path = (m_Dir / "no_such_scene.cfg").string();

@@ -3,6 +3,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <sys/stat.h>
 
 #include "core/InputError.h"
 
@@ -29,15 +30,18 @@ std::string readWholeFile(const std::string &path)
         failRead(path, "cannot open the file", errno);
     FileCloser closer{f};
 
+    // A folder opens too on Linux; only regular files (and pipes) are read.
+    struct stat st;
+    if (fstat(fileno(f), &st) != 0)
+        failRead(path, "cannot read the file", errno);
+    if (S_ISDIR(st.st_mode))
+        failRead(path, "cannot read the file", EISDIR);
+
     // Read straight into the string when the size is known.
     std::string data;
-    if (std::fseek(f, 0, SEEK_END) == 0) {
-        const long size = std::ftell(f);
-        std::fseek(f, 0, SEEK_SET);
-        if (size > 0) {
-            data.resize(static_cast<size_t>(size));
-            data.resize(std::fread(&data[0], 1, data.size(), f));
-        }
+    if (S_ISREG(st.st_mode) && st.st_size > 0) {
+        data.resize(static_cast<size_t>(st.st_size));
+        data.resize(std::fread(&data[0], 1, data.size(), f));
     }
     // Whatever lies beyond that size (a file that grew, or one whose size is unknown).
     char buffer[1 << 16];
