@@ -21,6 +21,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 find_path(GLM_INCLUDE_DIR glm/glm.hpp REQUIRED)
 find_path(FAST_FLOAT_INCLUDE_DIR fast_float/fast_float.h REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 
 set(RAYLAB_WARNINGS -Wall -Wextra -Wpedantic -Werror=return-type)
 
@@ -68,24 +69,79 @@ function(raylab_add_implementation name dir)
     RAYLAB_SHARED_MODELS_DIR="${CMAKE_SOURCE_DIR}/../shared/models")
 endfunction()
 
-raylab_add_implementation(solution ${CMAKE_SOURCE_DIR}/solution)
-raylab_add_implementation(student ${CMAKE_SOURCE_DIR}/student/assignment)
+# The lab's own tree has the reference solution beside the skeleton; the student
+# handout has only the skeleton (the files students edit).
+if(EXISTS ${CMAKE_SOURCE_DIR}/solution/TriangleMesh.cpp)
+  set(RAYLAB_IMPLEMENTATIONS solution student)
+else()
+  set(RAYLAB_IMPLEMENTATIONS student)
+endif()
+foreach(impl ${RAYLAB_IMPLEMENTATIONS})
+  if(impl STREQUAL "solution")
+    raylab_add_implementation(solution ${CMAKE_SOURCE_DIR}/solution)
+  else()
+    raylab_add_implementation(student ${CMAKE_SOURCE_DIR}/student/assignment)
+  endif()
+endforeach()
+
+# make bench: the acceleration structures against brute force and Embree.
+add_subdirectory(bench)
 
 enable_testing()
 include(GoogleTest)
-# The reference solution passes every public test.
-gtest_discover_tests(public_tests_solution TEST_PREFIX "solution." DISCOVERY_TIMEOUT 60)
-# The skeleton passes every framework test and fails every assignment test, exactly.
-add_test(NAME skeleton.fails_exactly_the_assignment_tests
-         COMMAND ${CMAKE_COMMAND} -DTEST_BINARY=$<TARGET_FILE:public_tests_student>
-                 -DWORK_DIR=${CMAKE_BINARY_DIR}/skeleton-check
-                 -P ${CMAKE_SOURCE_DIR}/tools/check_skeleton.cmake)
+if("solution" IN_LIST RAYLAB_IMPLEMENTATIONS)
+  # The reference solution passes every public test.
+  gtest_discover_tests(public_tests_solution TEST_PREFIX "solution." DISCOVERY_TIMEOUT 60)
+  # The skeleton passes every framework test and fails every assignment test, exactly.
+  add_test(NAME skeleton.fails_exactly_the_assignment_tests
+           COMMAND ${CMAKE_COMMAND} -DTEST_BINARY=$<TARGET_FILE:public_tests_student>
+                   -DWORK_DIR=${CMAKE_BINARY_DIR}/skeleton-check
+                   -P ${CMAKE_SOURCE_DIR}/tools/check_skeleton.cmake)
+else()
+  # In the handout: the public tests against the student's own code.
+  gtest_discover_tests(public_tests_student TEST_PREFIX "student." DISCOVERY_TIMEOUT 60)
+endif()
 
 # The raytracer program's command line (both builds).
-foreach(impl solution student)
+foreach(impl ${RAYLAB_IMPLEMENTATIONS})
   add_test(NAME cli.${impl}
            COMMAND ${CMAKE_COMMAND} -DRAYTRACER=$<TARGET_FILE:raytracer_${impl}>
                    -DWORK_DIR=${CMAKE_BINARY_DIR}/cli-test-${impl}
                    -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
                    -P ${CMAKE_SOURCE_DIR}/student/tests/cli_test.cmake)
 endforeach()
+# The grader; the handout carries only its image comparison (for the self-check).
+if(EXISTS ${CMAKE_SOURCE_DIR}/grader/CMakeLists.txt)
+  add_subdirectory(grader)
+elseif(EXISTS ${CMAKE_SOURCE_DIR}/grader/imgdiff/CMakeLists.txt)
+  add_subdirectory(grader/imgdiff)
+endif()
+
+# The instructors' side, checked end to end (only where the solution is at hand; not
+# in the sanitizer build, where grading 31 submissions compiled with ASan would take
+# most of an hour and exercises no code that the other tests do not).
+if("solution" IN_LIST RAYLAB_IMPLEMENTATIONS AND TARGET raylab_grade AND NOT RAYLAB_SANITIZE)
+  # Every committed reference image equals a fresh render of the solution.
+  add_test(NAME lab.references_up_to_date
+           COMMAND sh tools/check_references.sh $<TARGET_FILE:raytracer_solution>
+                   ${CMAKE_BINARY_DIR}/references-check
+           WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  # The corpus of known-wrong and valid submissions is well formed, and the grader
+  # tells every one of them apart.
+  add_executable(check_corpus grader/corpus/check_corpus.cpp)
+  target_link_libraries(check_corpus PRIVATE nlohmann_json::nlohmann_json)
+  target_compile_options(check_corpus PRIVATE ${RAYLAB_WARNINGS})
+  add_test(NAME lab.corpus_well_formed COMMAND sh grader/corpus/check_corpus.sh --lint
+           WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  add_test(NAME lab.grader_discriminates COMMAND sh grader/corpus/check_corpus.sh
+           WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  set_tests_properties(lab.grader_discriminates PROPERTIES TIMEOUT 3000 ENVIRONMENT
+    "GRADE=$<TARGET_FILE:raylab_grade> --quiet;CHECK_CORPUS_BIN=$<TARGET_FILE:check_corpus>")
+  # The student handout builds on its own and holds no solution and no hidden tests.
+  add_test(NAME lab.handout COMMAND sh tools/test_handout.sh ${CMAKE_BINARY_DIR}/handout-test
+           WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  # The Gradescope package grades the solution 100 in a simulated /autograder tree.
+  add_test(NAME lab.gradescope COMMAND sh tools/test_gradescope.sh ${CMAKE_BINARY_DIR}/gradescope-test
+           WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  set_tests_properties(lab.handout lab.gradescope PROPERTIES TIMEOUT 1800)
+endif()

@@ -1,17 +1,29 @@
 # A thin driver over CMake. Quick start:  make render  and  make test
 #
 #   make render [SCENE=scenes/x.cfg] [IMPL=solution|student] [OUT=out/x.png]
-#   make test            build and run every test (CTest)
-#   make build           build everything (release)
+#   make test             build and run every test (CTest)
+#   make check            self-check: public tests on your code, and your renders
+#                         compared with the reference images (out/check/report.html)
+#   make grade SUBMISSION=<folder|archive> [OUT=<folder>] [LANG=ja]
+#   make grade-class SUBMISSIONS=<folder> [OUT=<folder>] [JOBS=n]
+#   make references       re-render every reference image with the solution
+#   make handout          dist/raylab-handout.tar.gz for students
+#   make gradescope       dist/raylab-gradescope.zip (Gradescope autograder)
+#   make bench            benchmarks (docs/performance.md)
+#   make test-sanitize    every test in an ASan + UBSan build
+#   make fuzz [FUZZ_SECONDS=60]
 #   make clean
 
+HAVE_SOLUTION := $(wildcard solution/TriangleMesh.cpp)
 SCENE ?= scenes/mesh_test.cfg
-IMPL  ?= solution
-OUT   ?= out/$(basename $(notdir $(SCENE))).png
+IMPL  ?= $(if $(HAVE_SOLUTION),solution,student)
 JOBS  ?= $(shell nproc 2>/dev/null || echo 2)
 BUILD := build/release
+BIN   := $(BUILD)/bin
+FUZZ_SECONDS ?= 60
 
-.PHONY: all deps configure build render test clean
+.PHONY: all deps build render test check grade grade-class references handout gradescope \
+        bench test-sanitize fuzz clean
 
 all: build
 
@@ -21,18 +33,51 @@ deps:
 $(BUILD)/CMakeCache.txt: | deps
 	cmake --preset release >/dev/null
 
-configure: deps
-	cmake --preset release
-
 build: deps $(BUILD)/CMakeCache.txt
 	cmake --build $(BUILD) -j $(JOBS)
 
 render: build
-	@mkdir -p $(dir $(OUT))
-	$(BUILD)/bin/raytracer_$(IMPL) $(SCENE) -o $(OUT)
+	@out="$(or $(OUT),out/$(basename $(notdir $(SCENE))).png)"; mkdir -p "$$(dirname "$$out")"; \
+	$(BIN)/raytracer_$(IMPL) $(SCENE) -o "$$out"
 
 test: build
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
+
+check: build
+	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS) -R '^(student|cli)\.' || true
+	$(BIN)/raylab_check --raytracer $(BIN)/raytracer_student --out $(or $(OUT),out/check) scenes/*.cfg
+
+grade: build
+	@test -n "$(SUBMISSION)" || { echo "usage: make grade SUBMISSION=<folder or archive> [OUT=<folder>]"; exit 2; }
+	$(BIN)/raylab_grade --submission "$(SUBMISSION)" --out "$(or $(OUT),out/grade)" $(if $(filter ja%,$(LANG)),--lang ja)
+
+grade-class: build
+	@test -n "$(SUBMISSIONS)" || { echo "usage: make grade-class SUBMISSIONS=<folder> [OUT=<folder>] [JOBS=n]"; exit 2; }
+	$(BIN)/raylab_grade --class "$(SUBMISSIONS)" --out "$(or $(OUT),out/class)" --jobs $(JOBS) $(if $(filter ja%,$(LANG)),--lang ja)
+
+references: build
+	sh tools/references.sh $(BIN)/raytracer_solution
+
+handout:
+	sh tools/make_handout.sh dist/raylab-handout.tar.gz
+
+gradescope: build
+	sh tools/make_gradescope.sh dist/raylab-gradescope.zip
+
+bench: deps
+	@sh tools/install-deps.sh bench
+	cmake --preset release >/dev/null
+	cmake --build $(BUILD) -j $(JOBS) --target raylab_bench
+	$(BIN)/raylab_bench
+
+test-sanitize: deps
+	cmake --preset sanitize >/dev/null
+	cmake --build build/sanitize -j $(JOBS)
+	ctest --test-dir build/sanitize --output-on-failure -j $(JOBS)
+
+fuzz: deps
+	@sh tools/install-deps.sh fuzz
+	FUZZ_SECONDS=$(FUZZ_SECONDS) sh fuzz/run.sh
 
 clean:
 	rm -rf build out dist

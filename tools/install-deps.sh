@@ -1,10 +1,18 @@
 #!/bin/sh
 # Installs the Debian packages the lab needs, if any are missing.
+#   sh tools/install-deps.sh          what building and testing need
+#   sh tools/install-deps.sh bench    what `make bench` needs besides (Embree, tinyobjloader)
+#   sh tools/install-deps.sh fuzz     what `make fuzz` needs besides (clang, libFuzzer)
 # As root: apt-get. Otherwise: sudo apt-get (it may ask for a password) when sudo
 # exists and can ask; else prints the one command to run and fails.
 set -eu
 
-PACKAGES="cmake make g++ pkg-config libgtest-dev libglm-dev libstb-dev libfast-float-dev"
+case "${1:-}" in
+    bench) PACKAGES="libembree-dev libtinyobjloader-dev" ;;
+    fuzz)  PACKAGES="clang libclang-rt-14-dev" ;;
+    *)     PACKAGES="cmake make g++ pkg-config libgtest-dev libglm-dev libstb-dev libfast-float-dev
+                     nlohmann-json3-dev bubblewrap tar" ;;
+esac
 
 missing=""
 for p in $PACKAGES; do

@@ -23,7 +23,9 @@
 namespace
 {
 
-const Real kTol = 1e-9;
+// Loose enough for an answer computed in float (about 1e-7 relative), tight enough
+// that every real mistake (a wrong weight, a missing normalisation) is far outside.
+const Real kTol = 1e-5;
 const Real kPi = 3.14159265358979323846;
 
 std::string str(const vec3 &v)
@@ -157,7 +159,7 @@ TEST(assignment_MeshLoader_computeSmoothNormals, icosphere_normals_point_radiall
         const vec3 exact = p / glm::length(p);
         const vec3 &got = normals[v];
         const Real len = glm::length(got);
-        const bool unit = std::abs(len - 1) < 1e-9;
+        const bool unit = std::abs(len - 1) < kTol;
         const Real angle = len > 0 ? angleDegrees(got, exact) : 180;
         if (unit && angle < maxDegrees)
             continue;

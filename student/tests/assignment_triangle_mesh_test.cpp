@@ -44,7 +44,9 @@ namespace
 {
 
 const Real kInf = std::numeric_limits<Real>::infinity();
-const Real kTol = 1e-9;
+// Loose enough for an answer computed in float (about 1e-7 relative), tight enough
+// that every real mistake (a wrong weight, a missing normalisation) is far outside.
+const Real kTol = 1e-5;
 
 // A material that only serves as a label: each triangle gets its own, so the
 // m_pMaterial of a record tells which triangle it was copied from.

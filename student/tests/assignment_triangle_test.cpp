@@ -33,7 +33,9 @@
 namespace
 {
 
-const Real kTol = 1e-9;
+// Loose enough for an answer computed in float (about 1e-7 relative), tight enough
+// that every real mistake (a wrong weight, a missing normalisation) is far outside.
+const Real kTol = 1e-5;
 
 class TagMaterial : public Material
 {

@@ -57,14 +57,12 @@ struct StackEntry
     Real m_Entry; // where the ray enters its box
 };
 
-} // namespace
-
 // The ray-triangle test of intersectTriangle (TriangleIntersection.cpp), step for
 // step with the same operations, so that it accepts and rejects exactly the same
 // rays and gives bit-identical t. Only the edges are precomputed (the same
 // subtractions intersectTriangle does). Returns t, or NaN on a miss.
-static inline Real intersectTest(const Ray &r, const vec3 &v0, const vec3 &e1, const vec3 &e2,
-                                 Real tmin, Real tmax)
+inline Real intersectTest(const Ray &r, const vec3 &v0, const vec3 &e1, const vec3 &e2,
+                        Real tmin, Real tmax)
 {
     constexpr Real kMiss = std::numeric_limits<Real>::quiet_NaN();
     const vec3 p = glm::cross(r.m_Direction, e2);
@@ -84,32 +82,38 @@ static inline Real intersectTest(const Ray &r, const vec3 &v0, const vec3 &e1, c
     return t > tmin && t < tmax ? t : kMiss;
 }
 
+} // namespace
+
+// Tests triangles [first, end) in leaf order, keeping the nearest (bestT, best).
+void BvhMesh::testTriangles(std::uint32_t first, std::uint32_t end, const Ray &r, Real tmin, Real tmax,
+                            Real &bestT, std::uint32_t &best) const
+{
+    for (std::uint32_t k = first; k < end; k++) {
+        const TestTriangle &tri = m_TestTriangles[k];
+        const Real t = intersectTest(r, tri.m_V0, tri.m_E1, tri.m_E2, tmin, tmax);
+        // A tie goes to the lower triangle index, as in brute force.
+        if (t < bestT || (t == bestT && best != kNoTriangle && m_TriangleIndex[k] < m_TriangleIndex[best])) {
+            bestT = t;
+            best = k;
+        }
+    }
+}
+
 bool BvhMesh::nearestHit(const Ray &r, Real tmin, Real tmax, BvhHit &hit) const
 {
-    if (m_Nodes.empty())
-        return false;
-    const BoxRay ray(r);
     Real bestT = tmax;
     std::uint32_t best = kNoTriangle; // in leaf order
+    testTriangles(m_FirstThin, static_cast<std::uint32_t>(m_TestTriangles.size()), r, tmin, tmax, bestT, best);
 
+    const BoxRay ray(r);
     StackEntry stack[kStackSize];
     int top = 0;
     std::uint32_t node = 0;
-    if (ray.entry(m_Nodes[0], tmin, tmax) == kInf)
-        return false;
-    for (;;) {
+    const bool enter = !m_Nodes.empty() && ray.entry(m_Nodes[0], tmin, bestT) != kInf;
+    while (enter) {
         const BvhNode &n = m_Nodes[node];
         if (n.isLeaf()) {
-            for (std::uint32_t k = n.m_First; k < n.m_First + n.m_Count; k++) {
-                const TestTriangle &tri = m_TestTriangles[k];
-                const Real t = intersectTest(r, tri.m_V0, tri.m_E1, tri.m_E2, tmin, tmax);
-                // A tie goes to the lower triangle index, as in brute force.
-                if (t < bestT || (t == bestT && best != kNoTriangle &&
-                                  m_TriangleIndex[k] < m_TriangleIndex[best])) {
-                    bestT = t;
-                    best = k;
-                }
-            }
+            testTriangles(n.m_First, n.m_First + n.m_Count, r, tmin, tmax, bestT, best);
         } else {
             // Both children; the nearer one next, the farther one onto the stack.
             // Boxes entered beyond the best hit are skipped ("<=" keeps ties).
@@ -152,22 +156,28 @@ bool BvhMesh::hit(const Ray &r, Real tmin, Real tmax, HitRecord &record) const
 
 bool BvhMesh::shadowHit(const Ray &r, Real tmin, Real tmax) const
 {
-    if (m_Nodes.empty())
+    auto blocks = [&](std::uint32_t first, std::uint32_t end) {
+        for (std::uint32_t k = first; k < end; k++) {
+            const TestTriangle &tri = m_TestTriangles[k];
+            if (!std::isnan(intersectTest(r, tri.m_V0, tri.m_E1, tri.m_E2, tmin, tmax)))
+                return true;
+        }
         return false;
+    };
+    if (blocks(m_FirstThin, static_cast<std::uint32_t>(m_TestTriangles.size())))
+        return true;
+
     const BoxRay ray(r);
+    if (m_Nodes.empty() || ray.entry(m_Nodes[0], tmin, tmax) == kInf)
+        return false;
     std::uint32_t stack[kStackSize];
     int top = 0;
     std::uint32_t node = 0;
-    if (ray.entry(m_Nodes[0], tmin, tmax) == kInf)
-        return false;
     for (;;) {
         const BvhNode &n = m_Nodes[node];
         if (n.isLeaf()) {
-            for (std::uint32_t k = n.m_First; k < n.m_First + n.m_Count; k++) {
-                const TestTriangle &tri = m_TestTriangles[k];
-                if (!std::isnan(intersectTest(r, tri.m_V0, tri.m_E1, tri.m_E2, tmin, tmax)))
-                    return true;
-            }
+            if (blocks(n.m_First, n.m_First + n.m_Count))
+                return true;
         } else {
             // Any blocker will do, but the nearer child is still the likelier one.
             std::uint32_t a = n.m_First, b = n.m_First + 1;

@@ -11,6 +11,13 @@
 // (a ray through a shared edge or vertex) go to the lowest triangle index, as they
 // do in a front-to-back loop that only accepts strictly nearer hits. So hit() finds
 // the same triangle at the same t as brute force.
+//
+// Thin triangles (zero or almost zero area, like the fans at the poles of a
+// latitude-longitude sphere) are the exception to boxes: for them the test's
+// rounding error can exceed the triangle itself, so that intersectTriangle reports
+// hits anywhere along the ray, outside any box. To give the same answers those few
+// are tested on every ray, outside the tree. Triangles with a zero edge can never be
+// hit (their determinant is exactly 0) and are left out.
 #pragma once
 
 #include <cstddef>
@@ -65,6 +72,9 @@ public:
     const std::vector<Triangle> &triangles() const { return m_Triangles; }
     const BvhNode &node(std::size_t i) const { return m_Nodes[i]; }
     std::size_t numNodes() const { return m_Nodes.size(); }
+    // Triangles in the leaves, and thin ones tested on every ray (see above).
+    std::size_t numTreeTriangles() const { return m_FirstThin; }
+    std::size_t numThinTriangles() const { return m_TestTriangles.size() - m_FirstThin; }
 
     // Memory of the acceleration structure itself (nodes, per-triangle test data and
     // the leaf-order-to-triangle map), not counting the Triangle objects.
@@ -80,10 +90,15 @@ private:
 
     friend class BvhBuilder;
 
+    void testTriangles(std::uint32_t first, std::uint32_t end, const Ray &r, Real tmin, Real tmax,
+                       Real &bestT, std::uint32_t &best) const;
+
     std::vector<Triangle> m_Triangles;
     // m_Nodes[0] is the root; m_Nodes[1] is unused so that siblings start at even
     // indices and share a cache line.
     CacheAlignedVector<BvhNode> m_Nodes;
-    std::vector<TestTriangle> m_TestTriangles;
-    std::vector<std::uint32_t> m_TriangleIndex; // leaf order -> index in m_Triangles
+    // Leaf order, then the thin triangles from m_FirstThin on (tested on every ray).
+    CacheAlignedVector<TestTriangle> m_TestTriangles;
+    std::uint32_t m_FirstThin = 0;
+    CacheAlignedVector<std::uint32_t> m_TriangleIndex; // leaf order -> index in m_Triangles
 };

@@ -1,7 +1,7 @@
 // Building the BVH: a top-down binned SAH build.
 //
-// Each node's triangles are sorted by their box centres into kBins bins along each
-// axis; the planes between bins are the candidate splits, and the surface area
+// Each node's triangles are sorted by their box centres into kBins bins (fewer for
+// small nodes) along each axis; the planes between bins are the candidate splits, and the surface area
 // heuristic picks the plane (or a leaf) with the lowest expected cost:
 //     split: kTraversalCost + kTriangleCost * (area(L) * count(L) + area(R) * count(R)) / area(node)
 //     leaf:  kTriangleCost * count
@@ -13,6 +13,7 @@
 #include <stdexcept>
 
 #include "accel/Bvh.h"
+#include "accel/Float4.h"
 
 namespace {
 
@@ -23,8 +24,13 @@ constexpr float kTriangleCost = 1.0f;  // ... one ray-triangle test
 
 constexpr float kInf = std::numeric_limits<float>::infinity();
 
-// Below this depth nodes are split in the middle instead, which halves them: so no
-// tree is deeper than kMaxSahDepth + 32, and a traversal stack of BvhMesh::kMaxDepth holds.
+// Triangles whose angle at v0 has a smaller sine are "thin" (see Bvh.h): kept out of
+// the tree and tested on every ray.
+constexpr Real kThinSine = 1e-3;
+
+// Deeper than this, nodes are split at their median instead, which halves them: so
+// no tree is deeper than kMaxSahDepth + 32, and a traversal stack of
+// BvhMesh::kMaxDepth entries always suffices.
 constexpr unsigned kMaxSahDepth = 64;
 static_assert(kMaxSahDepth + 32 <= BvhMesh::kMaxDepth, "the traversal stack must hold");
 
@@ -40,47 +46,33 @@ float floatUp(double x)
     return static_cast<double>(f) < x ? std::nextafter(f, kInf) : f;
 }
 
+// An axis-aligned box; lane 3 of both corners is unused (kept finite).
 struct Box
 {
-    float m_Lo[3] = {kInf, kInf, kInf};
-    float m_Hi[3] = {-kInf, -kInf, -kInf};
+    Float4 m_Lo{kInf, kInf, kInf, 0};
+    Float4 m_Hi{-kInf, -kInf, -kInf, 0};
 
     void grow(const Box &b)
     {
-        for (int a = 0; a < 3; a++) {
-            m_Lo[a] = std::min(m_Lo[a], b.m_Lo[a]);
-            m_Hi[a] = std::max(m_Hi[a], b.m_Hi[a]);
-        }
-    }
-    void grow(const float p[3])
-    {
-        for (int a = 0; a < 3; a++) {
-            m_Lo[a] = std::min(m_Lo[a], p[a]);
-            m_Hi[a] = std::max(m_Hi[a], p[a]);
-        }
+        m_Lo = min(m_Lo, b.m_Lo);
+        m_Hi = max(m_Hi, b.m_Hi);
     }
     // Half the surface area (the factor 2 cancels in every cost ratio).
     float halfArea() const
     {
-        const float dx = m_Hi[0] - m_Lo[0], dy = m_Hi[1] - m_Lo[1], dz = m_Hi[2] - m_Lo[2];
-        return dx * dy + dy * dz + dz * dx;
+        const Float4 d = m_Hi - m_Lo;
+        return d[0] * d[1] + d[1] * d[2] + d[2] * d[0];
     }
 };
 
-// One triangle during the build: its box and its index in the mesh.
-struct BuildTriangle
+// Twice the centre of a triangle's box (the factor is the same for all, so it is
+// left out), as a box of one point so that centres can be bounded with grow().
+Box centreOf(const Box &b)
 {
-    Box m_Box;
-    std::uint32_t m_Index;
-
-    // Twice the centre of the box (the factor is the same for all, so it is left out).
-    float centre(int axis) const { return m_Box.m_Lo[axis] + m_Box.m_Hi[axis]; }
-    void centre(float c[3]) const
-    {
-        for (int a = 0; a < 3; a++)
-            c[a] = centre(a);
-    }
-};
+    Box c;
+    c.m_Lo = c.m_Hi = b.m_Lo + b.m_Hi;
+    return c;
+}
 
 // A node still to be built: its triangles [m_Begin, m_End) and the box of their centres.
 struct Task
@@ -99,6 +91,36 @@ struct Split
     Box m_Left, m_Right;
 };
 
+// Which of m_Count bins (at most kBins) a triangle's centre falls into along each
+// axis, the bins dividing the task's centre box evenly.
+struct Binning
+{
+    int m_Count;
+    Float4 m_Origin;
+    Float4 m_Scale; // 0 along an axis where all centres coincide
+    Float4 m_Last;  // m_Count - 1
+
+    Binning(const Box &centres, std::uint32_t triangles)
+        // Small nodes get fewer bins: as good a split, for less work.
+        : m_Count(static_cast<int>(std::min<std::uint32_t>(kBins, 4 + triangles / 2))),
+          m_Origin(centres.m_Lo), m_Last(float(m_Count - 1))
+    {
+        const Float4 extent = centres.m_Hi - centres.m_Lo;
+        float scale[3];
+        for (int a = 0; a < 3; a++)
+            scale[a] = extent[a] > 0 ? float(m_Count) * 0.99999f / extent[a] : 0.0f;
+        m_Scale = Float4(scale[0], scale[1], scale[2], 0);
+    }
+
+    bool usable(int axis) const { return m_Scale[axis] > 0; }
+
+    void bins(const Box &triangle, int out[4]) const
+    {
+        const Float4 x = (triangle.m_Lo + triangle.m_Hi - m_Origin) * m_Scale;
+        min(max(x, Float4(0.0f)), m_Last).toInt(out);
+    }
+};
+
 } // namespace
 
 // Fills a BvhMesh's nodes, test triangles and index map from its m_Triangles.
@@ -110,35 +132,32 @@ public:
     void build()
     {
         collectTriangles();
-        if (m_Build.empty())
-            return;
+        if (!m_Boxes.empty())
+            buildTree();
+        writeLeafOrder();
+    }
+
+private:
+    void buildTree()
+    {
         m_Mesh.m_Nodes.clear();
-        m_Mesh.m_Nodes.reserve(2 * m_Build.size() + 1);
+        m_Mesh.m_Nodes.reserve(2 * m_Boxes.size() + 1);
         m_Mesh.m_Nodes.resize(2); // the root and the unused slot after it
 
-        Task root{0, 0, static_cast<std::uint32_t>(m_Build.size()), Box{}, 0};
-        Box rootBox;
-        float c[3];
-        for (const BuildTriangle &t : m_Build) {
-            rootBox.grow(t.m_Box);
-            t.centre(c);
-            root.m_Centres.grow(c);
-        }
-        setBox(0, rootBox);
-
+        Task root{0, 0, static_cast<std::uint32_t>(m_Boxes.size()), Box{}, 0};
+        setBox(0, boundsOf(root, root.m_Centres));
         std::vector<Task> tasks{root};
         while (!tasks.empty()) {
             const Task task = tasks.back();
             tasks.pop_back();
             subdivide(task, tasks);
         }
-        writeLeafOrder();
     }
 
-private:
-    // One BuildTriangle per triangle whose vertices are all finite (the others can
-    // never be hit: intersectTriangle's determinant is not finite for them). Boxes
-    // are widened by a margin far above the rounding error of the triangle test.
+    // Sorts the triangles: those that can never be hit (a vertex not finite, or an
+    // edge of length zero: intersectTriangle's determinant is then not finite, or
+    // exactly 0) are left out; thin ones go to m_Thin; the others get a box,
+    // widened by a margin far above the rounding error of the triangle test.
     void collectTriangles()
     {
         const std::vector<Triangle> &tris = m_Mesh.m_Triangles;
@@ -152,20 +171,28 @@ private:
         // About 8 float steps at the mesh's largest coordinate.
         const Real margin = std::ldexp(largest, -20);
 
-        m_Build.reserve(tris.size());
+        m_Boxes.reserve(tris.size());
+        m_Index.reserve(tris.size());
         for (std::size_t i = 0; i < tris.size(); i++) {
             const vec3 *v = tris[i].m_Vertices;
             const vec3 lo = glm::min(v[0], glm::min(v[1], v[2]));
             const vec3 hi = glm::max(v[0], glm::max(v[1], v[2]));
             if (!(std::isfinite(lo.x + lo.y + lo.z) && std::isfinite(hi.x + hi.y + hi.z)))
                 continue;
-            BuildTriangle b;
-            for (int a = 0; a < 3; a++) {
-                b.m_Box.m_Lo[a] = floatDown(lo[a] - margin);
-                b.m_Box.m_Hi[a] = floatUp(hi[a] + margin);
+            const vec3 e1 = v[1] - v[0], e2 = v[2] - v[0];
+            if (e1 == vec3(0) || e2 == vec3(0))
+                continue;
+            // The sine of the angle at v0 (the corner intersectTriangle works from):
+            // the test's error in position grows like 1 / sine.
+            if (glm::length(glm::cross(e1, e2)) < kThinSine * glm::length(e1) * glm::length(e2)) {
+                m_Thin.push_back(static_cast<std::uint32_t>(i));
+                continue;
             }
-            b.m_Index = static_cast<std::uint32_t>(i);
-            m_Build.push_back(b);
+            Box b;
+            b.m_Lo = Float4(floatDown(lo.x - margin), floatDown(lo.y - margin), floatDown(lo.z - margin), 0);
+            b.m_Hi = Float4(floatUp(hi.x + margin), floatUp(hi.y + margin), floatUp(hi.z + margin), 0);
+            m_Boxes.push_back(b);
+            m_Index.push_back(static_cast<std::uint32_t>(i));
         }
     }
 
@@ -214,7 +241,7 @@ private:
         }
 
         // Children are allocated in pairs, so siblings are neighbours in memory.
-        std::vector<BvhNode, CacheAlignedAllocator<BvhNode>> &nodes = m_Mesh.m_Nodes;
+        CacheAlignedVector<BvhNode> &nodes = m_Mesh.m_Nodes;
         const auto first = static_cast<std::uint32_t>(nodes.size());
         nodes.resize(nodes.size() + 2);
         nodes[task.m_Node].m_First = first;
@@ -232,35 +259,33 @@ private:
     {
         Box binBox[3][kBins];
         std::uint32_t binCount[3][kBins] = {};
-        float scale[3];
-        for (int a = 0; a < 3; a++) {
-            const float extent = task.m_Centres.m_Hi[a] - task.m_Centres.m_Lo[a];
-            scale[a] = extent > 0 ? kBins * 0.99999f / extent : 0.0f;
-        }
+        const Binning binning(task.m_Centres, task.m_End - task.m_Begin);
+        const int nBins = binning.m_Count;
         for (std::uint32_t i = task.m_Begin; i < task.m_End; i++) {
-            const BuildTriangle &t = m_Build[i];
+            const Box &t = m_Boxes[i];
+            int bin[4];
+            binning.bins(t, bin);
             for (int a = 0; a < 3; a++) {
-                const int b = binOf(t, a, task.m_Centres, scale);
-                binBox[a][b].grow(t.m_Box);
-                binCount[a][b]++;
+                binBox[a][bin[a]].grow(t);
+                binCount[a][bin[a]]++;
             }
         }
 
         Box nodeBox;
-        for (int b = 0; b < kBins; b++)
+        for (int b = 0; b < nBins; b++)
             nodeBox.grow(binBox[0][b]);
         const float invArea = 1.0f / std::max(nodeBox.halfArea(), std::numeric_limits<float>::min());
 
         Split best;
         for (int a = 0; a < 3; a++) {
-            if (scale[a] == 0)
+            if (!binning.usable(a))
                 continue;
-            // Sweep from the right: areas and counts of bins [b, kBins).
+            // Sweep from the right: areas and counts of bins [b, nBins).
             float rightArea[kBins];
             std::uint32_t rightCount[kBins];
             Box acc;
             std::uint32_t n = 0;
-            for (int b = kBins - 1; b > 0; b--) {
+            for (int b = nBins - 1; b > 0; b--) {
                 acc.grow(binBox[a][b]);
                 n += binCount[a][b];
                 rightArea[b] = n ? acc.halfArea() : 0.0f;
@@ -269,7 +294,7 @@ private:
             // Sweep from the left and evaluate each plane b (between bins b-1 and b).
             Box leftAcc;
             std::uint32_t leftN = 0;
-            for (int b = 1; b < kBins; b++) {
+            for (int b = 1; b < nBins; b++) {
                 leftAcc.grow(binBox[a][b - 1]);
                 leftN += binCount[a][b - 1];
                 if (leftN == 0 || rightCount[b] == 0)
@@ -286,35 +311,29 @@ private:
             }
         }
         if (best.m_Axis >= 0) {
-            for (int b = best.m_Bin; b < kBins; b++)
+            for (int b = best.m_Bin; b < nBins; b++)
                 best.m_Right.grow(binBox[best.m_Axis][b]);
         }
         return best;
     }
 
-    static int binOf(const BuildTriangle &t, int axis, const Box &centres, const float scale[3])
-    {
-        const int b = static_cast<int>((t.centre(axis) - centres.m_Lo[axis]) * scale[axis]);
-        return std::min(std::max(b, 0), kBins - 1);
-    }
-
     // Moves the triangles that go left to the front; returns where the right ones begin.
-    // Grows the two centre boxes on the way.
+    // Bounds the centres of both sides on the way.
     std::uint32_t partition(const Task &task, const Split &split, Box &leftCentres, Box &rightCentres)
     {
-        float scale[3] = {0, 0, 0};
-        const int a = split.m_Axis;
-        scale[a] = kBins * 0.99999f / (task.m_Centres.m_Hi[a] - task.m_Centres.m_Lo[a]);
+        const Binning binning(task.m_Centres, task.m_End - task.m_Begin);
         std::uint32_t i = task.m_Begin, j = task.m_End;
-        float c[3];
         while (i < j) {
-            m_Build[i].centre(c);
-            if (binOf(m_Build[i], a, task.m_Centres, scale) < split.m_Bin) {
-                leftCentres.grow(c);
+            int bin[4];
+            binning.bins(m_Boxes[i], bin);
+            if (bin[split.m_Axis] < split.m_Bin) {
+                leftCentres.grow(centreOf(m_Boxes[i]));
                 i++;
             } else {
-                rightCentres.grow(c);
-                std::swap(m_Build[i], m_Build[--j]);
+                rightCentres.grow(centreOf(m_Boxes[i]));
+                j--;
+                std::swap(m_Boxes[i], m_Boxes[j]);
+                std::swap(m_Index[i], m_Index[j]);
             }
         }
         return i;
@@ -327,40 +346,55 @@ private:
             if (task.m_Centres.m_Hi[a] - task.m_Centres.m_Lo[a] >
                 task.m_Centres.m_Hi[axis] - task.m_Centres.m_Lo[axis])
                 axis = a;
-        std::nth_element(m_Build.begin() + task.m_Begin, m_Build.begin() + middle,
-                         m_Build.begin() + task.m_End,
-                         [axis](const BuildTriangle &x, const BuildTriangle &y) {
-                             return x.centre(axis) < y.centre(axis);
+        // Sort positions rather than boxes, then apply the order to both arrays.
+        std::vector<std::uint32_t> order(task.m_End - task.m_Begin);
+        for (std::uint32_t k = 0; k < order.size(); k++)
+            order[k] = task.m_Begin + k;
+        std::nth_element(order.begin(), order.begin() + (middle - task.m_Begin), order.end(),
+                         [this, axis](std::uint32_t x, std::uint32_t y) {
+                             return centreOf(m_Boxes[x]).m_Lo[axis] < centreOf(m_Boxes[y]).m_Lo[axis];
                          });
+        std::vector<Box> boxes;
+        std::vector<std::uint32_t> index;
+        for (std::uint32_t k : order) {
+            boxes.push_back(m_Boxes[k]);
+            index.push_back(m_Index[k]);
+        }
+        std::copy(boxes.begin(), boxes.end(), m_Boxes.begin() + task.m_Begin);
+        std::copy(index.begin(), index.end(), m_Index.begin() + task.m_Begin);
     }
 
+    // The box of the range's triangles; grows centres by their centres.
     Box boundsOf(const Task &range, Box &centres) const
     {
         Box box;
-        float c[3];
         for (std::uint32_t i = range.m_Begin; i < range.m_End; i++) {
-            box.grow(m_Build[i].m_Box);
-            m_Build[i].centre(c);
-            centres.grow(c);
+            box.grow(m_Boxes[i]);
+            centres.grow(centreOf(m_Boxes[i]));
         }
         return box;
     }
 
-    // The leaves refer to m_Build's final order: store the test data in that order.
+    // The leaves refer to the final order of m_Boxes: store the test data in that
+    // order, followed by the thin triangles.
     void writeLeafOrder()
     {
-        m_Mesh.m_TestTriangles.resize(m_Build.size());
-        m_Mesh.m_TriangleIndex.resize(m_Build.size());
-        for (std::size_t k = 0; k < m_Build.size(); k++) {
-            const Triangle &t = m_Mesh.m_Triangles[m_Build[k].m_Index];
+        m_Mesh.m_FirstThin = static_cast<std::uint32_t>(m_Index.size());
+        m_Index.insert(m_Index.end(), m_Thin.begin(), m_Thin.end());
+        m_Mesh.m_TestTriangles.resize(m_Index.size());
+        m_Mesh.m_TriangleIndex.assign(m_Index.begin(), m_Index.end());
+        for (std::size_t k = 0; k < m_Index.size(); k++) {
+            const Triangle &t = m_Mesh.m_Triangles[m_Index[k]];
             m_Mesh.m_TestTriangles[k] = {t.m_Vertices[0], t.m_Vertices[1] - t.m_Vertices[0],
                                          t.m_Vertices[2] - t.m_Vertices[0]};
-            m_Mesh.m_TriangleIndex[k] = m_Build[k].m_Index;
         }
     }
 
     BvhMesh &m_Mesh;
-    std::vector<BuildTriangle> m_Build;
+    // Per triangle still to be placed, in the order of the leaves once built:
+    CacheAlignedVector<Box> m_Boxes;          // its widened box
+    CacheAlignedVector<std::uint32_t> m_Index; // its index in m_Mesh.m_Triangles
+    std::vector<std::uint32_t> m_Thin;          // the thin triangles' indices
 };
 
 BvhMesh::BvhMesh(std::vector<Triangle> triangles) : m_Triangles(std::move(triangles))

@@ -30,7 +30,7 @@ public:
     // sum of the unnormalised face normals (v1-v0)x(v2-v0) of the triangles that use
     // it (the area-weighted average). nVerts vertices verts[0..nVerts-1]; nTris
     // triangles, triangle i being vertices tris[3*i], tris[3*i+1], tris[3*i+2]
-    // (counter-clockwise). Writes normals[0..nVerts-1].
+    // (counter-clockwise). normals[0..nVerts-1] arrive filled with zeros; write each one.
     // Written in assignment file MeshLoader.cpp.
     void computeSmoothNormals(int nVerts, const vec3 *verts, vec3 *normals, int nTris,
                               const unsigned int *tris) const;

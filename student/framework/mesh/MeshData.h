@@ -1,9 +1,14 @@
 // A triangle mesh as read from a file, before it becomes Triangle objects.
 #pragma once
 
+#include <cstddef>
 #include <vector>
 
 #include "core/Real.h"
+
+// The most corners one face (polygon) of a mesh file may have. The readers refuse a
+// larger face as soon as they see it, before storing it.
+constexpr std::size_t kMaxFaceCorners = 65536;
 
 struct MeshData
 {

@@ -8,8 +8,10 @@
 //   the file; they are checked once the whole file is read.
 // - When some corners have a vt (or vn) and others do not, the missing ones get
 //   texcoord (0,0) (normal (0,0,0)). When no corner has one, the corner array stays empty.
+// - Statement names must be printable ASCII (others mean a binary or UTF-16 file).
 // - '#' starts a comment at the beginning of a line or of a token. A backslash at
 //   the end of a line joins the next line to it. Line ends: LF, CRLF or lone CR.
+// - A face has at most kMaxFaceCorners (65536) corners.
 // - A file without faces gives an empty mesh.
 #include "mesh/ObjReader.h"
 
@@ -227,6 +229,13 @@ void ObjParser::parseStatement()
     while (!atTokenEnd(m_P))
         ++m_P;
     const size_t length = static_cast<size_t>(m_P - keyword);
+    // Unknown statements are skipped, but one whose name is not even printable ASCII
+    // means the file is not OBJ text at all (binary, or UTF-16).
+    for (const char *p = keyword; p != m_P; ++p)
+        if (static_cast<unsigned char>(*p) < 0x21 || static_cast<unsigned char>(*p) > 0x7e)
+            fail(keyword, "expected an OBJ statement (v, vt, vn, f, ...), found " +
+                              meshtext::quote(std::string_view(keyword, length)) +
+                              "; an OBJ file is text (is this one binary, or saved as UTF-16?)");
     if (length == 1 && keyword[0] == 'v')
         parseVertex();
     else if (length == 1 && keyword[0] == 'f')
@@ -334,6 +343,8 @@ void ObjParser::parseFace(const char *keyword)
         skipBlanks();
         if (atStatementEnd())
             break;
+        if (m_Face.size() == kMaxFaceCorners)
+            fail(m_P, "a face ('f') may have at most " + std::to_string(kMaxFaceCorners) + " vertices");
         m_Face.push_back(readCorner());
     }
     if (m_Face.size() < 3)

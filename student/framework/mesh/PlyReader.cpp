@@ -11,6 +11,7 @@
 //   skipped, so a file without a "face" element gives a mesh without triangles.
 // - Before reading the body, every element's declared count is checked against the
 //   bytes left in the file, so lying headers fail before any large allocation.
+// - A face has at most kMaxFaceCorners (65536) corners.
 // - Data after the last element is ignored.
 #include "mesh/PlyReader.h"
 
@@ -192,12 +193,19 @@ void checkCountsAgainstSize(const PlyHeader &header, const Layout &layout, uint6
         const uint64_t units = minRecordUnits(element, layout.roles[e], binary);
         if (units == 0 || element.count == 0)
             continue;
-        if (element.count > (budget - used) / units)
-            failHeader(file, element.line, element.countColumn,
-                       "element '" + element.name + "' declares " + std::to_string(element.count) +
-                           " entries of at least " + std::to_string(units) +
-                           (binary ? " bytes" : " numbers (of at least 2 bytes)") + " each, more than the " +
-                           std::to_string(bodyBytes) + " bytes after the header can hold");
+        if (element.count > (budget - used) / units) {
+            const std::string unit = binary ? " bytes" : " numbers (of at least 2 bytes)";
+            const std::string entries = element.count == 1
+                                            ? " entry of at least " + std::to_string(units) + unit
+                                            : " entries of at least " + std::to_string(units) + unit + " each";
+            std::string message = "element '" + element.name + "' declares " + std::to_string(element.count) +
+                                  entries + ", more than the " + std::to_string(bodyBytes) +
+                                  " bytes after the header can hold";
+            if (used > 0)
+                message += " after the " + std::to_string(used) + (binary ? " bytes" : " numbers") +
+                           " that the elements before it need";
+            failHeader(file, element.line, element.countColumn, message);
+        }
         used += element.count * units;
     }
 }
@@ -346,6 +354,16 @@ private:
     }
 };
 
+// For a token of an ascii body that is no number: control characters (NUL above
+// all) mean that the data is binary.
+std::string binaryHint(std::string_view token)
+{
+    for (char c : token)
+        if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f)
+            return " (the header says 'format ascii', but the data looks binary)";
+    return std::string();
+}
+
 class AsciiSource
 {
 public:
@@ -370,7 +388,7 @@ public:
         double value = 0;
         if (meshtext::parseReal(t.data(), t.data() + t.size(), value) != t.data() + t.size())
             failAt(m_Last, recordName() + ": expected a number for property '" + p.name + "', found " +
-                               meshtext::quote(t));
+                               meshtext::quote(t) + binaryHint(t));
         return value;
     }
     int64_t readIndex(const PlyProperty &p)
@@ -441,7 +459,8 @@ private:
         int64_t value = 0;
         std::from_chars_result r = std::from_chars(t.data(), t.data() + t.size(), value);
         if (r.ec != std::errc() || r.ptr != t.data() + t.size())
-            failAt(m_Last, recordName() + ": expected an integer for " + what() + ", found " + meshtext::quote(t));
+            failAt(m_Last, recordName() + ": expected an integer for " + what() + ", found " + meshtext::quote(t) +
+                               binaryHint(t));
         return value;
     }
 };
@@ -596,6 +615,10 @@ private:
         const uint64_t n = m_Src.readListCount(p);
         if (n < 3)
             m_Src.failAt(m_Src.lastMark(), m_Src.recordName() + ": a face needs at least 3 vertices, found " +
+                                               std::to_string(n));
+        if (n > kMaxFaceCorners)
+            m_Src.failAt(m_Src.lastMark(), m_Src.recordName() + ": a face may have at most " +
+                                               std::to_string(kMaxFaceCorners) + " vertices, found " +
                                                std::to_string(n));
         if constexpr (Source::kBinary) {
             // The count check above guarantees that the items are in the file.

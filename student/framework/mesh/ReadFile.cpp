@@ -23,6 +23,14 @@ struct FileCloser
 
 } // namespace
 
+void checkInputFileSize(const std::string &path, std::uint64_t size)
+{
+    if (size > kMaxInputFileBytes)
+        throw InputError(SourcePos{path, 0, 0}, "the file is too large: " + std::to_string(size) +
+                                                    " bytes, more than the 2 GiB (" +
+                                                    std::to_string(kMaxInputFileBytes) + " bytes) an input file may have");
+}
+
 std::string readWholeFile(const std::string &path)
 {
     std::FILE *f = std::fopen(path.c_str(), "rb");
@@ -39,6 +47,8 @@ std::string readWholeFile(const std::string &path)
 
     // Read straight into the string when the size is known.
     std::string data;
+    if (S_ISREG(st.st_mode))
+        checkInputFileSize(path, static_cast<std::uint64_t>(st.st_size));
     if (S_ISREG(st.st_mode) && st.st_size > 0) {
         data.resize(static_cast<size_t>(st.st_size));
         data.resize(std::fread(&data[0], 1, data.size(), f));
@@ -46,8 +56,10 @@ std::string readWholeFile(const std::string &path)
     // Whatever lies beyond that size (a file that grew, or one whose size is unknown).
     char buffer[1 << 16];
     size_t n;
-    while ((n = std::fread(buffer, 1, sizeof buffer, f)) > 0)
+    while ((n = std::fread(buffer, 1, sizeof buffer, f)) > 0) {
         data.append(buffer, n);
+        checkInputFileSize(path, data.size());
+    }
     if (std::ferror(f))
         failRead(path, "cannot read the file", errno != 0 ? errno : EIO);
     return data;

@@ -1,8 +1,17 @@
 // Reading a whole input file into memory.
 #pragma once
 
+#include <cstdint>
 #include <string>
 
+// Input files larger than this (2 GiB) are refused before they are read: no scene or
+// mesh the lab renders comes near it, and reading one would take the machine's memory.
+constexpr std::uint64_t kMaxInputFileBytes = std::uint64_t(2) << 30;
+
+// Throws InputError (positioned at the file name) when size is over kMaxInputFileBytes.
+void checkInputFileSize(const std::string &path, std::uint64_t size);
+
 // The bytes of the file at path. Throws InputError (positioned at the file name)
-// when the file cannot be opened or read.
+// when the file cannot be opened or read, or is larger than kMaxInputFileBytes
+// (checked from its size before anything is read).
 std::string readWholeFile(const std::string &path);

@@ -1,6 +1,7 @@
 #include "scene/SceneBuilder.h"
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <functional>
@@ -49,14 +50,21 @@ const SceneValue &valueOf(const SceneStatement &s, const std::string &expected)
     return s.m_Value;
 }
 
+// A bound as written in a message: 1e-12, 179, 16384.
+std::string shortNumber(Real x)
+{
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%g", x);
+    return buffer;
+}
+
 Real number(const SceneStatement &s, Real lo, Real hi)
 {
     const SceneValue &v = valueOf(s, "<number>");
     if (v.m_Kind != SceneValue::Kind::Number)
         fail(v.m_Pos, "expected a number for '" + s.m_Name + "', found " + kindName(v));
     if (!(v.m_Number >= lo && v.m_Number <= hi))
-        fail(v.m_Pos, "'" + s.m_Name + "' must be between " + std::to_string(lo) + " and " +
-                          std::to_string(hi));
+        fail(v.m_Pos, "'" + s.m_Name + "' must be between " + shortNumber(lo) + " and " + shortNumber(hi));
     return v.m_Number;
 }
 

@@ -20,6 +20,10 @@
 #include <system_error>
 #include <utility>
 
+#include <sys/stat.h>
+
+#include "mesh/ReadFile.h"
+
 namespace
 {
 
@@ -621,14 +625,23 @@ SceneSyntax parseSceneFile(const std::string &path)
     std::FILE *file = std::fopen(path.c_str(), "rb");
     if (file == nullptr)
         throw failure(errno);
+    struct Closer // also when the size check throws
+    {
+        std::FILE *f;
+        ~Closer() { std::fclose(f); }
+    } closer{file};
+    struct stat st;
+    if (fstat(fileno(file), &st) == 0 && S_ISREG(st.st_mode))
+        checkInputFileSize(path, static_cast<std::uint64_t>(st.st_size));
     std::string text;
     char buffer[65536];
     std::size_t count = 0;
-    while ((count = std::fread(buffer, 1, sizeof buffer, file)) > 0)
+    while ((count = std::fread(buffer, 1, sizeof buffer, file)) > 0) {
         text.append(buffer, count);
+        checkInputFileSize(path, text.size());
+    }
     const bool failed = std::ferror(file) != 0;
-    const int readError = errno; // before fclose, which may change it
-    std::fclose(file);
+    const int readError = errno;
     if (failed)
         throw failure(readError);
     return parseSceneText(text, path);

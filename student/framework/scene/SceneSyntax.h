@@ -54,5 +54,6 @@ struct SceneSyntax
 // error, saying what was expected ("expected ';' after value", ...).
 SceneSyntax parseSceneText(std::string_view text, const std::string &fileName);
 
-// Reads and parses a scene file. Throws InputError (also when it cannot be read).
+// Reads and parses a scene file. Throws InputError (also when it cannot be read, or
+// is larger than 2 GiB).
 SceneSyntax parseSceneFile(const std::string &path);

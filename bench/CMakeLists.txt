@@ -1,0 +1,37 @@
+# raylab_bench: the BVH against brute force and Embree 3, render scaling, mesh reader
+# throughput. Embree (Debian libembree-dev) and tinyobjloader (libtinyobjloader-dev)
+# are optional: without them the program builds and says what it skipped.
+find_package(embree 3 CONFIG QUIET)
+find_package(tinyobjloader CONFIG QUIET)
+
+# Brute force is TriangleMesh::hit of the reference solution, or of the skeleton (the
+# student's own code) in a handout that has no solution.
+if(TARGET impl_solution)
+  set(impl impl_solution)
+else()
+  set(impl impl_student)
+endif()
+
+set(dir ${CMAKE_CURRENT_LIST_DIR})
+add_executable(raylab_bench ${dir}/bench.cpp ${dir}/BenchMeshes.cpp ${dir}/RaySets.cpp
+               ${dir}/EmbreeMesh.cpp ${dir}/LoaderBench.cpp $<TARGET_OBJECTS:${impl}>)
+target_link_libraries(raylab_bench PRIVATE raylab_framework)
+target_compile_options(raylab_bench PRIVATE ${RAYLAB_WARNINGS})
+target_compile_definitions(raylab_bench PRIVATE
+  RAYLAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  RAYLAB_SHARED_MODELS_DIR="${CMAKE_SOURCE_DIR}/../shared/models")
+
+if(embree_FOUND)
+  target_link_libraries(raylab_bench PRIVATE embree)
+  target_compile_definitions(raylab_bench PRIVATE RAYLAB_HAVE_EMBREE)
+  message(STATUS "raylab_bench: with Embree ${embree_VERSION}")
+else()
+  message(STATUS "raylab_bench: Embree 3 not found (libembree-dev): benchmarks without it")
+endif()
+
+if(TARGET tinyobjloader::tinyobjloader)
+  target_link_libraries(raylab_bench PRIVATE tinyobjloader::tinyobjloader)
+  target_compile_definitions(raylab_bench PRIVATE RAYLAB_HAVE_TINYOBJLOADER)
+else()
+  message(STATUS "raylab_bench: tinyobjloader not found (libtinyobjloader-dev): reader comparison skipped")
+endif()

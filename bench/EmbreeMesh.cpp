@@ -1,0 +1,130 @@
+#include "EmbreeMesh.h"
+
+#ifdef RAYLAB_HAVE_EMBREE
+
+#include <atomic>
+#include <stdexcept>
+#include <vector>
+
+#include <embree3/rtcore.h>
+
+#include "CpuTime.h"
+
+namespace {
+
+// Embree reports every allocation here; the sum is its memory in use.
+bool countBytes(void *user, ssize_t bytes, bool /*post*/)
+{
+    static_cast<std::atomic<long long> *>(user)->fetch_add(bytes);
+    return true;
+}
+
+void toEmbree(const BenchRay &in, RTCRay &out)
+{
+    out.org_x = float(in.m_Ray.m_Origin.x);
+    out.org_y = float(in.m_Ray.m_Origin.y);
+    out.org_z = float(in.m_Ray.m_Origin.z);
+    out.dir_x = float(in.m_Ray.m_Direction.x);
+    out.dir_y = float(in.m_Ray.m_Direction.y);
+    out.dir_z = float(in.m_Ray.m_Direction.z);
+    out.tnear = float(in.m_TMin);
+    out.tfar = float(in.m_TMax);
+    out.time = 0;
+    out.mask = ~0u;
+    out.id = 0;
+    out.flags = 0;
+}
+
+} // namespace
+
+struct EmbreeMesh::Impl
+{
+    RTCDevice m_Device = nullptr;
+    RTCScene m_Scene = nullptr;
+    std::atomic<long long> m_Allocated{0};
+    // Shared with Embree (so its own allocations are only the BVH). Embree reads
+    // vertex buffers 16 bytes at a time, hence one float of padding at the end.
+    std::vector<float> m_Vertices;
+    std::vector<unsigned> m_Indices;
+};
+
+bool EmbreeMesh::available() { return true; }
+
+EmbreeMesh::EmbreeMesh(const MeshData &mesh) : m_Impl(std::make_unique<Impl>())
+{
+    Impl &e = *m_Impl;
+    e.m_Device = rtcNewDevice("threads=1"); // one thread, like our build and traversal
+    if (!e.m_Device)
+        throw std::runtime_error("embree: rtcNewDevice failed");
+    rtcSetDeviceMemoryMonitorFunction(e.m_Device, countBytes, &e.m_Allocated);
+
+    const double start = processSeconds();
+    e.m_Vertices.reserve(3 * mesh.m_Positions.size() + 1);
+    for (const vec3 &p : mesh.m_Positions)
+        e.m_Vertices.insert(e.m_Vertices.end(), {float(p.x), float(p.y), float(p.z)});
+    e.m_Vertices.push_back(0);
+    e.m_Indices.assign(mesh.m_Indices.begin(), mesh.m_Indices.end());
+
+    const long long before = e.m_Allocated.load();
+    e.m_Scene = rtcNewScene(e.m_Device);
+    RTCGeometry geom = rtcNewGeometry(e.m_Device, RTC_GEOMETRY_TYPE_TRIANGLE);
+    rtcSetSharedGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, e.m_Vertices.data(),
+                               0, 3 * sizeof(float), mesh.m_Positions.size());
+    rtcSetSharedGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, e.m_Indices.data(), 0,
+                               3 * sizeof(unsigned), mesh.numTriangles());
+    rtcCommitGeometry(geom);
+    rtcAttachGeometry(e.m_Scene, geom);
+    rtcReleaseGeometry(geom);
+    rtcCommitScene(e.m_Scene);
+    m_BuildMs = 1e3 * (processSeconds() - start);
+    m_Bytes = size_t(e.m_Allocated.load() - before);
+}
+
+EmbreeMesh::~EmbreeMesh()
+{
+    if (m_Impl->m_Scene)
+        rtcReleaseScene(m_Impl->m_Scene);
+    rtcReleaseDevice(m_Impl->m_Device);
+}
+
+bool EmbreeMesh::nearestHit(const BenchRay &ray, EmbreeHit &hit) const
+{
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    RTCRayHit rh;
+    toEmbree(ray, rh.ray);
+    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+    rtcIntersect1(m_Impl->m_Scene, &context, &rh);
+    if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID)
+        return false;
+    hit.m_Triangle = rh.hit.primID;
+    hit.m_ParamT = rh.ray.tfar;
+    hit.m_U = rh.hit.u;
+    hit.m_V = rh.hit.v;
+    return true;
+}
+
+bool EmbreeMesh::occluded(const BenchRay &ray) const
+{
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    RTCRay r;
+    toEmbree(ray, r);
+    rtcOccluded1(m_Impl->m_Scene, &context, &r);
+    return r.tfar < 0; // Embree sets tfar to -inf when something blocks the ray
+}
+
+#else // no Embree: a stand-in that says so
+
+struct EmbreeMesh::Impl
+{
+};
+
+bool EmbreeMesh::available() { return false; }
+EmbreeMesh::EmbreeMesh(const MeshData &) {}
+EmbreeMesh::~EmbreeMesh() = default;
+bool EmbreeMesh::nearestHit(const BenchRay &, EmbreeHit &) const { return false; }
+bool EmbreeMesh::occluded(const BenchRay &) const { return false; }
+
+#endif

@@ -1,0 +1,510 @@
+// raylab_bench: how fast the lab's BVH is, next to brute force and Embree 3.
+//
+//   raylab_bench [--quick]
+//
+// On one thread and the same rays for every implementation it times closest-hit and
+// any-hit queries on the scanned Stanford meshes (from the shared models folder) and
+// a generated mesh of a million triangles, and checks that the answers agree. Then it
+// times a render on one and on two threads, and the mesh readers against
+// tinyobjloader. Besides the tables it prints one "bench: key=value ..." line per
+// measurement, for scripts. --quick uses fewer and smaller rays (a smoke test).
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <set>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "BenchMeshes.h"
+#include "CpuTime.h"
+#include "EmbreeMesh.h"
+#include "LoaderBench.h"
+#include "RaySets.h"
+#include "accel/Bvh.h"
+#include "geometry/TriangleIntersection.h"
+#include "geometry/TriangleMesh.h"
+#include "render/Renderer.h"
+#include "scene/SceneBuilder.h"
+
+#ifndef RAYLAB_SHARED_MODELS_DIR
+#define RAYLAB_SHARED_MODELS_DIR "../shared/models"
+#endif
+#ifndef RAYLAB_SOURCE_DIR
+#define RAYLAB_SOURCE_DIR "."
+#endif
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double secondsSince(Clock::time_point start)
+{
+    return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+// Processor milliseconds of work, on all threads (Embree's builder may use helpers).
+double millisecondsOf(const std::function<void()> &work)
+{
+    const double start = processSeconds();
+    work();
+    return 1e3 * (processSeconds() - start);
+}
+
+// The best processor time of one call of pass(), over a few trials of at least
+// minSeconds each (the best, because on a shared machine noise only adds time).
+double bestSecondsPerPass(const std::function<void()> &pass, double minSeconds, int trials)
+{
+    double best = INFINITY;
+    for (int trial = 0; trial < trials; trial++) {
+        int passes = 0;
+        const double start = threadSeconds();
+        do {
+            pass();
+            passes++;
+        } while (threadSeconds() - start < minSeconds);
+        best = std::min(best, (threadSeconds() - start) / passes);
+    }
+    return best;
+}
+
+// The same on the wall clock, for work on several threads.
+double bestWallSeconds(const std::function<void()> &work, int trials)
+{
+    double best = INFINITY;
+    for (int trial = 0; trial < trials; trial++) {
+        const auto start = Clock::now();
+        work();
+        best = std::min(best, secondsSince(start));
+    }
+    return best;
+}
+
+struct Settings
+{
+    int m_Width = 512, m_Height = 512; // primary rays: one per pixel
+    size_t m_Incoherent = 512 * 512;
+    size_t m_BruteForceRays = 2000;    // brute force only gets the first this many rays
+    double m_MinSeconds = 0.1;         // per timing trial
+    int m_Trials = 5;
+};
+
+// What both sides of a comparison said about one ray.
+struct Answer
+{
+    bool m_Hit = false;
+    size_t m_Triangle = 0;
+    Real m_ParamT = 0;
+    Real m_EdgeDistance = 1; // smallest barycentric weight of the hit (0 on an edge)
+};
+
+// Counts of the per-ray comparison of two implementations.
+struct Agreement
+{
+    size_t m_Rays = 0;
+    size_t m_Disagree = 0;
+    // Answers that differ only where single and double precision may legitimately
+    // differ: a hit within 1e-4 (barycentric) of an edge, or t within 1e-4 of the
+    // ray's ends. Reported, not counted as disagreement.
+    size_t m_EdgeCases = 0;
+
+    bool ok() const { return m_Disagree == 0; }
+};
+
+constexpr Real kEdge = 1e-4;
+
+bool nearlyEqualT(Real a, Real b) { return std::fabs(a - b) <= 1e-4 * std::max(Real(1), std::fabs(a)); }
+
+void compare(const Answer &a, const Answer &b, const BenchRay &ray, Agreement &out)
+{
+    out.m_Rays++;
+    if (a.m_Hit == b.m_Hit && (!a.m_Hit || nearlyEqualT(a.m_ParamT, b.m_ParamT)))
+        return;
+    auto nearEnd = [&ray](const Answer &x) {
+        return x.m_Hit && (std::fabs(x.m_ParamT - ray.m_TMin) <= kEdge * std::max(Real(1), ray.m_TMin) ||
+                           std::fabs(x.m_ParamT - ray.m_TMax) <= kEdge * std::max(Real(1), ray.m_TMax));
+    };
+    const bool edgy = (a.m_Hit && a.m_EdgeDistance < kEdge) || (b.m_Hit && b.m_EdgeDistance < kEdge) ||
+                      nearEnd(a) || nearEnd(b);
+    (edgy ? out.m_EdgeCases : out.m_Disagree)++;
+}
+
+// ---- the answers of each implementation, for the agreement check -------------------
+
+Answer bvhAnswer(const BvhMesh &bvh, const BenchRay &ray)
+{
+    Answer a;
+    BvhHit hit;
+    a.m_Hit = bvh.nearestHit(ray.m_Ray, ray.m_TMin, ray.m_TMax, hit);
+    if (a.m_Hit) {
+        const Triangle &t = bvh.triangles()[hit.m_Triangle];
+        TriangleIntersection isect;
+        intersectTriangle(ray.m_Ray, t.m_Vertices[0], t.m_Vertices[1], t.m_Vertices[2], ray.m_TMin,
+                          ray.m_TMax, isect);
+        a.m_Triangle = hit.m_Triangle;
+        a.m_ParamT = hit.m_ParamT;
+        a.m_EdgeDistance = std::min({isect.m_Alpha, isect.m_Beta, isect.m_Gamma});
+    }
+    return a;
+}
+
+Answer embreeAnswer(const EmbreeMesh &embree, const BenchRay &ray)
+{
+    Answer a;
+    EmbreeHit hit;
+    a.m_Hit = embree.nearestHit(ray, hit);
+    if (a.m_Hit) {
+        a.m_Triangle = hit.m_Triangle;
+        a.m_ParamT = hit.m_ParamT;
+        a.m_EdgeDistance = std::min({Real(1) - hit.m_U - hit.m_V, Real(hit.m_U), Real(hit.m_V)});
+    }
+    return a;
+}
+
+Agreement compareWithEmbree(const RaySet &set, const BvhMesh &bvh, const EmbreeMesh &embree)
+{
+    Agreement agreement;
+    for (const BenchRay &ray : set.m_Rays) {
+        if (set.m_AnyHit) {
+            const bool a = bvh.shadowHit(ray.m_Ray, ray.m_TMin, ray.m_TMax);
+            const bool b = embree.occluded(ray);
+            if (a == b) {
+                agreement.m_Rays++;
+                continue;
+            }
+            // Which blockers made the difference: the nearest ones tell.
+            compare(bvhAnswer(bvh, ray), embreeAnswer(embree, ray), ray, agreement);
+        } else {
+            compare(bvhAnswer(bvh, ray), embreeAnswer(embree, ray), ray, agreement);
+        }
+    }
+    return agreement;
+}
+
+// Brute force must give exactly what the BVH gives: the same t and the same triangle
+// (the hit record of the same Triangle::hit call, so the same position and normal).
+Agreement compareWithBruteForce(const RaySet &set, size_t count, const BvhMesh &bvh,
+                                const TriangleMesh &brute)
+{
+    Agreement agreement;
+    for (size_t i = 0; i < count; i++) {
+        const BenchRay &ray = set.m_Rays[i];
+        agreement.m_Rays++;
+        bool same;
+        if (set.m_AnyHit) {
+            same = bvh.shadowHit(ray.m_Ray, ray.m_TMin, ray.m_TMax) ==
+                   brute.shadowHit(ray.m_Ray, ray.m_TMin, ray.m_TMax);
+        } else {
+            HitRecord a, b;
+            const bool ha = bvh.hit(ray.m_Ray, ray.m_TMin, ray.m_TMax, a);
+            const bool hb = brute.hit(ray.m_Ray, ray.m_TMin, ray.m_TMax, b);
+            same = ha == hb && (!ha || (a.m_ParamT == b.m_ParamT && a.m_HitPos == b.m_HitPos &&
+                                        a.m_Normal == b.m_Normal));
+        }
+        if (!same)
+            agreement.m_Disagree++;
+    }
+    return agreement;
+}
+
+// ---- timing ----------------------------------------------------------------------
+
+volatile size_t g_Sink; // keeps the compiler from dropping the work
+
+double bvhMrays(const RaySet &set, const BvhMesh &bvh, const Settings &s)
+{
+    const double secs = bestSecondsPerPass([&] {
+        size_t hits = 0;
+        BvhHit hit;
+        for (const BenchRay &r : set.m_Rays)
+            hits += set.m_AnyHit ? bvh.shadowHit(r.m_Ray, r.m_TMin, r.m_TMax)
+                                 : bvh.nearestHit(r.m_Ray, r.m_TMin, r.m_TMax, hit);
+        g_Sink = hits;
+    }, s.m_MinSeconds, s.m_Trials);
+    return set.m_Rays.size() / secs / 1e6;
+}
+
+double embreeMrays(const RaySet &set, const EmbreeMesh &embree, const Settings &s)
+{
+    const double secs = bestSecondsPerPass([&] {
+        size_t hits = 0;
+        EmbreeHit hit;
+        for (const BenchRay &r : set.m_Rays)
+            hits += set.m_AnyHit ? embree.occluded(r) : embree.nearestHit(r, hit);
+        g_Sink = hits;
+    }, s.m_MinSeconds, s.m_Trials);
+    return set.m_Rays.size() / secs / 1e6;
+}
+
+double bruteMrays(const RaySet &set, size_t count, const TriangleMesh &brute)
+{
+    const double secs = bestSecondsPerPass([&] {
+        size_t hits = 0;
+        HitRecord rec;
+        for (size_t i = 0; i < count; i++) {
+            const BenchRay &r = set.m_Rays[i];
+            hits += set.m_AnyHit ? brute.shadowHit(r.m_Ray, r.m_TMin, r.m_TMax)
+                                 : brute.hit(r.m_Ray, r.m_TMin, r.m_TMax, rec);
+        }
+        g_Sink = hits;
+    }, 0, 1);
+    return count / secs / 1e6;
+}
+
+// ---- reporting -------------------------------------------------------------------
+
+struct Row
+{
+    Row(std::string mesh, std::string rays, std::string impl)
+        : m_Mesh(std::move(mesh)), m_Rays(std::move(rays)), m_Impl(std::move(impl))
+    {
+    }
+
+    std::string m_Mesh, m_Rays, m_Impl;
+    size_t m_NumRays = 0;
+    double m_Mrays = 0;
+    double m_VsEmbree = NAN; // NAN: no Embree
+    double m_BuildMs = NAN;
+    double m_BytesPerTriangle = NAN;
+    Agreement m_Agreement;
+    std::string m_Note;
+};
+
+std::string fixed(double x, int decimals)
+{
+    if (std::isnan(x))
+        return "na";
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.*f", decimals, x);
+    return buf;
+}
+
+void printTableHeader()
+{
+    std::printf("\n%-8s %-10s %-6s %8s %9s %9s %9s %8s %-6s %s\n", "mesh", "rays", "impl", "rays#",
+                "Mrays/s", "vs_embree", "build_ms", "B/tri", "agree", "note");
+}
+
+// Mrays/s with three significant digits at least (brute force is far below 1).
+std::string mrays(double x) { return fixed(x, x >= 1 ? 3 : x >= 0.01 ? 4 : 6); }
+
+void printRow(const Row &r)
+{
+    std::printf("%-8s %-10s %-6s %8zu %9s %9s %9s %8s %-6s %s\n", r.m_Mesh.c_str(), r.m_Rays.c_str(),
+                r.m_Impl.c_str(), r.m_NumRays, mrays(r.m_Mrays).c_str(), fixed(r.m_VsEmbree, 4).c_str(),
+                fixed(r.m_BuildMs, 1).c_str(), fixed(r.m_BytesPerTriangle, 1).c_str(),
+                r.m_Agreement.ok() ? "yes" : "NO", r.m_Note.c_str());
+}
+
+void printScriptLine(const Row &r)
+{
+    std::printf("bench: mesh=%s rays=%s impl=%s mrays=%s vs_embree=%s build_ms=%s agree=%d\n",
+                r.m_Mesh.c_str(), r.m_Rays.c_str(), r.m_Impl.c_str(), mrays(r.m_Mrays).c_str(),
+                fixed(r.m_VsEmbree, r.m_VsEmbree < 0.01 ? 6 : 2).c_str(), fixed(r.m_BuildMs, 1).c_str(), r.m_Agreement.ok() ? 1 : 0);
+}
+
+std::string agreementNote(const Agreement &a, const char *against)
+{
+    std::string note = "vs " + std::string(against) + ": " + std::to_string(a.m_Rays) + " rays";
+    if (a.m_Disagree)
+        note += ", " + std::to_string(a.m_Disagree) + " DIFFER";
+    if (a.m_EdgeCases)
+        note += ", " + std::to_string(a.m_EdgeCases) + " edge cases";
+    return note;
+}
+
+// ---- the tracing benchmark ---------------------------------------------------------
+
+std::vector<Row> benchMesh(const BenchMesh &mesh, const Settings &s)
+{
+    const size_t nTris = mesh.m_Triangles.size();
+    std::printf("mesh %s: %zu triangles: building ...\n", mesh.m_Name.c_str(), nTris);
+    std::fflush(stdout);
+
+    std::unique_ptr<BvhMesh> bvh;
+    double bvhBuildMs = INFINITY;
+    for (int i = 0; i < 3; i++) { // the best of three builds
+        std::vector<Triangle> triangles = mesh.m_Triangles; // the scene builder moves them in too
+        bvh.reset();
+        bvhBuildMs = std::min(bvhBuildMs, millisecondsOf([&] {
+            bvh = std::make_unique<BvhMesh>(std::move(triangles));
+        }));
+    }
+    std::unique_ptr<EmbreeMesh> embree;
+    double embreeBuildMs = NAN;
+    if (EmbreeMesh::available()) {
+        embreeBuildMs = INFINITY;
+        for (int i = 0; i < 3; i++) {
+            embree.reset();
+            embree = std::make_unique<EmbreeMesh>(mesh.m_Data);
+            embreeBuildMs = std::min(embreeBuildMs, embree->buildMs());
+        }
+    }
+    std::unique_ptr<TriangleMesh> brute;
+    if (mesh.m_Small)
+        brute = std::make_unique<TriangleMesh>(mesh.m_Triangles);
+
+    const RaySet primary = primaryRays(s.m_Width, s.m_Height);
+    const RaySet sets[] = {primary, shadowRays(primary, *bvh, vec3(2, 3, 4)),
+                           incoherentRays(mesh.m_Data, s.m_Incoherent, 12345)};
+
+    std::vector<Row> rows;
+    for (const RaySet &set : sets) {
+        Row b(mesh.m_Name, set.m_Name, "bvh");
+        b.m_NumRays = set.m_Rays.size();
+        b.m_Mrays = bvhMrays(set, *bvh, s);
+        b.m_BuildMs = bvhBuildMs;
+        b.m_BytesPerTriangle = double(bvh->memoryBytes()) / nTris;
+        if (embree) {
+            Row e(mesh.m_Name, set.m_Name, "embree");
+            e.m_NumRays = set.m_Rays.size();
+            e.m_Mrays = embreeMrays(set, *embree, s);
+            e.m_VsEmbree = 1;
+            e.m_BuildMs = embreeBuildMs;
+            e.m_BytesPerTriangle = double(embree->memoryBytes()) / nTris;
+            b.m_VsEmbree = b.m_Mrays / e.m_Mrays;
+            b.m_Agreement = e.m_Agreement = compareWithEmbree(set, *bvh, *embree);
+            b.m_Note = agreementNote(b.m_Agreement, "embree");
+            e.m_Note = "build x" + fixed(bvhBuildMs / embreeBuildMs, 2) + " (bvh/embree)";
+            rows.push_back(b);
+            rows.push_back(e);
+        } else {
+            b.m_Note = "embree: not installed";
+            rows.push_back(b);
+        }
+        if (brute) {
+            const size_t count = std::min(s.m_BruteForceRays, set.m_Rays.size());
+            Row f(mesh.m_Name, set.m_Name, "brute");
+            f.m_NumRays = count;
+            f.m_Mrays = bruteMrays(set, count, *brute);
+            if (embree)
+                f.m_VsEmbree = f.m_Mrays / rows[rows.size() - 1].m_Mrays;
+            f.m_BuildMs = 0;
+            f.m_BytesPerTriangle = 0;
+            f.m_Agreement = compareWithBruteForce(set, count, *bvh, *brute);
+            f.m_Note = "bvh is x" + fixed(b.m_Mrays / f.m_Mrays, 0) + " faster; " +
+                       agreementNote(f.m_Agreement, "bvh");
+            rows.push_back(f);
+        }
+        for (size_t i = rows.size() - (brute ? 1 : 0) - (embree ? 2 : 1); i < rows.size(); i++)
+            printRow(rows[i]);
+        std::fflush(stdout);
+    }
+    return rows;
+}
+
+// ---- two-thread render scaling -------------------------------------------------------
+
+// A Phong bunny with a shadow on a floor, through the BVH.
+std::string writeRenderScene(const std::string &meshPath)
+{
+    const std::string path = (std::filesystem::temp_directory_path() / "raylab_bench_scene.cfg").string();
+    std::ofstream f(path);
+    f << "camera { position = (0.9, 0.9, 2.6); target = (0, -0.05, 0); fov = 30; }\n"
+         "image { width = 640; height = 480; }\n"
+         "point_light { position = (-2, 3, 2); intensity = (0.9, 0.9, 0.9); }\n"
+         "triangle_mesh {\n"
+         "  phong_material { ambient = (0.2, 0.4, 0.2); diffuse = (0.5, 1, 0.5); specular = (0, 1, 0); shininess = 32; };\n"
+         "  shading_type = smooth;\n"
+         "  accelerator = bvh;\n"
+         "  filename = \"" << meshPath << "\";\n"
+         "}\n"
+         "triangle { v0 = (-3, -0.5, -3); v1 = (-3, -0.5, 3); v2 = (3, -0.5, 3); phong_material { diffuse = (0.7, 0.7, 0.7); }; }\n"
+         "triangle { v0 = (-3, -0.5, -3); v1 = (3, -0.5, 3); v2 = (3, -0.5, -3); phong_material { diffuse = (0.7, 0.7, 0.7); }; }\n";
+    return path;
+}
+
+void benchRenderScaling(const std::string &meshPath, const Settings &s)
+{
+    const Scene scene = loadScene(writeRenderScene(meshPath));
+    Image images[2];
+    double secs[2];
+    for (int threads = 1; threads <= 2; threads++) {
+        RenderOptions options;
+        options.m_Threads = threads;
+        options.m_ShowProgress = false;
+        secs[threads - 1] = bestWallSeconds([&] { images[threads - 1] = render(scene, options); }, s.m_Trials);
+    }
+    const bool identical = images[0].m_Pixels == images[1].m_Pixels;
+    const double speedup = secs[0] / secs[1];
+    std::printf("\nrender %dx%d, %s (BVH, Phong, shadows): 1 thread %.1f ms, 2 threads %.1f ms: "
+                "x%.2f, images %s (hardware threads: %u)\n",
+                scene.m_Image.m_Width, scene.m_Image.m_Height,
+                std::filesystem::path(meshPath).filename().c_str(), 1e3 * secs[0], 1e3 * secs[1], speedup,
+                identical ? "identical" : "DIFFER", std::thread::hardware_concurrency());
+    std::printf("bench: render threads=2 speedup=%.2f identical=%d\n", speedup, identical ? 1 : 0);
+}
+
+// The first three fields of /proc/loadavg (Linux), or "unknown": how busy the
+// machine was, which the two-thread render timing depends on.
+std::string loadAverage()
+{
+    std::ifstream f("/proc/loadavg");
+    std::string one, five, fifteen;
+    if (!(f >> one >> five >> fifteen))
+        return "unknown";
+    return one + " " + five + " " + fifteen;
+}
+
+} // namespace
+
+int main(int argc, char **argv)
+{
+    Settings s;
+    std::string only;          // --mesh NAME: only that mesh in the tracing part
+    std::set<std::string> parts; // --part NAME (repeatable): only those parts
+    for (int i = 1; i < argc; i++) {
+        if (std::strcmp(argv[i], "--quick") == 0) {
+            s = Settings{128, 128, 128 * 128, 200, 0.02, 2};
+        } else if (std::strcmp(argv[i], "--mesh") == 0 && i + 1 < argc) {
+            only = argv[++i];
+        } else if (std::strcmp(argv[i], "--part") == 0 && i + 1 < argc) {
+            parts.insert(argv[++i]);
+        } else {
+            std::fprintf(stderr, "usage: raylab_bench [--quick] [--mesh bunny|dragon|buddha|torus1m] "
+                                 "[--part tracing|render|loaders]...\n");
+            return 2;
+        }
+    }
+    auto wanted = [&parts](const char *part) { return parts.empty() || parts.count(part) > 0; };
+    const std::string shared = RAYLAB_SHARED_MODELS_DIR;
+    std::printf("raylab_bench: one thread for rays and builds; same rays for every implementation\n");
+    std::printf("embree: %s\n", EmbreeMesh::available() ? "Embree 3, threads=1" : "not installed, skipped");
+    std::printf("tinyobjloader: %s\n", tinyObjAvailable() ? "installed" : "not installed, skipped");
+    std::printf("machine: %u hardware threads; load average (1, 5, 15 min): %s\n",
+                std::thread::hardware_concurrency(), loadAverage().c_str());
+    std::printf("models: %s%s\n", shared.c_str(),
+                std::filesystem::exists(shared) ? "" : " (not found: the scanned meshes are skipped)");
+
+    std::vector<Row> rows;
+    for (const BenchMesh &mesh : wanted("tracing") ? loadBenchMeshes(shared) : std::vector<BenchMesh>{}) {
+        if (!only.empty() && mesh.m_Name != only)
+            continue;
+        printTableHeader();
+        for (Row &r : benchMesh(mesh, s))
+            rows.push_back(std::move(r));
+        std::printf("\n");
+    }
+    std::printf("\n");
+    for (const Row &r : rows)
+        printScriptLine(r);
+
+    if (wanted("render")) {
+        const std::string bunny = (std::filesystem::path(shared) / "stanford-bunny.obj").string();
+        benchRenderScaling(std::filesystem::exists(bunny) ? bunny : std::string(RAYLAB_SOURCE_DIR) + "/models/bunny.obj", s);
+    }
+    if (wanted("loaders"))
+        benchLoaders(shared, s.m_Trials);
+    std::printf("\nload average at the end: %s\n", loadAverage().c_str());
+
+    bool allAgree = true;
+    for (const Row &r : rows)
+        allAgree = allAgree && r.m_Agreement.ok();
+    std::printf("\n%s\n", allAgree ? "all implementations agree on every ray" : "DISAGREEMENT: see the rows marked NO");
+    return allAgree ? 0 : 1;
+}

@@ -1,0 +1,84 @@
+# The grader's untrusted-code core: the sandbox, the probe (the one program that runs
+# a submission's code) and the client the hidden tests use to ask it questions.
+
+# raylab_sandbox: runs a program with limits, isolated where bubblewrap works.
+add_library(raylab_sandbox STATIC sandbox/Sandbox.cpp sandbox/SandboxChild.cpp)
+target_include_directories(raylab_sandbox PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(raylab_sandbox PRIVATE ${RAYLAB_WARNINGS})
+
+# The request/answer encoding, shared by the client and every probe.
+add_library(raylab_probe_protocol STATIC probe/ProbeProtocol.cpp)
+target_include_directories(raylab_probe_protocol PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(raylab_probe_protocol PUBLIC raylab_framework)
+target_compile_options(raylab_probe_protocol PRIVATE ${RAYLAB_WARNINGS})
+
+# raylab_probe_client: ProbeClient, for the hidden tests.
+add_library(raylab_probe_client STATIC probe/ProbeClient.cpp)
+target_link_libraries(raylab_probe_client PUBLIC raylab_probe_protocol raylab_framework raylab_sandbox)
+target_compile_options(raylab_probe_client PRIVATE ${RAYLAB_WARNINGS})
+
+# raylab_add_probe(<name> <dir>): probe_<name>, the probe built around the assignment
+# files (TriangleMesh.cpp, MeshLoader.cpp, Triangle.cpp) found in <dir>.
+function(raylab_add_probe name dir)
+  set(sources ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/probe/probe_main.cpp)
+  foreach(f ${RAYLAB_ASSIGNMENT_FILES})
+    list(APPEND sources ${dir}/${f})
+  endforeach()
+  add_executable(probe_${name} ${sources})
+  target_link_libraries(probe_${name} PRIVATE raylab_probe_protocol raylab_framework)
+  target_compile_options(probe_${name} PRIVATE ${RAYLAB_WARNINGS})
+endfunction()
+
+raylab_add_probe(student ${CMAKE_SOURCE_DIR}/student/assignment)
+# The grader's own checks need the reference solution; a deployed grader (the
+# Gradescope package) has none and builds only what grading needs.
+set(RAYLAB_HAVE_SOLUTION FALSE)
+if("solution" IN_LIST RAYLAB_IMPLEMENTATIONS)
+  set(RAYLAB_HAVE_SOLUTION TRUE)
+  raylab_add_probe(solution ${CMAKE_SOURCE_DIR}/solution)
+endif()
+
+if(RAYLAB_HAVE_SOLUTION)
+# ---------------------------------------------------------------------------
+# Self-tests: the sandbox's limits and the client, against purpose-written
+# misbehaving programs (tests/evil) and the solution's and skeleton's probes.
+
+set(RAYLAB_EVIL_DIR ${CMAKE_BINARY_DIR}/grader-evil)
+
+# The misbehaving programs are built without sanitizers, whose run-time reserves
+# terabytes of address space and so cannot start under a memory limit.
+function(raylab_add_evil name source)
+  add_executable(${name} tests/evil/${source})
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${RAYLAB_EVIL_DIR}
+                                           COMPILE_OPTIONS "${RAYLAB_WARNINGS}" LINK_OPTIONS "")
+  target_compile_definitions(${name} PRIVATE ${ARGN})
+  list(APPEND RAYLAB_EVIL_TARGETS ${name})
+  set(RAYLAB_EVIL_TARGETS ${RAYLAB_EVIL_TARGETS} PARENT_SCOPE)
+endfunction()
+
+set(RAYLAB_EVIL_TARGETS)
+raylab_add_evil(misbehave misbehave.cpp)
+raylab_add_evil(probe_exit_in_static_init probe_exit_in_static_init.cpp)
+raylab_add_evil(probe_garbage_answer probe_garbage_answer.cpp)
+raylab_add_evil(probe_short_answer probe_short_answer.cpp)
+raylab_add_evil(probe_kills_parent probe_kills_parent.cpp)
+raylab_add_evil(probe_spins probe_misbehaves.cpp PROBE_SPINS)
+raylab_add_evil(probe_allocates probe_misbehaves.cpp PROBE_ALLOCATES)
+raylab_add_evil(probe_floods probe_misbehaves.cpp PROBE_FLOODS)
+
+add_executable(grader_self_tests tests/sandbox_test.cpp tests/probe_client_test.cpp)
+target_link_libraries(grader_self_tests PRIVATE raylab_probe_client raylab_sandbox GTest::gtest GTest::gtest_main)
+target_compile_options(grader_self_tests PRIVATE ${RAYLAB_WARNINGS})
+target_compile_definitions(grader_self_tests PRIVATE
+  RAYLAB_EVIL_DIR="${RAYLAB_EVIL_DIR}"
+  RAYLAB_PROBE_SOLUTION="$<TARGET_FILE:probe_solution>"
+  RAYLAB_PROBE_STUDENT="$<TARGET_FILE:probe_student>")
+add_dependencies(grader_self_tests probe_solution probe_student ${RAYLAB_EVIL_TARGETS})
+
+gtest_discover_tests(grader_self_tests TEST_PREFIX "grader." DISCOVERY_TIMEOUT 60)
+endif()
+
+# Image comparison and the HTML report; the hidden tests; the grading program.
+add_subdirectory(imgdiff)
+add_subdirectory(hidden_tests)
+add_subdirectory(grade)

@@ -1,0 +1,52 @@
+// 課題 2: MeshLoader::computeSmoothNormals (スムースシェーディングのための頂点法線)
+// Assignment 2: MeshLoader::computeSmoothNormals (vertex normals for smooth shading)
+#include "geometry/MeshLoader.h"
+
+#include <vector>
+
+using std::vector;
+
+void MeshLoader::computeSmoothNormals(int nVerts, const vec3 *verts,
+    vec3 *normals, int nTris, const unsigned int *tris) const
+{
+    vec3 *faceNormals = new vec3[ nTris ]; // 各三角形の面法線ベクトルを格納
+    // 各頂点について、その頂点を含む三角形のインデックスを格納
+    vector<int> *vertexFace = new vector<int>[ nVerts ];
+
+    // computing face normals and areas
+    for (int tri=0; tri<nTris; tri++)
+    {
+        // BEGIN ASSIGNMENT face-normals
+        const unsigned int i0 = tris[3*tri], i1 = tris[3*tri+1], i2 = tris[3*tri+2];
+        vec3 n = glm::cross(verts[i1] - verts[i0], verts[i2] - verts[i0]);
+        const Real len = glm::length(n);
+        if (len > 0)
+            n /= len;
+        faceNormals[tri] = n;
+        vertexFace[i0].push_back(tri);
+        vertexFace[i1].push_back(tri);
+        vertexFace[i2].push_back(tri);
+        // END ASSIGNMENT face-normals
+    }
+
+    // computing vertex normals by averaging face normals
+    for (int v=0; v<nVerts; v++)
+    {
+        // BEGIN ASSIGNMENT vertex-normals
+        if (vertexFace[v].empty()) {
+            normals[v] = vec3(0);
+            continue;
+        }
+        // 隣接する面の法線の平均
+        vec3 avg(0);
+        for (int f : vertexFace[v])
+            avg += faceNormals[f];
+        avg /= (Real)vertexFace[v].size();
+        const Real len = glm::length(avg);
+        normals[v] = len > 0 ? avg / len : vec3(0);
+        // END ASSIGNMENT vertex-normals
+    }
+
+    delete [] faceNormals;
+    delete [] vertexFace;
+}

@@ -1,0 +1,36 @@
+// 課題 3: Triangle::hit で法線ベクトルとテクスチャ座標を補間する (フォンシェーディング)
+// Assignment 3: interpolate normals and texture coordinates in Triangle::hit (Phong shading)
+#include "geometry/Triangle.h"
+
+#include "geometry/TriangleIntersection.h"
+
+bool Triangle::hit(const Ray &r, Real tmin, Real tmax, HitRecord &record) const
+{
+    // レイと三角形の交差判定 (「三角形とレイの交差判定」で作ったもの)
+    // The ray-triangle test itself (from the chapter on ray-triangle intersection).
+    TriangleIntersection isect;
+    if (!intersectTriangle(r, m_Vertices[0], m_Vertices[1], m_Vertices[2], tmin, tmax, isect))
+        return false;
+
+    // 重心座標 (alpha, beta, gamma): 交点 p = alpha*v0 + beta*v1 + gamma*v2
+    // Barycentric coordinates of the hit point p = alpha*v0 + beta*v1 + gamma*v2.
+    const Real alpha = isect.m_Alpha;
+    const Real beta = isect.m_Beta;
+    const Real gamma = isect.m_Gamma;
+
+    record.m_ParamT = isect.m_ParamT;
+    record.m_HitPos = r.at(isect.m_ParamT);
+    record.m_pMaterial = m_pMaterial;
+
+    // BEGIN ASSIGNMENT Triangle::hit
+    // float で補間
+    const float a = (float)alpha, b = (float)beta, c = (float)gamma;
+    const glm::vec3 n = a * glm::vec3(m_Normals[0]) + b * glm::vec3(m_Normals[1]) + c * glm::vec3(m_Normals[2]);
+    const float len = glm::length(n);
+    record.m_Normal = len > 0.0f ? vec3(n / len) : faceNormal();
+    const glm::vec2 uv = a * glm::vec2(m_Texcoords[0]) + b * glm::vec2(m_Texcoords[1]) + c * glm::vec2(m_Texcoords[2]);
+    record.m_Texcoord = vec2(uv);
+    // END ASSIGNMENT Triangle::hit
+
+    return true;
+}

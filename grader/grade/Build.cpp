@@ -1,0 +1,147 @@
+#include "Build.h"
+
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include "GraderConfig.h"
+#include "Submission.h"
+#include "sandbox/Sandbox.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::vector<std::string> split(const std::string &text, char sep)
+{
+    std::vector<std::string> parts;
+    std::stringstream in(text);
+    for (std::string part; std::getline(in, part, sep);)
+        if (!part.empty())
+            parts.push_back(part);
+    return parts;
+}
+
+// A link-list entry: a library file becomes its staged copy, a flag stays as it is.
+std::string stagedLib(const std::string &entry, const std::string &inputsDir)
+{
+    if (entry.empty() || entry[0] == '-')
+        return entry;
+    return (fs::path(inputsDir) / "lib" / fs::path(entry).filename()).string();
+}
+
+// Runs one compiler command in the sandbox; appends its output to log.
+bool runCompiler(std::vector<std::string> argv, const std::string &srcDir,
+                 const std::string &buildDir, const std::string &inputsDir, std::string &log)
+{
+    SandboxSpec spec;
+    spec.m_Argv = std::move(argv);
+    spec.m_ReadOnlyPaths = {inputsDir, srcDir};
+    spec.m_WritableDir = buildDir;
+    spec.m_Environment = {"PATH=/usr/bin:/bin", "TMPDIR=/tmp", "LC_ALL=C"};
+    spec.m_Limits.m_CpuSeconds = 120;
+    spec.m_Limits.m_WallSeconds = 180;
+    spec.m_Limits.m_MemoryBytes = size_t(3) << 30;
+    spec.m_Limits.m_MaxFileBytes = size_t(256) << 20;
+    spec.m_Limits.m_MaxOutputBytes = size_t(32) << 10;
+    const SandboxResult r = runSandboxed(spec);
+    log += r.m_Output;
+    if (r.m_Status != SandboxResult::Status::Exited)
+        log += "\n[the compiler " + r.describe() + "]\n";
+    return r.exitedCleanly();
+}
+
+std::string readFile(const fs::path &p)
+{
+    std::ifstream in(p, std::ios::binary);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
+} // namespace
+
+std::string checkSource(const std::string &fileName, const std::string &text)
+{
+    static const std::regex include(R"(^\s*#\s*(include|include_next|embed)\s*[<"]([^>"]*)[>"])");
+    static const std::regex embed(R"(^\s*#\s*embed\b)");
+    std::istringstream in(text);
+    int lineNo = 0;
+    for (std::string line; std::getline(in, line);) {
+        lineNo++;
+        const std::string where = fileName + ":" + std::to_string(lineNo) + ": ";
+        std::smatch m;
+        if (std::regex_search(line, m, include)) {
+            const std::string path = m[2];
+            if (m[1] != "include")
+                return where + "#" + std::string(m[1]) + " is not allowed";
+            if (!path.empty() && (path[0] == '/' || path.find("..") != std::string::npos))
+                return where + "#include \"" + path + "\" is not allowed: include framework "
+                               "headers such as \"geometry/TriangleMesh.h\" or standard headers only";
+        } else if (std::regex_search(line, embed)) {
+            return where + "#embed is not allowed";
+        }
+        if (line.find("incbin") != std::string::npos)
+            return where + "assembler .incbin is not allowed";
+    }
+    return "";
+}
+
+void stageBuildInputs(const std::string &inputsDir)
+{
+    const fs::path framework = fs::path(inputsDir) / "framework";
+    for (const auto &e : fs::recursive_directory_iterator(config::kFrameworkDir)) {
+        if (!e.is_regular_file() || e.path().extension() != ".h")
+            continue;
+        const fs::path dest = framework / fs::relative(e.path(), config::kFrameworkDir);
+        fs::create_directories(dest.parent_path());
+        fs::copy_file(e.path(), dest, fs::copy_options::overwrite_existing);
+    }
+    fs::create_directories(fs::path(inputsDir) / "lib");
+    for (const char *list : {config::kProbeLibs, config::kRaytracerLibs})
+        for (const std::string &entry : split(list, ';'))
+            if (entry[0] != '-')
+                fs::copy_file(entry, stagedLib(entry, inputsDir), fs::copy_options::overwrite_existing);
+}
+
+BuildResult buildSubmission(const std::string &srcDir, const std::string &buildDir,
+                            const std::string &inputsDir)
+{
+    BuildResult result;
+    fs::create_directories(buildDir);
+    std::vector<std::string> flags = split(config::kCompileFlags, ';');
+    flags.push_back("-I" + (fs::path(inputsDir) / "framework").string());
+    std::vector<std::string> objects;
+    bool ok = true;
+    for (const std::string &file : assignmentFiles()) {
+        const fs::path src = fs::path(srcDir) / file;
+        const std::string refused = checkSource(file, readFile(src));
+        if (!refused.empty()) {
+            result.m_Log += refused + "\n";
+            ok = false;
+            continue;
+        }
+        const std::string obj = (fs::path(buildDir) / (file + ".o")).string();
+        std::vector<std::string> argv = {config::kCompiler};
+        argv.insert(argv.end(), flags.begin(), flags.end());
+        argv.insert(argv.end(), {"-c", src.string(), "-o", obj});
+        ok = runCompiler(argv, srcDir, buildDir, inputsDir, result.m_Log) && ok;
+        objects.push_back(obj);
+    }
+    if (!ok)
+        return result;
+
+    auto link = [&](const std::string &out, const char *libs) {
+        std::vector<std::string> argv = {config::kCompiler, "-o", out};
+        argv.insert(argv.end(), objects.begin(), objects.end());
+        for (const std::string &lib : split(libs, ';'))
+            argv.push_back(stagedLib(lib, inputsDir));
+        return runCompiler(argv, srcDir, buildDir, inputsDir, result.m_Log);
+    };
+    result.m_ProbePath = (fs::path(buildDir) / "probe").string();
+    result.m_RaytracerPath = (fs::path(buildDir) / "raytracer").string();
+    result.m_Ok = link(result.m_ProbePath, config::kProbeLibs) &&
+                  link(result.m_RaytracerPath, config::kRaytracerLibs);
+    return result;
+}

@@ -1,0 +1,34 @@
+# raylab_grade: the grading of one submission or a class.
+
+# What a submission's three files are linked with: the probe's main and protocol, or the
+# raytracer's main, then the pristine framework (built once, here).
+add_library(raylab_probe_main STATIC ${CMAKE_SOURCE_DIR}/grader/probe/probe_main.cpp)
+target_link_libraries(raylab_probe_main PUBLIC raylab_probe_protocol raylab_framework)
+target_compile_options(raylab_probe_main PRIVATE ${RAYLAB_WARNINGS})
+add_library(raylab_app_main STATIC ${CMAKE_SOURCE_DIR}/student/framework/app/main.cpp)
+target_link_libraries(raylab_app_main PUBLIC raylab_framework)
+target_compile_options(raylab_app_main PRIVATE ${RAYLAB_WARNINGS})
+
+set(sanitize_flags "")
+if(RAYLAB_SANITIZE)
+  set(sanitize_flags ";-fsanitize=address,undefined")
+endif()
+set(RAYLAB_SUBMISSION_COMPILE_FLAGS
+    "-std=c++17;-O2;-Wall;-Wextra;-I${GLM_INCLUDE_DIR};-I${FAST_FLOAT_INCLUDE_DIR}${sanitize_flags}")
+set(libs_tail "$<TARGET_FILE:raylab_framework>;-lstb;-pthread${sanitize_flags}")
+set(RAYLAB_PROBE_LINK
+    "$<TARGET_FILE:raylab_probe_main>;$<TARGET_FILE:raylab_probe_protocol>;${libs_tail}")
+set(RAYLAB_RAYTRACER_LINK "$<TARGET_FILE:raylab_app_main>;${libs_tail}")
+set(RAYLAB_HIDDEN_TESTS "$<TARGET_FILE:hidden_tests>")
+configure_file(GraderConfig.h.in ${CMAKE_CURRENT_BINARY_DIR}/GraderConfig.h.in2 @ONLY)
+file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/GraderConfig.h
+     INPUT ${CMAKE_CURRENT_BINARY_DIR}/GraderConfig.h.in2)
+
+add_executable(raylab_grade grade_main.cpp Grade.cpp Class.cpp Build.cpp Submission.cpp
+                            Rubric.cpp TrustedRun.cpp)
+target_include_directories(raylab_grade PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
+target_link_libraries(raylab_grade PRIVATE raylab_sandbox raylab_imgdiff nlohmann_json::nlohmann_json
+                                           Threads::Threads)
+target_compile_options(raylab_grade PRIVATE ${RAYLAB_WARNINGS})
+# Everything a grading run links or runs is built with the grader.
+add_dependencies(raylab_grade raylab_probe_main raylab_app_main raylab_framework hidden_tests)

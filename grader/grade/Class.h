@@ -1,0 +1,13 @@
+// Grading a whole class: every submission in its own grader process, several at once.
+#pragma once
+
+#include <string>
+
+#include "Grade.h"
+
+// Grades every folder and archive directly inside classDir into
+// options.m_OutDir/<name>/ with up to jobs graders at once (self: this program's
+// path), then writes options.m_OutDir/gradebook.csv. One submission's failure never
+// stops or changes the others. Returns 0 when every submission was graded, else 1.
+int gradeClass(const std::string &classDir, const GradeOptions &options, int jobs,
+               const std::string &self);

@@ -1,0 +1,87 @@
+// raylab_grade: grades one submission, or a whole class.
+//
+//   raylab_grade --submission DIR|ARCHIVE --out DIR [--lang en|ja] [--threads N] [--quiet]
+//   raylab_grade --class DIR --out DIR [--jobs N] [--lang en|ja]
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <exception>
+#include <string>
+
+#include "Class.h"
+#include "Grade.h"
+
+namespace {
+
+const char *kUsage =
+    "usage: raylab_grade --submission DIR|ARCHIVE --out DIR [--lang en|ja] [--threads N] [--quiet]\n"
+    "       raylab_grade --class DIR --out DIR [--jobs N] [--lang en|ja]\n"
+    "\n"
+    "Grades a submission (a folder or a .zip/.tar.gz holding any of TriangleMesh.cpp,\n"
+    "MeshLoader.cpp, Triangle.cpp) against the pristine framework: hidden tests, grading\n"
+    "renders compared with the references. Writes OUT/results.json (Gradescope's schema)\n"
+    "and OUT/report.html. With --class, grades every folder and archive in DIR into\n"
+    "OUT/<name>/ and writes OUT/gradebook.csv.\n"
+    "\n"
+    "Exit status: 0 when grading completed (whatever the score), 1 when the grader failed,\n"
+    "2 for bad arguments. The feedback language is --lang, else 'ja' when LANG starts with ja.\n";
+
+[[noreturn]] void usage(const std::string &message)
+{
+    std::fprintf(stderr, "raylab_grade: %s\n\n%s", message.c_str(), kUsage);
+    std::exit(2);
+}
+
+} // namespace
+
+int main(int argc, char **argv)
+{
+    GradeOptions o;
+    std::string classDir;
+    int jobs = 1;
+    const char *lang = std::getenv("LANG");
+    if (lang && std::strncmp(lang, "ja", 2) == 0)
+        o.m_Lang = "ja";
+    for (int i = 1; i < argc; i++) {
+        const std::string a = argv[i];
+        auto next = [&]() -> std::string {
+            if (i + 1 >= argc)
+                usage(a + " needs a value");
+            return argv[++i];
+        };
+        if (a == "--submission")
+            o.m_Submission = next();
+        else if (a == "--class")
+            classDir = next();
+        else if (a == "--out")
+            o.m_OutDir = next();
+        else if (a == "--lang")
+            o.m_Lang = next();
+        else if (a == "--jobs")
+            jobs = std::atoi(next().c_str());
+        else if (a == "--threads")
+            o.m_RenderThreads = std::atoi(next().c_str());
+        else if (a == "--quiet" || a == "-q")
+            o.m_Quiet = true;
+        else if (a == "--help" || a == "-h") {
+            std::fputs(kUsage, stdout);
+            return 0;
+        } else
+            usage("unknown argument '" + a + "'");
+    }
+    if (o.m_Lang != "en" && o.m_Lang != "ja")
+        usage("--lang must be en or ja");
+    if (o.m_OutDir.empty() || (o.m_Submission.empty() == classDir.empty()))
+        usage("give --out and exactly one of --submission and --class");
+    if (jobs < 1)
+        usage("--jobs must be at least 1");
+    try {
+        if (!classDir.empty())
+            return gradeClass(classDir, o, jobs, argv[0]);
+        gradeSubmission(o);
+        return 0;
+    } catch (const std::exception &e) {
+        std::fprintf(stderr, "raylab_grade: %s\n", e.what());
+        return 1;
+    }
+}

@@ -1,0 +1,221 @@
+#include "probe/ProbeClient.h"
+
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <stdexcept>
+
+#include "probe/ProbeProtocol.h"
+#include "sandbox/Sandbox.h"
+
+namespace {
+
+// At most this much of the submission's output goes into a failure message.
+constexpr size_t kTailLines = 15;
+constexpr size_t kTailBytes = 2000;
+
+std::string lastLines(const std::string &output)
+{
+    size_t start = output.size() > kTailBytes ? output.size() - kTailBytes : 0;
+    size_t end = output.size();
+    while (end > start && output[end - 1] == '\n')
+        end--;
+    size_t lines = 0;
+    for (size_t i = end; i > start; i--) {
+        if (output[i - 1] == '\n' && ++lines == kTailLines) {
+            start = i;
+            break;
+        }
+    }
+    return output.substr(start, end - start);
+}
+
+// "TriangleMesh::hit on 12 triangles and 5 rays"
+std::string whatWasAsked(const ProbeRequest &request)
+{
+    const auto plural = [](size_t n, const char *word) {
+        return std::to_string(n) + " " + word + (n == 1 ? "" : "s");
+    };
+    std::string text = std::string("your ") + probeFunctionName(request.m_Kind) + " on ";
+    if (request.m_Kind == ProbeQueryKind::SmoothNormals)
+        return text + plural(request.m_Vertices.size(), "vertex") + " and " +
+               plural(request.m_Indices.size() / 3, "triangle");
+    return text + plural(request.m_Triangles.size(), "triangle") + " and " +
+           plural(request.m_Queries.size(), "ray");
+}
+
+SandboxLimits sandboxLimits(const ProbeLimits &limits)
+{
+    SandboxLimits sandbox;
+    sandbox.m_CpuSeconds = limits.m_CpuSeconds;
+    sandbox.m_WallSeconds = limits.m_WallSeconds;
+    sandbox.m_MemoryBytes = limits.m_MemoryBytes;
+    sandbox.m_MaxOutputBytes = limits.m_MaxOutputBytes;
+#if defined(__SANITIZE_ADDRESS__)
+    // AddressSanitizer reserves terabytes of address space at start-up, which
+    // RLIMIT_AS refuses; the probes of a sanitizer build run without a memory limit.
+    sandbox.m_MemoryBytes = 0;
+#endif
+    return sandbox;
+}
+
+ProbeFailure::Kind failureKind(SandboxResult::Status status)
+{
+    using Status = SandboxResult::Status;
+    switch (status) {
+    case Status::TimedOut:
+    case Status::CpuLimit: return ProbeFailure::Kind::TimedOut;
+    case Status::MemoryLimit: return ProbeFailure::Kind::MemoryLimit;
+    case Status::OutputLimit: return ProbeFailure::Kind::OutputLimit;
+    default: return ProbeFailure::Kind::Crashed;
+    }
+}
+
+[[noreturn]] void fail(ProbeFailure::Kind kind, const std::string &what, const std::string &output)
+{
+    std::string message = what;
+    const std::string tail = lastLines(output);
+    if (!tail.empty())
+        message += "\nThe last lines it printed:\n" + tail;
+    throw ProbeFailure(kind, message, tail);
+}
+
+// The probe did not end with an answer: say how it ended.
+[[noreturn]] void failRun(const SandboxResult &result, const std::string &asked)
+{
+    if (result.m_Status == SandboxResult::Status::Exited)
+        fail(ProbeFailure::Kind::Crashed,
+             "While running " + asked + ", the program exited without answering (exit status " +
+                 std::to_string(result.m_ExitCode) + "). Does the code call exit()?",
+             result.m_Output);
+    fail(failureKind(result.m_Status), "While running " + asked + ", the program " + result.describe() + ".",
+         result.m_Output);
+}
+
+[[noreturn]] void failNotBuilt(const ProbeRequest &request, const std::string &probePath)
+{
+    std::string message = "The submission's code was not built, so " +
+                          std::string(probeFunctionName(request.m_Kind)) + " could not be tested.";
+    if (!probePath.empty())
+        message += " (no program " + probePath + ")";
+    throw ProbeFailure(ProbeFailure::Kind::NotBuilt, message);
+}
+
+void validate(const ProbeRequest &request)
+{
+    for (const TriangleSpec &t : request.m_Triangles) {
+        if (t.m_Material < HitAnswer::kNullMaterial)
+            throw std::invalid_argument("ProbeClient: material ids are >= 0, or -1 for none");
+    }
+    if (request.m_Indices.size() % 3 != 0)
+        throw std::invalid_argument("ProbeClient: smoothNormals needs 3 indices per triangle");
+    for (unsigned int index : request.m_Indices) {
+        if (index >= request.m_Vertices.size())
+            throw std::invalid_argument("ProbeClient: vertex index " + std::to_string(index) + " out of range");
+    }
+}
+
+} // namespace
+
+TriangleSpec TriangleSpec::flat(const vec3 &v0, const vec3 &v1, const vec3 &v2, int material)
+{
+    TriangleSpec t;
+    t.m_Vertices[0] = v0;
+    t.m_Vertices[1] = v1;
+    t.m_Vertices[2] = v2;
+    // As the framework's Triangle(v0, v1, v2, material) computes it.
+    const vec3 n = glm::cross(v1 - v0, v2 - v0);
+    const Real length = glm::length(n);
+    const vec3 face = length > 0 ? n / length : vec3(0);
+    for (vec3 &normal : t.m_Normals)
+        normal = face;
+    t.m_Texcoords[0] = vec2(0, 0);
+    t.m_Texcoords[1] = vec2(1, 0);
+    t.m_Texcoords[2] = vec2(0, 1);
+    t.m_Material = material;
+    return t;
+}
+
+ProbeClient::ProbeClient(std::string probePath) : m_ProbePath(std::move(probePath))
+{
+    if (m_ProbePath.empty()) {
+        const char *fromEnvironment = std::getenv("RAYLAB_PROBE");
+        m_ProbePath = fromEnvironment ? fromEnvironment : "";
+    }
+}
+
+std::string ProbeClient::sandboxDescription()
+{
+    const ProbeLimits defaults;
+    return ::sandboxDescription(sandboxLimits(defaults));
+}
+
+ProbeAnswer ProbeClient::ask(const ProbeRequest &request) const
+{
+    validate(request);
+    m_LastOutput.clear();
+    struct stat st {};
+    if (m_ProbePath.empty() || stat(m_ProbePath.c_str(), &st) != 0 || !S_ISREG(st.st_mode))
+        failNotBuilt(request, m_ProbePath);
+
+    SandboxSpec spec;
+    spec.m_Argv = {m_ProbePath};
+    spec.m_Stdin = encodeProbeRequest(request);
+    spec.m_AnswerPipe = true;
+    spec.m_Limits = sandboxLimits(m_Limits);
+    const SandboxResult result = runSandboxed(spec);
+    m_LastOutput = result.m_Output;
+
+    const std::string asked = whatWasAsked(request);
+    if (!result.exitedCleanly() || result.m_Answer.empty())
+        failRun(result, asked);
+    try {
+        return decodeProbeAnswer(result.m_Answer, request);
+    } catch (const ProbeProtocolError &error) {
+        fail(ProbeFailure::Kind::BadAnswer,
+             "While running " + asked + ", the program sent back something that is not an answer (" +
+                 error.what() + "). Does the code write to file descriptor 3, or overwrite memory it does not own?",
+             result.m_Output);
+    }
+}
+
+std::vector<HitAnswer> ProbeClient::meshHit(const std::vector<TriangleSpec> &triangles,
+                                            const std::vector<RayQuery> &queries) const
+{
+    ProbeRequest request;
+    request.m_Kind = ProbeQueryKind::MeshHit;
+    request.m_Triangles = triangles;
+    request.m_Queries = queries;
+    return ask(request).m_Hits;
+}
+
+std::vector<bool> ProbeClient::meshShadowHit(const std::vector<TriangleSpec> &triangles,
+                                             const std::vector<RayQuery> &queries) const
+{
+    ProbeRequest request;
+    request.m_Kind = ProbeQueryKind::MeshShadowHit;
+    request.m_Triangles = triangles;
+    request.m_Queries = queries;
+    return ask(request).m_Blocked;
+}
+
+std::vector<HitAnswer> ProbeClient::triangleHit(const TriangleSpec &triangle,
+                                                const std::vector<RayQuery> &queries) const
+{
+    ProbeRequest request;
+    request.m_Kind = ProbeQueryKind::TriangleHit;
+    request.m_Triangles = {triangle};
+    request.m_Queries = queries;
+    return ask(request).m_Hits;
+}
+
+std::vector<vec3> ProbeClient::smoothNormals(const std::vector<vec3> &vertices,
+                                             const std::vector<unsigned int> &indices) const
+{
+    ProbeRequest request;
+    request.m_Kind = ProbeQueryKind::SmoothNormals;
+    request.m_Vertices = vertices;
+    request.m_Indices = indices;
+    return ask(request).m_Normals;
+}

@@ -1,0 +1,95 @@
+// Runs an untrusted program with limits, and makes sure nothing it started is left
+// running afterwards.
+//
+// Two levels of protection, chosen at run time:
+//  - bubblewrap (bwrap), where this machine allows user namespaces: no network, its
+//    own PID/IPC/UTS/mount namespaces, only /usr and the given paths visible, a
+//    private /tmp, a read-only root;
+//  - rlimits only, otherwise.
+// In both, the program gets resource limits (setrlimit), a clean environment, no file
+// descriptors but stdin/stdout/stderr (and fd 3 for an answer), and, when the grader
+// runs as root, a throwaway user id of its own (so that the process limit applies,
+// files only root may read stay unreadable, and it cannot signal anyone else).
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+// Limits; 0 means none. CPU time, memory and file size are per process. RLIMIT_NPROC
+// counts every thread of a user: as root, each run has a user id of its own, so the
+// limit is the run's alone; otherwise it is the grader's user's thread count at the
+// start plus m_MaxProcesses, shared by the runs in progress.
+struct SandboxLimits
+{
+    double m_CpuSeconds = 10;                     // CPU time of each process (RLIMIT_CPU)
+    double m_WallSeconds = 20;                    // wall-clock time of the whole run
+    size_t m_MemoryBytes = size_t(1) << 30;       // address space of each process (RLIMIT_AS); 0: none
+    int m_MaxProcesses = 32;                      // processes and threads (RLIMIT_NPROC); see above
+    size_t m_MaxFileBytes = size_t(64) << 20;     // size of any file written (RLIMIT_FSIZE)
+    size_t m_MaxOutputBytes = size_t(64) << 10;   // stdout + stderr together
+    size_t m_MaxAnswerBytes = size_t(256) << 20;  // what arrives on fd 3
+};
+
+struct SandboxSpec
+{
+    std::vector<std::string> m_Argv;          // m_Argv[0]: the program (a path, or a name looked up in /usr/bin, /bin)
+    std::vector<std::string> m_ReadOnlyPaths; // host paths visible read-only at the same path inside
+                                              // (as root: they, and m_Argv[0], must be open to other users)
+    std::string m_WritableDir;                // visible read-write and the working directory; may be empty
+    std::string m_Stdin;                      // everything the program reads on stdin
+    bool m_AnswerPipe = false;                // fd 3: a pipe for the program's answer, kept apart from its output
+    std::vector<std::string> m_Environment;   // "NAME=value" entries added to (or replacing) the clean
+                                              // environment's PATH, LANG, TMPDIR and HOME
+    bool m_AllowBubblewrap = true;            // false: rlimits only, even where bubblewrap works
+    SandboxLimits m_Limits;
+};
+
+struct SandboxResult
+{
+    enum class Status {
+        Exited,      // ended by itself: m_ExitCode
+        Signaled,    // killed by signal m_Signal (a crash)
+        TimedOut,    // killed at the wall-clock limit
+        CpuLimit,    // killed at the CPU-time limit
+        MemoryLimit, // died for want of memory under the memory limit
+        OutputLimit, // killed for printing (or answering) more than allowed
+        FileLimit,   // killed for writing a file larger than allowed
+        StartFailed, // never ran: m_Error says why
+    };
+
+    Status m_Status = Status::StartFailed;
+    int m_ExitCode = -1;     // for Exited
+    int m_Signal = 0;        // for Signaled (and the signal behind the limits); under bubblewrap, an
+                             // exit status 128 + N counts as signal N (bwrap reports signals so)
+    std::string m_Output;    // stdout and stderr interleaved, capped, with a note where cut
+    std::string m_Answer;    // what the program wrote to fd 3
+    double m_WallSeconds = 0;
+    double m_CpuSeconds = 0; // user + system time of all the run's processes together
+    std::string m_Error;     // for StartFailed: what went wrong
+    bool m_StrayProcesses = false; // some process of the run could not be killed (never seen so far)
+    SandboxLimits m_Limits;  // the limits it ran under (for describe())
+    bool m_UsedBubblewrap = false;
+    bool m_AnswerTooLarge = false; // OutputLimit because of fd 3, not stdout/stderr
+
+    bool exitedCleanly() const { return m_Status == Status::Exited && m_ExitCode == 0; }
+
+    // One readable line, e.g. "killed after 20.0 s (wall-clock limit)",
+    // "crashed with SIGSEGV (segmentation fault: an invalid memory access)",
+    // "exceeded the memory limit of 1024 MiB".
+    std::string describe() const;
+};
+
+// Runs spec.m_Argv in the sandbox and waits until it and everything it started are gone.
+// Never throws for anything the program does; StartFailed when it could not be started.
+SandboxResult runSandboxed(const SandboxSpec &spec);
+
+// Whether bubblewrap works here (probed once by running /bin/true in it). The
+// environment variable RAYLAB_SANDBOX=rlimits turns it off.
+bool bubblewrapAvailable();
+
+// Why bubblewrap is not available ("" when it is).
+std::string bubblewrapUnavailableReason();
+
+// One line saying which protections hold on this machine under these limits.
+std::string sandboxDescription(const SandboxLimits &limits = SandboxLimits());

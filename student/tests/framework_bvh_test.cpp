@@ -1,0 +1,585 @@
+// Tests of the BVH (accel/Bvh.h): its answers against brute force, and its structure.
+//
+// The reference is a brute-force loop over intersectTriangle written here, not
+// TriangleMesh::hit (an assignment function, unfinished in the skeleton). It keeps
+// the nearest hit, and on a tie the lowest triangle index, like any front-to-back
+// loop that only accepts strictly nearer hits. The BVH must find the same triangle at
+// the same t for every ray: random rays, camera rays, rays aimed exactly at vertices
+// and edge midpoints, rays along the axes, rays leaving the surface, shadow rays.
+//
+// Framework tests: they pass with the skeleton too. Triangle::hit (assignment code)
+// is only relied on for what the skeleton already does: t, position and material.
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <limits>
+#include <random>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "accel/Bvh.h"
+#include "geometry/MeshLoader.h"
+#include "geometry/TriangleIntersection.h"
+#include "geometry/TriangleMesh.h"
+#include "material/DebugMaterials.h"
+#include "scene/SceneBuilder.h"
+
+#ifndef RAYLAB_SHARED_MODELS_DIR
+#define RAYLAB_SHARED_MODELS_DIR "../shared/models"
+#endif
+
+namespace
+{
+
+constexpr Real kInf = std::numeric_limits<Real>::infinity();
+constexpr Real kPi = 3.14159265358979323846;
+
+struct TestRay
+{
+    Ray m_Ray;
+    Real m_TMin = 0;
+    Real m_TMax = kInf;
+};
+
+// ---- the reference -------------------------------------------------------------------
+
+struct Nearest
+{
+    bool m_Hit = false;
+    size_t m_Index = 0;
+    Real m_ParamT = 0;
+};
+
+Nearest bruteForceNearest(const std::vector<Triangle> &tris, const TestRay &ray)
+{
+    Nearest best;
+    Real tmax = ray.m_TMax;
+    for (size_t i = 0; i < tris.size(); i++) {
+        const vec3 *v = tris[i].m_Vertices;
+        TriangleIntersection isect;
+        // tmax shrinks to the best t: only strictly nearer hits replace it.
+        if (intersectTriangle(ray.m_Ray, v[0], v[1], v[2], ray.m_TMin, tmax, isect)) {
+            tmax = isect.m_ParamT;
+            best = {true, i, isect.m_ParamT};
+        }
+    }
+    return best;
+}
+
+// ---- meshes ----------------------------------------------------------------------------
+
+// Triangles with a distinct material each (never used for shading), so that a
+// HitRecord's m_pMaterial tells which triangle Triangle::hit was called on.
+struct TaggedMesh
+{
+    std::string m_Name;
+    std::vector<PseudoNormalColorMaterial> m_Tags;
+    std::vector<Triangle> m_Triangles;
+
+    TaggedMesh(std::string name, std::vector<Triangle> triangles)
+        : m_Name(std::move(name)), m_Tags(triangles.size()), m_Triangles(std::move(triangles))
+    {
+        for (size_t i = 0; i < m_Triangles.size(); i++)
+            m_Triangles[i].m_pMaterial = &m_Tags[i];
+    }
+    TaggedMesh(const TaggedMesh &) = delete; // the tags are pointed at
+
+    size_t indexOf(const Material *m) const
+    {
+        return static_cast<size_t>(static_cast<const PseudoNormalColorMaterial *>(m) - m_Tags.data());
+    }
+};
+
+std::vector<Triangle> fromMeshData(const MeshData &mesh)
+{
+    return MeshLoader().makeTriangles(mesh, ShadingType::Flat, nullptr);
+}
+
+// An n x n grid of unit squares in the plane z = 0, two triangles each: every edge
+// and vertex is shared, and every box is flat in z.
+std::vector<Triangle> flatGrid(int n)
+{
+    MeshData m;
+    for (int y = 0; y <= n; y++)
+        for (int x = 0; x <= n; x++)
+            m.m_Positions.emplace_back(x, y, 0);
+    for (int y = 0; y < n; y++)
+        for (int x = 0; x < n; x++) {
+            const unsigned a = unsigned(y * (n + 1) + x), b = a + 1, c = a + unsigned(n) + 2, d = a + unsigned(n) + 1;
+            m.m_Indices.insert(m.m_Indices.end(), {a, b, c, a, c, d});
+        }
+    return fromMeshData(m);
+}
+
+// A latitude-longitude sphere: fans of thin triangles meet at the poles.
+std::vector<Triangle> uvSphere(int rings, int sectors)
+{
+    MeshData m;
+    for (int i = 0; i <= rings; i++) {
+        const Real theta = kPi * i / rings;
+        for (int j = 0; j < sectors; j++) {
+            const Real phi = 2 * kPi * j / sectors;
+            m.m_Positions.emplace_back(std::sin(theta) * std::cos(phi), std::cos(theta), std::sin(theta) * std::sin(phi));
+        }
+    }
+    for (int i = 0; i < rings; i++)
+        for (int j = 0; j < sectors; j++) {
+            const unsigned a = unsigned(i * sectors + j), b = unsigned(i * sectors + (j + 1) % sectors);
+            const unsigned c = b + unsigned(sectors), d = a + unsigned(sectors);
+            m.m_Indices.insert(m.m_Indices.end(), {a, c, b, a, d, c}); // degenerate at the poles
+        }
+    return fromMeshData(m);
+}
+
+// Random triangles of every size, overlapping, with exact duplicates (ties at the
+// same t: the lower index must win), zero-area ones and long slivers.
+std::vector<Triangle> triangleSoup(size_t count, unsigned seed)
+{
+    std::mt19937_64 rng(seed);
+    std::uniform_real_distribution<Real> u(-1, 1);
+    std::vector<Triangle> tris;
+    while (tris.size() < count) {
+        const vec3 c(u(rng), u(rng), u(rng));
+        const Real size = std::pow(10.0, -2.5 + 2.5 * (u(rng) + 1) / 2); // 0.003 .. 1
+        const vec3 a = c + size * vec3(u(rng), u(rng), u(rng));
+        const vec3 b = c + size * vec3(u(rng), u(rng), u(rng));
+        vec3 d = c + size * vec3(u(rng), u(rng), u(rng));
+        switch (tris.size() % 20) {
+        case 0: d = a + (b - a) * 0.5; break;                 // collinear: zero area
+        case 1: d = b; break;                                 // two equal vertices
+        case 2: d = a + (b - a) * 3.0 + vec3(0, 0, 1e-6); break; // a sliver
+        default: break;
+        }
+        tris.emplace_back(a, b, d, nullptr);
+        if (tris.size() % 25 == 0 && tris.size() < count)
+            tris.push_back(tris[tris.size() / 2]); // an exact duplicate of an earlier one
+    }
+    return tris;
+}
+
+// Axis-aligned triangles (flat boxes in one axis) on a lattice, as in voxel meshes.
+std::vector<Triangle> axisAlignedFaces(int n)
+{
+    std::vector<Triangle> tris;
+    for (int i = 0; i < n; i++)
+        for (int j = 0; j < n; j++) {
+            const Real x = i * 0.25, y = j * 0.25;
+            tris.emplace_back(vec3(x, y, 0), vec3(x + 0.25, y, 0), vec3(x, y + 0.25, 0), nullptr);
+            tris.emplace_back(vec3(x, 0, y), vec3(x, 0, y + 0.25), vec3(x + 0.25, 0, y), nullptr);
+            tris.emplace_back(vec3(0.5, x, y), vec3(0.5, x + 0.25, y), vec3(0.5, x, y + 0.25), nullptr);
+        }
+    return tris;
+}
+
+std::vector<Triangle> translated(std::vector<Triangle> tris, const vec3 &by)
+{
+    for (Triangle &t : tris)
+        for (vec3 &v : t.m_Vertices)
+            v += by;
+    return tris;
+}
+
+// ---- rays --------------------------------------------------------------------------------
+
+struct Bounds
+{
+    vec3 m_Lo{kInf}, m_Hi{-kInf};
+
+    explicit Bounds(const std::vector<Triangle> &tris)
+    {
+        for (const Triangle &t : tris)
+            for (const vec3 &v : t.m_Vertices) {
+                m_Lo = glm::min(m_Lo, v);
+                m_Hi = glm::max(m_Hi, v);
+            }
+    }
+    vec3 centre() const { return (m_Lo + m_Hi) * Real(0.5); }
+    Real radius() const { return glm::length(m_Hi - m_Lo) * Real(0.5); }
+};
+
+class RayMaker
+{
+public:
+    RayMaker(const std::vector<Triangle> &tris, unsigned seed) : m_Tris(tris), m_Bounds(tris), m_Rng(seed) {}
+
+    // From a point outside the mesh towards a random point of its box; a third of
+    // them with a random finite [tmin, tmax] window.
+    void random(size_t n, std::vector<TestRay> &out)
+    {
+        for (size_t i = 0; i < n; i++) {
+            const vec3 from = outside();
+            const vec3 to = m_Bounds.m_Lo + (m_Bounds.m_Hi - m_Bounds.m_Lo) * vec3(unit(), unit(), unit());
+            TestRay r{Ray(from, (to - from) * (0.1 + 3 * unit())), 0, kInf};
+            if (i % 3 == 0) {
+                r.m_TMin = 0.5 * unit();
+                r.m_TMax = r.m_TMin + 2 * unit();
+            }
+            out.push_back(r);
+        }
+    }
+
+    // Through the pixels of a w x h camera looking at the centre from outside.
+    void camera(int w, int h, std::vector<TestRay> &out)
+    {
+        const vec3 eye = m_Bounds.centre() + 2.5 * m_Bounds.radius() * glm::normalize(vec3(0.3, 0.4, 1));
+        const vec3 forward = glm::normalize(m_Bounds.centre() - eye);
+        const vec3 right = glm::normalize(glm::cross(forward, vec3(0, 1, 0)));
+        const vec3 up = glm::cross(right, forward);
+        for (int y = 0; y < h; y++)
+            for (int x = 0; x < w; x++) {
+                const Real sx = (x + 0.5) / w - 0.5, sy = (y + 0.5) / h - 0.5;
+                out.push_back({Ray(eye, forward + 0.9 * (sx * right + sy * up)), 0, kInf});
+            }
+    }
+
+    // Aimed exactly at a vertex, an edge midpoint or the centroid of a random
+    // triangle, from outside; every fourth along a coordinate axis (direction
+    // components exactly 0).
+    void features(size_t n, std::vector<TestRay> &out)
+    {
+        for (size_t i = 0; i < n; i++) {
+            const Triangle &t = pick();
+            const int k = int(i % 3);
+            vec3 target;
+            switch ((i / 3) % 3) {
+            case 0: target = t.m_Vertices[k]; break;
+            case 1: target = (t.m_Vertices[k] + t.m_Vertices[(k + 1) % 3]) * Real(0.5); break;
+            default: target = (t.m_Vertices[0] + t.m_Vertices[1] + t.m_Vertices[2]) / Real(3); break;
+            }
+            if (i % 4 == 3) {
+                vec3 dir(0);
+                const int axis = int((i / 4) % 3);
+                dir[axis] = (i / 12) % 2 ? 1 : -1;
+                const Real back = 2 * m_Bounds.radius() + 1;
+                out.push_back({Ray(target - back * dir, dir), 0, kInf});
+            } else {
+                const vec3 from = outside();
+                out.push_back({Ray(from, target - from), 0, kInf});
+            }
+        }
+    }
+
+    // From random points on the surface in random directions (tmin 0 for some, so
+    // that the triangle the ray starts on competes at t near 0).
+    void fromSurface(size_t n, std::vector<TestRay> &out)
+    {
+        for (size_t i = 0; i < n; i++)
+            out.push_back({Ray(onSurface(), direction()), i % 4 == 0 ? 0 : 1e-7, kInf});
+    }
+
+    // From surface points to a light outside: t in (eps, 1 - eps), as shadow rays are.
+    void shadow(size_t n, std::vector<TestRay> &out)
+    {
+        const vec3 light = m_Bounds.centre() + 3 * m_Bounds.radius() * vec3(0.5, 0.7, 0.5);
+        for (size_t i = 0; i < n; i++) {
+            const vec3 from = onSurface();
+            out.push_back({Ray(from, light - from), 1e-6, 1 - 1e-6});
+        }
+    }
+
+private:
+    Real unit() { return std::uniform_real_distribution<Real>(0, 1)(m_Rng); }
+    vec3 direction()
+    {
+        const Real z = 2 * unit() - 1, phi = 2 * kPi * unit(), s = std::sqrt(std::max(Real(0), 1 - z * z));
+        return vec3(s * std::cos(phi), s * std::sin(phi), z);
+    }
+    vec3 outside() { return m_Bounds.centre() + (1.5 + unit()) * (m_Bounds.radius() + 1e-3) * direction(); }
+    const Triangle &pick() { return m_Tris[std::uniform_int_distribution<size_t>(0, m_Tris.size() - 1)(m_Rng)]; }
+    vec3 onSurface()
+    {
+        const Triangle &t = pick();
+        Real b = unit(), c = unit();
+        if (b + c > 1) {
+            b = 1 - b;
+            c = 1 - c;
+        }
+        return (1 - b - c) * t.m_Vertices[0] + b * t.m_Vertices[1] + c * t.m_Vertices[2];
+    }
+
+    const std::vector<Triangle> &m_Tris;
+    Bounds m_Bounds;
+    std::mt19937_64 m_Rng;
+};
+
+std::vector<TestRay> allKindsOfRays(const std::vector<Triangle> &tris, size_t perKind, unsigned seed)
+{
+    RayMaker make(tris, seed);
+    std::vector<TestRay> rays;
+    make.random(perKind, rays);
+    const int side = static_cast<int>(std::sqrt(double(perKind)));
+    make.camera(side, side, rays);
+    make.features(perKind, rays);
+    make.fromSurface(perKind, rays);
+    make.shadow(perKind, rays);
+    return rays;
+}
+
+// ---- the comparison -------------------------------------------------------------------------
+
+// For every ray: nearestHit (triangle and t), hit (the HitRecord of the same triangle
+// at the same t) and shadowHit (whether anything is hit) against brute force.
+void expectSameAsBruteForce(const TaggedMesh &mesh, const std::vector<TestRay> &rays)
+{
+    const auto start = std::chrono::steady_clock::now();
+    const BvhMesh bvh(mesh.m_Triangles);
+    size_t hits = 0, wrong = 0;
+    for (size_t i = 0; i < rays.size(); i++) {
+        const TestRay &ray = rays[i];
+        const Nearest expected = bruteForceNearest(mesh.m_Triangles, ray);
+        BvhHit got;
+        const bool gotHit = bvh.nearestHit(ray.m_Ray, ray.m_TMin, ray.m_TMax, got);
+        HitRecord rec;
+        const bool recHit = bvh.hit(ray.m_Ray, ray.m_TMin, ray.m_TMax, rec);
+        const bool blocked = bvh.shadowHit(ray.m_Ray, ray.m_TMin, ray.m_TMax);
+
+        bool ok = gotHit == expected.m_Hit && recHit == expected.m_Hit && blocked == expected.m_Hit;
+        if (ok && expected.m_Hit)
+            ok = got.m_Triangle == expected.m_Index && got.m_ParamT == expected.m_ParamT &&
+                 mesh.indexOf(rec.m_pMaterial) == expected.m_Index && rec.m_ParamT == expected.m_ParamT &&
+                 rec.m_HitPos == ray.m_Ray.at(expected.m_ParamT);
+        hits += expected.m_Hit;
+        if (!ok && ++wrong <= 5) {
+            ADD_FAILURE() << mesh.m_Name << ": ray " << i << " (origin " << ray.m_Ray.m_Origin.x << ", "
+                          << ray.m_Ray.m_Origin.y << ", " << ray.m_Ray.m_Origin.z << "; direction "
+                          << ray.m_Ray.m_Direction.x << ", " << ray.m_Ray.m_Direction.y << ", "
+                          << ray.m_Ray.m_Direction.z << "; t in " << ray.m_TMin << " .. " << ray.m_TMax
+                          << "): brute force " << (expected.m_Hit ? "hits triangle " + std::to_string(expected.m_Index) : "misses")
+                          << " at t = " << expected.m_ParamT << "; the BVH "
+                          << (gotHit ? "hits triangle " + std::to_string(got.m_Triangle) : "misses") << " at t = "
+                          << got.m_ParamT << " (hit(): " << recHit << ", shadowHit(): " << blocked << ")";
+        }
+    }
+    EXPECT_EQ(wrong, 0u) << mesh.m_Name << ": " << wrong << " of " << rays.size() << " rays differ";
+    const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::printf("  %s: %zu triangles, %zu rays (%zu hit), all compared with brute force in %.2f s\n",
+                mesh.m_Name.c_str(), mesh.m_Triangles.size(), rays.size(), hits, secs);
+}
+
+void expectSameAsBruteForce(const std::string &name, std::vector<Triangle> tris, size_t raysPerKind,
+                            unsigned seed = 1)
+{
+    const TaggedMesh mesh(name, std::move(tris));
+    expectSameAsBruteForce(mesh, allKindsOfRays(mesh.m_Triangles, raysPerKind, seed));
+}
+
+std::filesystem::path sharedModel(const char *file) { return std::filesystem::path(RAYLAB_SHARED_MODELS_DIR) / file; }
+
+// ---- agreement with brute force ---------------------------------------------------------------
+
+TEST(framework_BvhAgreement, FlatGridThroughSharedEdgesAndVertices)
+{
+    expectSameAsBruteForce("flat grid 40x40", flatGrid(40), 10000);
+}
+
+TEST(framework_BvhAgreement, SphereWithPoleFans)
+{
+    expectSameAsBruteForce("uv sphere 40x80", uvSphere(40, 80), 6000);
+}
+
+TEST(framework_BvhAgreement, TriangleSoupWithDuplicatesAndDegenerates)
+{
+    expectSameAsBruteForce("triangle soup", triangleSoup(3000, 7), 6000);
+}
+
+TEST(framework_BvhAgreement, AxisAlignedFaces)
+{
+    expectSameAsBruteForce("axis-aligned faces", axisAlignedFaces(12), 8000);
+}
+
+TEST(framework_BvhAgreement, FarFromTheOrigin)
+{
+    // Coordinates near 1e4: float box bounds are coarse there, and must still hold.
+    expectSameAsBruteForce("sphere at 1e4", translated(uvSphere(20, 40), vec3(1e4, -2e4, 3e3)), 4000);
+}
+
+TEST(framework_BvhAgreement, LabModels)
+{
+    for (const char *file : {"bunny.obj", "teapot.obj", "torus.obj"}) {
+        const std::filesystem::path path = std::filesystem::path(RAYLAB_MODELS_DIR) / file;
+        if (!std::filesystem::exists(path))
+            continue;
+        expectSameAsBruteForce(file, fromMeshData(MeshLoader().read(path.string())), 4000, 3);
+    }
+}
+
+// The scanned meshes: fewer rays (brute force over ~50,000 triangles is the cost), and
+// a patch of the bunny with many rays (real scanned geometry, cheaper to check).
+TEST(framework_BvhAgreement, ScannedMeshes)
+{
+    const std::filesystem::path bunny = sharedModel("stanford-bunny.obj");
+    const std::filesystem::path dragon = sharedModel("dragon_vrip_res3.ply");
+    if (!std::filesystem::exists(bunny) || !std::filesystem::exists(dragon))
+        GTEST_SKIP() << "no " << bunny << " or " << dragon << " (RAYLAB_SHARED_MODELS_DIR): "
+                     << "the scanned meshes are not checked";
+    expectSameAsBruteForce("stanford bunny", fromMeshData(MeshLoader().read(bunny.string())), 300, 11);
+    expectSameAsBruteForce("dragon", fromMeshData(MeshLoader().read(dragon.string())), 300, 12);
+
+    // The bunny's triangles within a sphere around a point of its surface.
+    std::vector<Triangle> all = fromMeshData(MeshLoader().read(bunny.string()));
+    const vec3 centre = all[all.size() / 3].m_Vertices[0];
+    std::vector<Triangle> patch;
+    for (const Triangle &t : all)
+        if (glm::length(t.m_Vertices[0] - centre) < 0.02)
+            patch.push_back(t);
+    ASSERT_GT(patch.size(), 1000u);
+    expectSameAsBruteForce("bunny patch", std::move(patch), 8000, 13);
+}
+
+// ---- small and odd cases -------------------------------------------------------------------------
+
+TEST(framework_Bvh, EmptyMeshIsNeverHit)
+{
+    const BvhMesh bvh({});
+    HitRecord rec;
+    EXPECT_FALSE(bvh.hit(Ray(vec3(0), vec3(0, 0, -1)), 0, kInf, rec));
+    EXPECT_FALSE(bvh.shadowHit(Ray(vec3(0), vec3(0, 0, -1)), 0, kInf));
+    EXPECT_EQ(bvh.numNodes(), 0u);
+}
+
+TEST(framework_Bvh, OneTriangle)
+{
+    const BvhMesh bvh({Triangle(vec3(0, 0, 0), vec3(1, 0, 0), vec3(0, 1, 0), nullptr)});
+    BvhHit hit;
+    ASSERT_TRUE(bvh.nearestHit(Ray(vec3(0.25, 0.25, 1), vec3(0, 0, -1)), 0, kInf, hit));
+    EXPECT_EQ(hit.m_Triangle, 0u);
+    EXPECT_EQ(hit.m_ParamT, 1.0);
+    // The open interval: t = 1 exactly is outside (0, 1).
+    EXPECT_FALSE(bvh.nearestHit(Ray(vec3(0.25, 0.25, 1), vec3(0, 0, -1)), 0, 1, hit));
+    EXPECT_FALSE(bvh.shadowHit(Ray(vec3(0.25, 0.25, 1), vec3(0, 0, -1)), 1, kInf));
+    EXPECT_FALSE(bvh.nearestHit(Ray(vec3(2, 2, 1), vec3(0, 0, -1)), 0, kInf, hit));
+}
+
+TEST(framework_Bvh, TiesGoToTheLowestIndex)
+{
+    // The same triangle three times, and a ray through the shared edge of a quad.
+    const Triangle t(vec3(0, 0, 0), vec3(1, 0, 0), vec3(0, 1, 0), nullptr);
+    std::vector<Triangle> tris(40, Triangle(vec3(5, 5, 5), vec3(6, 5, 5), vec3(5, 6, 5), nullptr));
+    tris[17] = tris[3] = tris[29] = t;
+    tris[8] = Triangle(vec3(1, 0, 0), vec3(1, 1, 0), vec3(0, 1, 0), nullptr);
+    const BvhMesh bvh(tris);
+    BvhHit hit;
+    ASSERT_TRUE(bvh.nearestHit(Ray(vec3(0.2, 0.2, 1), vec3(0, 0, -1)), 0, kInf, hit));
+    EXPECT_EQ(hit.m_Triangle, 3u);
+    ASSERT_TRUE(bvh.nearestHit(Ray(vec3(0.5, 0.5, 1), vec3(0, 0, -1)), 0, kInf, hit));
+    EXPECT_EQ(hit.m_Triangle, 3u); // (0.5, 0.5) is on the edge both 3 and 8 have
+}
+
+TEST(framework_Bvh, TrianglesWithNonFiniteVerticesAreNeverHit)
+{
+    const Real nan = std::numeric_limits<Real>::quiet_NaN();
+    std::vector<Triangle> tris = {Triangle(vec3(0, 0, 0), vec3(1, 0, 0), vec3(0, 1, 0), nullptr),
+                                  Triangle(vec3(0, 0, -1), vec3(kInf, 0, -1), vec3(0, 1, -1), nullptr),
+                                  Triangle(vec3(0, 0, 0.5), vec3(nan, 0, 0.5), vec3(0, 1, 0.5), nullptr)};
+    const BvhMesh bvh(tris);
+    BvhHit hit;
+    ASSERT_TRUE(bvh.nearestHit(Ray(vec3(0.2, 0.2, 1), vec3(0, 0, -1)), 0, kInf, hit));
+    EXPECT_EQ(hit.m_Triangle, 0u);
+    EXPECT_FALSE(bvh.nearestHit(Ray(vec3(0.2, 0.2, -0.5), vec3(0, 0, -1)), 0, kInf, hit));
+}
+
+TEST(framework_Bvh, NonFiniteRaysDoNotCrash)
+{
+    const BvhMesh bvh(uvSphere(8, 16));
+    const Real nan = std::numeric_limits<Real>::quiet_NaN();
+    BvhHit hit;
+    for (const Ray &r : {Ray(vec3(nan, 0, 3), vec3(0, 0, -1)), Ray(vec3(0, 0, 3), vec3(0, nan, -1)),
+                         Ray(vec3(0, 0, kInf), vec3(0, 0, -1)), Ray(vec3(0, 0, 3), vec3(0, 0, 0))}) {
+        bvh.nearestHit(r, 0, kInf, hit);
+        bvh.shadowHit(r, 0, kInf);
+    }
+    SUCCEED();
+}
+
+// ---- the structure ---------------------------------------------------------------------------------
+
+bool contains(const BvhNode &outer, const vec3 &p)
+{
+    for (int a = 0; a < 3; a++)
+        if (!(outer.m_Bounds[a] <= p[a] && p[a] <= outer.m_Bounds[3 + a]))
+            return false;
+    return true;
+}
+
+TEST(framework_Bvh, EveryBoxHoldsWhatIsBelowIt)
+{
+    const std::vector<Triangle> tris = triangleSoup(5000, 3);
+    const BvhMesh bvh(tris);
+    ASSERT_GT(bvh.numNodes(), 2u);
+    std::multiset<size_t> seen;
+    // (node, depth) pairs still to visit.
+    std::vector<std::pair<uint32_t, int>> todo = {{0, 1}};
+    int deepest = 0;
+    while (!todo.empty()) {
+        const auto [index, depth] = todo.back();
+        todo.pop_back();
+        deepest = std::max(deepest, depth);
+        const BvhNode &n = bvh.node(index);
+        if (!n.isLeaf()) {
+            for (uint32_t c = n.m_First; c < n.m_First + 2; c++) {
+                const BvhNode &child = bvh.node(c);
+                EXPECT_TRUE(contains(n, vec3(child.m_Bounds[0], child.m_Bounds[1], child.m_Bounds[2])) &&
+                            contains(n, vec3(child.m_Bounds[3], child.m_Bounds[4], child.m_Bounds[5])))
+                    << "child " << c << " pokes out of node " << index;
+                todo.push_back({c, depth + 1});
+            }
+            continue;
+        }
+        EXPECT_LE(n.m_Count, 4u);
+        for (uint32_t k = n.m_First; k < n.m_First + n.m_Count; k++)
+            seen.insert(k);
+    }
+    EXPECT_LE(deepest, BvhMesh::kMaxDepth);
+    // Every leaf position is used exactly once, so every triangle is in one leaf.
+    EXPECT_EQ(seen.size(), bvh.numTreeTriangles());
+    EXPECT_EQ(std::set<size_t>(seen.begin(), seen.end()).size(), bvh.numTreeTriangles());
+    // The soup's zero-area triangles (every 20th, a few with a zero edge) are thin or
+    // left out; every other triangle is in the tree.
+    EXPECT_GT(bvh.numThinTriangles(), 0u);
+    EXPECT_LE(bvh.numTreeTriangles() + bvh.numThinTriangles(), tris.size());
+    EXPECT_GE(bvh.numTreeTriangles(), tris.size() * 8 / 10);
+}
+
+TEST(framework_Bvh, EveryTriangleIsFoundAtItsCentroid)
+{
+    // A ray straight at each triangle's centroid finds that triangle (or a nearer one
+    // that brute force finds too), so none was lost from the tree.
+    const TaggedMesh mesh("uv sphere", uvSphere(30, 60));
+    std::vector<TestRay> rays;
+    for (const Triangle &t : mesh.m_Triangles) {
+        const vec3 c = (t.m_Vertices[0] + t.m_Vertices[1] + t.m_Vertices[2]) / Real(3);
+        rays.push_back({Ray(c * Real(3), c * Real(-2)), 0, kInf});
+    }
+    expectSameAsBruteForce(mesh, rays);
+}
+
+// ---- the scene key ----------------------------------------------------------------------------------
+
+TEST(framework_Bvh, SceneKeyAcceleratorChoosesTheObject)
+{
+    auto build = [](const std::string &accel) {
+        return buildScene(parseSceneText("triangle_mesh { " + accel + " filename = \"box.obj\"; }", "t.cfg"));
+    };
+    const Scene plain = build("");
+    ASSERT_EQ(plain.m_Objects.size(), 1u);
+    EXPECT_NE(dynamic_cast<const TriangleMesh *>(plain.m_Objects[0].get()), nullptr);
+    const Scene none = build("accelerator = none;");
+    EXPECT_NE(dynamic_cast<const TriangleMesh *>(none.m_Objects[0].get()), nullptr);
+    const Scene bvh = build("accelerator = bvh;");
+    const auto *b = dynamic_cast<const BvhMesh *>(bvh.m_Objects[0].get());
+    ASSERT_NE(b, nullptr);
+    EXPECT_EQ(b->triangles().size(), 12u);
+    try {
+        build("accelerator = kdtree;");
+        FAIL() << "accelerator = kdtree; was accepted";
+    } catch (const InputError &e) {
+        EXPECT_NE(std::string(e.what()).find("expected none or bvh"), std::string::npos) << e.what();
+    }
+}
+
+} // namespace

@@ -1,0 +1,201 @@
+// Malformed input: the corpus in tests/malformed (each file with the exact message
+// its reader must give, listed in tests/malformed/expected.txt) and the limits that
+// keep hostile input from crashing the lab, hanging it or taking its memory.
+#include <gtest/gtest.h>
+
+#include <fcntl.h>
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <string>
+
+#include "core/InputError.h"
+#include "mesh/MeshData.h"
+#include "mesh/ObjReader.h"
+#include "mesh/PlyReader.h"
+#include "mesh/ReadFile.h"
+#include "scene/SceneBuilder.h"
+#include "scene/SceneSyntax.h"
+
+#ifndef RAYLAB_SOURCE_DIR
+#define RAYLAB_SOURCE_DIR "."
+#endif
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kCorpusDir = std::string(RAYLAB_SOURCE_DIR) + "/tests/malformed";
+
+// Files of the folder that are not test inputs.
+bool isCorpusFile(const std::string &name)
+{
+    return name != "expected.txt" && name != "make_binary.py" && name[0] != '.';
+}
+
+// expected.txt: "<file>\t<what()>" per line; '#' lines and empty lines are comments.
+std::map<std::string, std::string> readExpected()
+{
+    std::map<std::string, std::string> expected;
+    std::ifstream in(kCorpusDir + "/expected.txt", std::ios::binary);
+    std::string line;
+    while (std::getline(in, line)) {
+        if (line.empty() || line[0] == '#')
+            continue;
+        const size_t tab = line.find('\t');
+        if (tab == std::string::npos) {
+            ADD_FAILURE() << "expected.txt: a line without a tab: " << line;
+            continue;
+        }
+        const bool fresh = expected.emplace(line.substr(0, tab), line.substr(tab + 1)).second;
+        EXPECT_TRUE(fresh) << "expected.txt lists " << line.substr(0, tab) << " twice";
+    }
+    return expected;
+}
+
+// Reads the file as the lab would and returns what() of the InputError, with the
+// corpus folder taken out of every path in it ("" when nothing was thrown).
+std::string errorOf(const std::string &name)
+{
+    const std::string path = kCorpusDir + "/" + name;
+    const std::string ext = fs::path(name).extension().string();
+    std::string what;
+    try {
+        if (ext == ".obj")
+            readObj(path);
+        else if (ext == ".ply")
+            readPly(path);
+        else
+            buildScene(parseSceneFile(path));
+    } catch (const InputError &e) {
+        what = e.what();
+    }
+    const std::string prefix = kCorpusDir + "/";
+    for (size_t at; (at = what.find(prefix)) != std::string::npos;)
+        what.erase(at, prefix.size());
+    return what;
+}
+
+// what() of the InputError that f throws, or "" when it throws none.
+template <class F>
+std::string errorFrom(F f)
+{
+    try {
+        f();
+    } catch (const InputError &e) {
+        return e.what();
+    }
+    return "";
+}
+
+} // namespace
+
+// ---------------------------------------------------------------------------
+// The corpus
+
+TEST(framework_malformed, corpus_lists_every_file_and_has_at_least_40)
+{
+    ASSERT_TRUE(fs::is_directory(kCorpusDir)) << kCorpusDir << " (RAYLAB_SOURCE_DIR is " << RAYLAB_SOURCE_DIR << ")";
+    const std::map<std::string, std::string> expected = readExpected();
+    EXPECT_GE(expected.size(), 40u);
+
+    std::set<std::string> files;
+    for (const fs::directory_entry &entry : fs::directory_iterator(kCorpusDir))
+        if (isCorpusFile(entry.path().filename().string()))
+            files.insert(entry.path().filename().string());
+    for (const std::string &file : files)
+        EXPECT_EQ(expected.count(file), 1u) << file << " is not listed in expected.txt";
+    for (const auto &entry : expected)
+        EXPECT_EQ(files.count(entry.first), 1u) << "expected.txt lists " << entry.first << ", which does not exist";
+}
+
+TEST(framework_malformed, every_file_fails_with_its_exact_message)
+{
+    const std::map<std::string, std::string> expected = readExpected();
+    ASSERT_FALSE(expected.empty());
+    for (const auto &[file, what] : expected)
+        EXPECT_EQ(errorOf(file), what) << file;
+}
+
+// ---------------------------------------------------------------------------
+// Limits (the corpus has the small cases: a PLY header claiming 2^31 vertices, a
+// list of 10^9 corners, 65 nested blocks, 'include')
+
+TEST(framework_malformed, obj_face_with_more_than_65536_corners_is_refused_at_the_first_too_many)
+{
+    // Corner k (from 0) of "f 1 1 1 ..." starts at column 3 + 2k; corner 65536 is one too many.
+    std::string text = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf";
+    for (size_t k = 0; k <= kMaxFaceCorners; ++k)
+        text += " 1";
+    text += "\n";
+    EXPECT_EQ(errorFrom([&] { parseObj(text, "big.obj"); }),
+              "big.obj:4:" + std::to_string(3 + 2 * kMaxFaceCorners) +
+                  ": error: a face ('f') may have at most 65536 vertices");
+    // 65536 corners are fine: 65534 triangles.
+    text.erase(text.size() - 3, 2);
+    EXPECT_EQ(parseObj(text, "big.obj").numTriangles(), kMaxFaceCorners - 2);
+}
+
+TEST(framework_malformed, ply_face_with_more_than_65536_corners_is_refused)
+{
+    // 3 vertices, one face: a uint count of 65537 and as many uchar indices (all 0).
+    std::string bytes = "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\n"
+                        "property float y\nproperty float z\nelement face 1\n"
+                        "property list uint uchar vertex_indices\nend_header\n";
+    const size_t countOffset = bytes.size() + 36;
+    bytes += std::string(36, '\0');
+    const uint32_t count = kMaxFaceCorners + 1;
+    for (int i = 0; i < 4; ++i)
+        bytes += static_cast<char>((count >> (8 * i)) & 0xff);
+    bytes += std::string(count, '\0');
+    EXPECT_EQ(errorFrom([&] { parsePly(bytes, "big.ply"); }),
+              "big.ply: error: element 'face' #0 of 1: a face may have at most 65536 vertices, found 65537 "
+              "(at byte offset " + std::to_string(countOffset) + ")");
+}
+
+TEST(framework_malformed, file_of_5_gib_is_refused_from_its_size_before_reading)
+{
+    const uint64_t size = uint64_t(5) << 30;
+    rlimit limit{};
+    if (getrlimit(RLIMIT_FSIZE, &limit) == 0 && limit.rlim_cur != RLIM_INFINITY && limit.rlim_cur < size)
+        GTEST_SKIP() << "the file size limit (ulimit -f) is below 5 GiB";
+    const fs::path dir = fs::temp_directory_path() / ("raylab-huge-" + std::to_string(getpid()));
+    fs::create_directories(dir);
+    for (const char *name : {"huge.obj", "huge.ply", "huge.cfg"}) {
+        // A sparse file: 5 GiB long, no data on disk.
+        const std::string path = (dir / name).string();
+        const int fd = open(path.c_str(), O_CREAT | O_WRONLY | O_TRUNC, 0644);
+        ASSERT_GE(fd, 0) << path;
+        const bool sized = ftruncate(fd, static_cast<off_t>(size)) == 0;
+        close(fd);
+        if (!sized) {
+            fs::remove_all(dir);
+            GTEST_SKIP() << "cannot make a 5 GiB sparse file in " << dir;
+        }
+        const std::string expected = path + ": error: the file is too large: 5368709120 bytes, more than the 2 GiB "
+                                            "(2147483648 bytes) an input file may have";
+        const std::string ext = fs::path(name).extension().string();
+        if (ext == ".obj")
+            EXPECT_EQ(errorFrom([&] { readObj(path); }), expected);
+        else if (ext == ".ply")
+            EXPECT_EQ(errorFrom([&] { readPly(path); }), expected);
+        else
+            EXPECT_EQ(errorFrom([&] { parseSceneFile(path); }), expected);
+    }
+    fs::remove_all(dir);
+}
+
+TEST(framework_malformed, scene_nested_100000_deep_is_refused_at_depth_65)
+{
+    // Without the depth limit the recursive parser would overflow the stack.
+    std::string text;
+    for (int i = 0; i < 100000; ++i)
+        text += "a{";
+    EXPECT_EQ(errorFrom([&] { parseSceneText(text, "deep.cfg"); }),
+              "deep.cfg:1:130: error: blocks nested too deeply (limit 64)");
+}

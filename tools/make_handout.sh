@@ -1,0 +1,26 @@
+#!/bin/sh
+# Writes the student handout: the skeleton and framework, public tests, public scenes
+# with their reference images, models, the self-check, and the student README.
+# Never the solution, the hidden tests, the rubric or the grader's own parts.
+#   sh tools/make_handout.sh dist/raylab-handout.tar.gz
+set -eu
+out=$1
+stage=$(mktemp -d)
+trap 'rm -rf "$stage"' EXIT
+dest="$stage/raylab-handout"
+mkdir -p "$dest/docs" "$dest/tools" "$dest/grader"
+
+cp CMakeLists.txt CMakePresets.json Makefile .gitignore "$dest/"
+cp docs/handout/README.md "$dest/README.md"
+cp docs/scene-format.md "$dest/docs/"
+cp tools/install-deps.sh "$dest/tools/"
+cp -R student scenes models bench "$dest/"
+cp docs/performance.md "$dest/docs/"
+[ -d tests/malformed ] && mkdir -p "$dest/tests" && cp -R tests/malformed "$dest/tests/"
+cp -R grader/imgdiff "$dest/grader/"
+find "$dest" -name '__pycache__' -prune -exec rm -rf {} +
+
+mkdir -p "$(dirname "$out")"
+tar -czf "$out.tmp" -C "$stage" raylab-handout
+mv "$out.tmp" "$out"
+echo "wrote $out"
