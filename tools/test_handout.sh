@@ -21,11 +21,13 @@ bad=$(cd "$h" && find . \( -path '*solution*' -o -name 'hidden_*' -o -path '*/co
 [ -z "$bad" ] || fail "contains files it must not: $bad"
 
 # No line of the solution's answers: every substantial line inside the solution's
-# BEGIN/END ASSIGNMENT regions that is not also in the skeleton.
+# BEGIN/END ASSIGNMENT regions, unless the public framework has the same line too
+# (RecursiveRayTracer's loop over objects shares a few with TriangleMesh::hit).
 for f in solution/*.cpp; do
     awk '/BEGIN ASSIGNMENT/{r=1;next} /END ASSIGNMENT/{r=0} r' "$f" |
     sed 's/^[[:space:]]*//' | awk 'length($0) >= 24 && $0 !~ /^\/\//' > "$work/answers.txt"
     while IFS= read -r line; do
+        grep -rqF -- "$line" student && continue
         if grep -rqF -- "$line" "$h"; then
             fail "contains a line of $f's answer: $line"
         fi
