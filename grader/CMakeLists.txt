@@ -75,7 +75,10 @@ target_compile_definitions(grader_self_tests PRIVATE
   RAYLAB_PROBE_STUDENT="$<TARGET_FILE:probe_student>")
 add_dependencies(grader_self_tests probe_solution probe_student ${RAYLAB_EVIL_TARGETS})
 
-gtest_discover_tests(grader_self_tests TEST_PREFIX "grader." DISCOVERY_TIMEOUT 60)
+# The sandbox tests time limits and count processes: one at a time, so that a loaded
+# machine does not make them miss.
+gtest_discover_tests(grader_self_tests TEST_PREFIX "grader." DISCOVERY_TIMEOUT 60
+                     PROPERTIES RUN_SERIAL TRUE)
 endif()
 
 # Image comparison and the HTML report; the hidden tests; the grading program.

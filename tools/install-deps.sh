@@ -9,7 +9,7 @@ set -eu
 
 case "${1:-}" in
     bench) PACKAGES="libembree-dev libtinyobjloader-dev" ;;
-    fuzz)  PACKAGES="clang libclang-rt-14-dev" ;;
+    fuzz)  PACKAGES="clang libclang-rt-14-dev llvm" ;;
     *)     PACKAGES="cmake make g++ pkg-config libgtest-dev libglm-dev libstb-dev libfast-float-dev
                      nlohmann-json3-dev bubblewrap tar" ;;
 esac

@@ -2,7 +2,6 @@
 
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <sstream>
 
 #include "GraderConfig.h"
@@ -64,26 +63,32 @@ std::string readFile(const fs::path &p)
 
 std::string checkSource(const std::string &fileName, const std::string &text)
 {
-    static const std::regex include(R"(^\s*#\s*(include|include_next|embed)\s*[<"]([^>"]*)[>"])");
-    static const std::regex embed(R"(^\s*#\s*embed\b)");
     std::istringstream in(text);
     int lineNo = 0;
     for (std::string line; std::getline(in, line);) {
         lineNo++;
         const std::string where = fileName + ":" + std::to_string(lineNo) + ": ";
-        std::smatch m;
-        if (std::regex_search(line, m, include)) {
-            const std::string path = m[2];
-            if (m[1] != "include")
-                return where + "#" + std::string(m[1]) + " is not allowed";
-            if (!path.empty() && (path[0] == '/' || path.find("..") != std::string::npos))
-                return where + "#include \"" + path + "\" is not allowed: include framework "
-                               "headers such as \"geometry/TriangleMesh.h\" or standard headers only";
-        } else if (std::regex_search(line, embed)) {
-            return where + "#embed is not allowed";
-        }
         if (line.find("incbin") != std::string::npos)
             return where + "assembler .incbin is not allowed";
+        // A preprocessor line: '#', then the directive's name, then its argument.
+        std::istringstream words(line);
+        std::string hash;
+        if (!(words >> hash) || hash.empty() || hash[0] != '#')
+            continue;
+        std::string directive = hash.substr(1);
+        if (directive.empty())
+            words >> directive;
+        directive = directive.substr(0, directive.find_first_of("<\""));
+        if (directive == "embed" || directive == "include_next")
+            return where + "#" + directive + " is not allowed";
+        if (directive != "include")
+            continue;
+        const size_t open = line.find_first_of("<\"", line.find("include") + 7);
+        const size_t close = open == std::string::npos ? open : line.find_first_of(">\"", open + 1);
+        const std::string path = close == std::string::npos ? "" : line.substr(open + 1, close - open - 1);
+        if (!path.empty() && (path[0] == '/' || path.find("..") != std::string::npos))
+            return where + "#include \"" + path + "\" is not allowed: include framework "
+                           "headers such as \"geometry/TriangleMesh.h\" or standard headers only";
     }
     return "";
 }
