@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <atomic>
-#include <cstring>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -13,6 +12,7 @@
 #include <thread>
 #include <vector>
 
+#include "Submission.h"
 #include "TrustedRun.h"
 
 namespace fs = std::filesystem;
@@ -25,24 +25,10 @@ bool isSubmission(const fs::directory_entry &e)
     const std::string name = e.path().filename().string();
     if (name.empty() || name[0] == '.')
         return false;
-    if (e.is_directory())
-        return true;
-    for (const char *ext : {".zip", ".tar.gz", ".tgz", ".tar"})
-        if (name.size() > std::strlen(ext) && name.compare(name.size() - std::strlen(ext), std::string::npos, ext) == 0)
-            return true;
-    return false;
+    return e.is_directory() || isArchiveName(name);
 }
 
-std::string stem(const fs::path &p)
-{
-    std::string name = p.filename().string();
-    for (const char *ext : {".tar.gz", ".tgz", ".tar", ".zip"}) {
-        const std::string e = ext;
-        if (name.size() > e.size() && name.compare(name.size() - e.size(), e.size(), e) == 0)
-            return name.substr(0, name.size() - e.size());
-    }
-    return name;
-}
+std::string stem(const fs::path &p) { return submissionName(p.string()); }
 
 std::string csvField(const std::string &s)
 {

@@ -81,18 +81,34 @@ std::map<std::string, std::vector<fs::path>> findFiles(const fs::path &root,
     return found;
 }
 
+const std::vector<std::string> kArchiveExtensions = {".tar.gz", ".tgz", ".tar", ".zip"};
+
 } // namespace
+
+bool isArchiveName(const std::string &fileName)
+{
+    for (const std::string &ext : kArchiveExtensions)
+        if (fileName.size() > ext.size() && endsWith(fileName, ext))
+            return true;
+    return false;
+}
+
+std::string submissionName(const std::string &path)
+{
+    const std::string name = fs::path(path).filename().string();
+    for (const std::string &ext : kArchiveExtensions)
+        if (name.size() > ext.size() && endsWith(name, ext))
+            return name.substr(0, name.size() - ext.size());
+    return name;
+}
 
 Submission collectSubmission(const std::string &path, const std::string &workDir,
                              const std::string &srcDir, const std::string &skeletonDir)
 {
     Submission sub;
     fs::path root = path;
-    std::string name = fs::path(path).filename().string();
+    const std::string name = submissionName(path);
     if (fs::is_regular_file(path)) {
-        for (const char *ext : {".tar.gz", ".tgz", ".tar", ".zip"})
-            if (endsWith(name, ext))
-                name = name.substr(0, name.size() - std::string(ext).size());
         root = fs::path(workDir) / "unpacked";
         unpack(path, root.string());
     } else if (!fs::is_directory(path)) {

@@ -21,6 +21,12 @@ struct Submission
     std::vector<std::string> m_Notes; // things a student should know (ignored files, ...)
 };
 
+// Whether a file name is that of an archive the grader unpacks (.zip .tar.gz .tgz .tar).
+bool isArchiveName(const std::string &fileName);
+
+// The submission's name: its folder's name, or its archive's without the extension.
+std::string submissionName(const std::string &path);
+
 // Collects the assignment files from a folder, or from a .zip / .tar.gz / .tgz / .tar
 // archive unpacked into workDir. Symbolic links and files over 1 MiB are ignored (with
 // a note); a missing file counts as the skeleton's. Each file found is copied to
