@@ -9,9 +9,11 @@
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 #include <thread>
 #include <vector>
 
+#include "AtomicWrite.h"
 #include "Submission.h"
 #include "TrustedRun.h"
 
@@ -117,12 +119,9 @@ int gradeClass(const std::string &classDir, const GradeOptions &options, int job
         csv << "\n";
         failures += status[i] != "graded";
     }
-    const fs::path tmp = out / "gradebook.csv.tmp";
-    {
-        std::ofstream f(tmp);
-        f << csv.str();
-    }
-    fs::rename(tmp, out / "gradebook.csv");
+    std::string error;
+    if (!writeTextFileAtomically((out / "gradebook.csv").string(), csv.str(), error))
+        throw std::runtime_error("cannot write the gradebook: " + error);
     std::printf("gradebook: %s (%zu submissions, %d not graded)\n", (out / "gradebook.csv").c_str(),
                 subs.size(), failures);
     return failures ? 1 : 0;

@@ -13,6 +13,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "AtomicWrite.h"
 #include "Build.h"
 #include "GraderConfig.h"
 #include "ImageDiff.h"
@@ -45,16 +46,12 @@ std::string say(const GradeOptions &o, const std::string &en, const std::string 
     return japanese(o) ? ja : en;
 }
 
+// The file appears complete or not at all (see AtomicWrite.h); failing is a grader error.
 void writeAtomically(const fs::path &path, const std::string &text)
 {
-    const fs::path tmp = path.string() + ".tmp";
-    {
-        std::ofstream out(tmp, std::ios::binary);
-        out << text;
-        if (!out.flush())
-            throw std::runtime_error("cannot write " + tmp.string());
-    }
-    fs::rename(tmp, path);
+    std::string error;
+    if (!writeTextFileAtomically(path.string(), text, error))
+        throw std::runtime_error("cannot write " + path.string() + ": " + error);
 }
 
 // A folder of this grading run's own under /tmp, open for traversal (0711) so that the

@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include "TestSupport.h"
+
 #include <cmath>
 #include <limits>
 
@@ -21,14 +23,6 @@ namespace
 
 constexpr Real kInf = std::numeric_limits<Real>::infinity();
 constexpr Real kTol = 1e-12;
-
-#define EXPECT_VEC3_NEAR(expected, actual, tol)                                                    \
-    do {                                                                                           \
-        const vec3 e_ = (expected), a_ = (actual);                                                 \
-        EXPECT_NEAR(e_.x, a_.x, tol) << "x";                                                       \
-        EXPECT_NEAR(e_.y, a_.y, tol) << "y";                                                       \
-        EXPECT_NEAR(e_.z, a_.z, tol) << "z";                                                       \
-    } while (0)
 
 // The unit right triangle in the z = 0 plane used throughout:
 //   v0 = (0,0,0), v1 = (1,0,0), v2 = (0,1,0).

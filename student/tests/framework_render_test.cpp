@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include "TestSupport.h"
+
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -41,14 +43,6 @@ namespace fs = std::filesystem;
 constexpr Real kInf = std::numeric_limits<Real>::infinity();
 constexpr Real kNaN = std::numeric_limits<Real>::quiet_NaN();
 constexpr Real kTol = 1e-12;
-
-#define EXPECT_VEC3_NEAR(expected, actual, tol)                                                    \
-    do {                                                                                           \
-        const vec3 e_ = (expected), a_ = (actual);                                                 \
-        EXPECT_NEAR(e_.x, a_.x, tol) << "x";                                                       \
-        EXPECT_NEAR(e_.y, a_.y, tol) << "y";                                                       \
-        EXPECT_NEAR(e_.z, a_.z, tol) << "z";                                                       \
-    } while (0)
 
 // A material of one fixed colour, whatever the hit: makes traced colours easy to predict.
 class ConstantMaterial : public Material

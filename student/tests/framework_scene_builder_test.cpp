@@ -9,6 +9,8 @@
 
 #include <gtest/gtest.h>
 
+#include "TestSupport.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -36,14 +38,6 @@ namespace
 {
 
 constexpr Real kTol = 1e-12;
-
-#define EXPECT_VEC3_NEAR(expected, actual, tol)                                                    \
-    do {                                                                                           \
-        const vec3 e_ = (expected), a_ = (actual);                                                 \
-        EXPECT_NEAR(e_.x, a_.x, tol) << "x";                                                       \
-        EXPECT_NEAR(e_.y, a_.y, tol) << "y";                                                       \
-        EXPECT_NEAR(e_.z, a_.z, tol) << "z";                                                       \
-    } while (0)
 
 // The handout's `mesh test.cfg` block, byte for byte as SPEC section 4 prints it,
 // followed by the newline that ends the file.
