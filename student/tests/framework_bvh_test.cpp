@@ -498,10 +498,11 @@ TEST(framework_Bvh, NonFiniteRaysDoNotCrash)
 
 // ---- the structure ---------------------------------------------------------------------------------
 
-bool contains(const BvhNode &outer, const vec3 &p)
+// Is p inside child c's box of node n?
+bool contains(const BvhNode &n, int c, const vec3 &p)
 {
     for (int a = 0; a < 3; a++)
-        if (!(outer.m_Bounds[a] <= p[a] && p[a] <= outer.m_Bounds[3 + a]))
+        if (!(n.m_Lo[a][c] <= p[a] && p[a] <= n.m_Hi[a][c]))
             return false;
     return true;
 }
@@ -515,25 +516,40 @@ TEST(framework_Bvh, EveryBoxHoldsWhatIsBelowIt)
     // (node, depth) pairs still to visit.
     std::vector<std::pair<uint32_t, int>> todo = {{0, 1}};
     int deepest = 0;
+    size_t visited = 0;
     while (!todo.empty()) {
         const auto [index, depth] = todo.back();
         todo.pop_back();
+        visited++;
         deepest = std::max(deepest, depth);
+        ASSERT_LT(index, bvh.numNodes());
         const BvhNode &n = bvh.node(index);
-        if (!n.isLeaf()) {
-            for (uint32_t c = n.m_First; c < n.m_First + 2; c++) {
-                const BvhNode &child = bvh.node(c);
-                EXPECT_TRUE(contains(n, vec3(child.m_Bounds[0], child.m_Bounds[1], child.m_Bounds[2])) &&
-                            contains(n, vec3(child.m_Bounds[3], child.m_Bounds[4], child.m_Bounds[5])))
-                    << "child " << c << " pokes out of node " << index;
-                todo.push_back({c, depth + 1});
+        for (int c = 0; c < BvhNode::kWidth; c++) {
+            if (n.isNode(c)) {
+                // The child node's boxes (the used slots) lie inside this one.
+                const BvhNode &child = bvh.node(n.m_First[c]);
+                for (int cc = 0; cc < BvhNode::kWidth; cc++) {
+                    if (child.m_Count[cc] == 0)
+                        continue;
+                    const vec3 lo(child.m_Lo[0][cc], child.m_Lo[1][cc], child.m_Lo[2][cc]);
+                    const vec3 hi(child.m_Hi[0][cc], child.m_Hi[1][cc], child.m_Hi[2][cc]);
+                    EXPECT_TRUE(contains(n, c, lo) && contains(n, c, hi))
+                        << "a box of node " << n.m_First[c] << " pokes out of child " << c << " of node " << index;
+                }
+                todo.push_back({n.m_First[c], depth + 1});
+                continue;
             }
-            continue;
+            // A leaf: at most kMaxLeafSize triangles, each inside the box.
+            EXPECT_LE(n.m_Count[c], BvhMesh::kMaxLeafSize);
+            for (uint32_t k = n.m_First[c]; k < n.m_First[c] + n.m_Count[c]; k++) {
+                seen.insert(k);
+                for (const vec3 &v : tris[bvh.leafTriangle(k)].m_Vertices)
+                    EXPECT_TRUE(contains(n, c, v)) << "triangle " << bvh.leafTriangle(k) << " pokes out of its leaf";
+            }
         }
-        EXPECT_LE(n.m_Count, 4u);
-        for (uint32_t k = n.m_First; k < n.m_First + n.m_Count; k++)
-            seen.insert(k);
     }
+    // Every node is reached exactly once (a tree, no node shared or lost).
+    EXPECT_EQ(visited, bvh.numNodes());
     EXPECT_LE(deepest, BvhMesh::kMaxDepth);
     // Every leaf position is used exactly once, so every triangle is in one leaf.
     EXPECT_EQ(seen.size(), bvh.numTreeTriangles());

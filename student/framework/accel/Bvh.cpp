@@ -5,21 +5,28 @@
 #include <cmath>
 #include <limits>
 
+#if defined(__SSE2__) || defined(_M_X64)
+#include <emmintrin.h>
+#define RAYLAB_BOX_SSE2 1 // two doubles per instruction; every x86-64 processor has it
+#endif
+
 namespace {
 
-constexpr Real kInf = std::numeric_limits<Real>::infinity();
 constexpr std::uint32_t kNoTriangle = std::numeric_limits<std::uint32_t>::max();
-// The stack holds at most one entry per level of the tree.
-constexpr int kStackSize = BvhMesh::kMaxDepth;
+// Each node visited pushes at most three children, and each level of the tree is
+// visited once on the way down.
+constexpr int kStackSize = 3 * BvhMesh::kMaxDepth + 1;
 
 // The ray as the box test wants it: origin, inverse direction, and for each axis
-// which box face (low or high) the ray meets first.
+// whether the ray meets the high face first (a negative direction component).
 struct BoxRay
 {
     vec3 m_Origin;
     vec3 m_InvDir;
-    int m_Near[3]; // index into BvhNode::m_Bounds of the entry face: 0..2 or 3..5
-    int m_Far[3];
+    bool m_Negative[3];
+#ifdef RAYLAB_BOX_SSE2
+    __m128d m_O[3], m_Inv[3]; // the same, in both lanes
+#endif
 
     explicit BoxRay(const Ray &r) : m_Origin(r.m_Origin)
     {
@@ -31,23 +38,54 @@ struct BoxRay
             if (!std::isfinite(inv))
                 inv = std::copysign(DBL_MAX, d);
             m_InvDir[a] = inv;
-            m_Near[a] = std::signbit(d) ? 3 + a : a;
-            m_Far[a] = std::signbit(d) ? a : 3 + a;
+            m_Negative[a] = std::signbit(d);
+#ifdef RAYLAB_BOX_SSE2
+            m_O[a] = _mm_set1_pd(m_Origin[a]);
+            m_Inv[a] = _mm_set1_pd(inv);
+#endif
         }
     }
 
-    // Where the ray enters the node's box within [tmin, tmax], or infinity if it misses.
-    Real entry(const BvhNode &n, Real tmin, Real tmax) const
+    // Where the ray enters each of the node's four child boxes (entry[c]), and as
+    // a bit mask the children it enters within [tmin, tmax]. In double precision:
+    //     t = (bound - origin) * inverse direction
+    // for the entry and exit face of each axis; entered if the latest entry is not
+    // after the earliest exit.
+    int enter(const BvhNode &n, Real tmin, Real tmax, Real entry[4]) const
     {
-        const Real x0 = (Real(n.m_Bounds[m_Near[0]]) - m_Origin.x) * m_InvDir.x;
-        const Real x1 = (Real(n.m_Bounds[m_Far[0]]) - m_Origin.x) * m_InvDir.x;
-        const Real y0 = (Real(n.m_Bounds[m_Near[1]]) - m_Origin.y) * m_InvDir.y;
-        const Real y1 = (Real(n.m_Bounds[m_Far[1]]) - m_Origin.y) * m_InvDir.y;
-        const Real z0 = (Real(n.m_Bounds[m_Near[2]]) - m_Origin.z) * m_InvDir.z;
-        const Real z1 = (Real(n.m_Bounds[m_Far[2]]) - m_Origin.z) * m_InvDir.z;
-        const Real tNear = std::max(std::max(x0, y0), std::max(z0, tmin));
-        const Real tFar = std::min(std::min(x1, y1), std::min(z1, tmax));
-        return tNear <= tFar ? tNear : kInf;
+#ifdef RAYLAB_BOX_SSE2
+        // Two children per register: lanes 0, 1 in ...01, lanes 2, 3 in ...23.
+        __m128d near01 = _mm_set1_pd(tmin), near23 = near01;
+        __m128d far01 = _mm_set1_pd(tmax), far23 = far01;
+        for (int a = 0; a < 3; a++) {
+            const __m128 nearFace = _mm_load_ps(m_Negative[a] ? n.m_Hi[a] : n.m_Lo[a]);
+            const __m128 farFace = _mm_load_ps(m_Negative[a] ? n.m_Lo[a] : n.m_Hi[a]);
+            const __m128d n01 = _mm_cvtps_pd(nearFace), n23 = _mm_cvtps_pd(_mm_movehl_ps(nearFace, nearFace));
+            const __m128d f01 = _mm_cvtps_pd(farFace), f23 = _mm_cvtps_pd(_mm_movehl_ps(farFace, farFace));
+            near01 = _mm_max_pd(near01, _mm_mul_pd(_mm_sub_pd(n01, m_O[a]), m_Inv[a]));
+            near23 = _mm_max_pd(near23, _mm_mul_pd(_mm_sub_pd(n23, m_O[a]), m_Inv[a]));
+            far01 = _mm_min_pd(far01, _mm_mul_pd(_mm_sub_pd(f01, m_O[a]), m_Inv[a]));
+            far23 = _mm_min_pd(far23, _mm_mul_pd(_mm_sub_pd(f23, m_O[a]), m_Inv[a]));
+        }
+        _mm_storeu_pd(entry, near01);
+        _mm_storeu_pd(entry + 2, near23);
+        return _mm_movemask_pd(_mm_cmple_pd(near01, far01)) | _mm_movemask_pd(_mm_cmple_pd(near23, far23)) << 2;
+#else
+        int mask = 0;
+        for (int c = 0; c < BvhNode::kWidth; c++) {
+            Real tNear = tmin, tFar = tmax;
+            for (int a = 0; a < 3; a++) {
+                const Real lo = (Real(n.m_Lo[a][c]) - m_Origin[a]) * m_InvDir[a];
+                const Real hi = (Real(n.m_Hi[a][c]) - m_Origin[a]) * m_InvDir[a];
+                tNear = std::max(tNear, m_Negative[a] ? hi : lo);
+                tFar = std::min(tFar, m_Negative[a] ? lo : hi);
+            }
+            entry[c] = tNear;
+            if (tNear <= tFar)
+                mask |= 1 << c;
+        }
+        return mask;
+#endif
     }
 };
 
@@ -84,13 +122,21 @@ inline Real intersectTest(const Ray &r, const vec3 &v0, const vec3 &e1, const ve
 
 } // namespace
 
+// Triangle k of the leaf order against the ray: t, or NaN on a miss. The edges are
+// the same subtractions of the same vertices as in intersectTriangle.
+inline Real BvhMesh::test(std::uint32_t k, const Ray &r, Real tmin, Real tmax) const
+{
+    const TestTriangle &tri = m_TestTriangles[k];
+    const vec3 &v0 = m_Vertices[tri.m_V[0]];
+    return intersectTest(r, v0, m_Vertices[tri.m_V[1]] - v0, m_Vertices[tri.m_V[2]] - v0, tmin, tmax);
+}
+
 // Tests triangles [first, end) in leaf order, keeping the nearest (bestT, best).
 void BvhMesh::testTriangles(std::uint32_t first, std::uint32_t end, const Ray &r, Real tmin, Real tmax,
                             Real &bestT, std::uint32_t &best) const
 {
     for (std::uint32_t k = first; k < end; k++) {
-        const TestTriangle &tri = m_TestTriangles[k];
-        const Real t = intersectTest(r, tri.m_V0, tri.m_E1, tri.m_E2, tmin, tmax);
+        const Real t = test(k, r, tmin, tmax);
         // A tie goes to the lower triangle index, as in brute force.
         if (t < bestT || (t == bestT && best != kNoTriangle && m_TriangleIndex[k] < m_TriangleIndex[best])) {
             bestT = t;
@@ -99,45 +145,70 @@ void BvhMesh::testTriangles(std::uint32_t first, std::uint32_t end, const Ray &r
     }
 }
 
+bool BvhMesh::blocks(std::uint32_t first, std::uint32_t end, const Ray &r, Real tmin, Real tmax) const
+{
+    for (std::uint32_t k = first; k < end; k++) {
+        if (!std::isnan(test(k, r, tmin, tmax)))
+            return true;
+    }
+    return false;
+}
+
+template <bool kAnyHit>
+bool BvhMesh::traverse(const Ray &r, Real tmin, Real tmax, Real &bestT, std::uint32_t &best) const
+{
+    if (m_Nodes.empty())
+        return false;
+    const BoxRay ray(r);
+    StackEntry stack[kStackSize];
+    int top = 0;
+    std::uint32_t node = 0;
+    for (;;) {
+        const BvhNode &n = m_Nodes[node];
+        Real entry[BvhNode::kWidth];
+        // The children the ray enters before the best hit so far, nearest first.
+        int order[BvhNode::kWidth];
+        int count = 0;
+        for (int mask = ray.enter(n, tmin, bestT, entry); mask != 0; mask &= mask - 1) {
+            const int c = __builtin_ctz(static_cast<unsigned>(mask));
+            int k = count++;
+            for (; k > 0 && entry[order[k - 1]] > entry[c]; k--)
+                order[k] = order[k - 1];
+            order[k] = c;
+        }
+        // Leaves at once, nearest first; nodes onto the stack, farthest first, so
+        // that the nearest comes off next.
+        for (int i = 0; i < count; i++) {
+            const int c = order[i];
+            if (n.isNode(c) || entry[c] > bestT)
+                continue;
+            const std::uint32_t first = n.m_First[c], end = first + n.m_Count[c];
+            if (kAnyHit) {
+                if (blocks(first, end, r, tmin, tmax))
+                    return true;
+            } else {
+                testTriangles(first, end, r, tmin, tmax, bestT, best);
+            }
+        }
+        for (int i = count - 1; i >= 0; i--)
+            if (n.isNode(order[i]))
+                stack[top++] = {n.m_First[order[i]], entry[order[i]]};
+        // Next: the nearest postponed node not beyond the best hit ("<=" keeps ties,
+        // which go to the lowest triangle index).
+        while (top > 0 && stack[top - 1].m_Entry > bestT)
+            top--;
+        if (top == 0)
+            return false;
+        node = stack[--top].m_Node;
+    }
+}
+
 bool BvhMesh::nearestHit(const Ray &r, Real tmin, Real tmax, BvhHit &hit) const
 {
     Real bestT = tmax;
     std::uint32_t best = kNoTriangle; // in leaf order
     testTriangles(m_FirstThin, static_cast<std::uint32_t>(m_TestTriangles.size()), r, tmin, tmax, bestT, best);
-
-    const BoxRay ray(r);
-    StackEntry stack[kStackSize];
-    int top = 0;
-    std::uint32_t node = 0;
-    const bool enter = !m_Nodes.empty() && ray.entry(m_Nodes[0], tmin, bestT) != kInf;
-    while (enter) {
-        const BvhNode &n = m_Nodes[node];
-        if (n.isLeaf()) {
-            testTriangles(n.m_First, n.m_First + n.m_Count, r, tmin, tmax, bestT, best);
-        } else {
-            // Both children; the nearer one next, the farther one onto the stack.
-            // Boxes entered beyond the best hit are skipped ("<=" keeps ties).
-            std::uint32_t a = n.m_First, b = n.m_First + 1;
-            Real ta = ray.entry(m_Nodes[a], tmin, bestT);
-            Real tb = ray.entry(m_Nodes[b], tmin, bestT);
-            if (tb < ta) {
-                std::swap(a, b);
-                std::swap(ta, tb);
-            }
-            if (ta != kInf) {
-                if (tb != kInf)
-                    stack[top++] = {b, tb};
-                node = a;
-                continue;
-            }
-        }
-        // Next: the nearest postponed node not beyond the best hit.
-        while (top > 0 && stack[top - 1].m_Entry > bestT)
-            top--;
-        if (top == 0)
-            break;
-        node = stack[--top].m_Node;
-    }
+    traverse<false>(r, tmin, tmax, bestT, best);
     if (best == kNoTriangle)
         return false;
     hit.m_Triangle = m_TriangleIndex[best];
@@ -156,46 +227,9 @@ bool BvhMesh::hit(const Ray &r, Real tmin, Real tmax, HitRecord &record) const
 
 bool BvhMesh::shadowHit(const Ray &r, Real tmin, Real tmax) const
 {
-    auto blocks = [&](std::uint32_t first, std::uint32_t end) {
-        for (std::uint32_t k = first; k < end; k++) {
-            const TestTriangle &tri = m_TestTriangles[k];
-            if (!std::isnan(intersectTest(r, tri.m_V0, tri.m_E1, tri.m_E2, tmin, tmax)))
-                return true;
-        }
-        return false;
-    };
-    if (blocks(m_FirstThin, static_cast<std::uint32_t>(m_TestTriangles.size())))
+    if (blocks(m_FirstThin, static_cast<std::uint32_t>(m_TestTriangles.size()), r, tmin, tmax))
         return true;
-
-    const BoxRay ray(r);
-    if (m_Nodes.empty() || ray.entry(m_Nodes[0], tmin, tmax) == kInf)
-        return false;
-    std::uint32_t stack[kStackSize];
-    int top = 0;
-    std::uint32_t node = 0;
-    for (;;) {
-        const BvhNode &n = m_Nodes[node];
-        if (n.isLeaf()) {
-            if (blocks(n.m_First, n.m_First + n.m_Count))
-                return true;
-        } else {
-            // Any blocker will do, but the nearer child is still the likelier one.
-            std::uint32_t a = n.m_First, b = n.m_First + 1;
-            Real ta = ray.entry(m_Nodes[a], tmin, tmax);
-            Real tb = ray.entry(m_Nodes[b], tmin, tmax);
-            if (tb < ta) {
-                std::swap(a, b);
-                std::swap(ta, tb);
-            }
-            if (ta != kInf) {
-                if (tb != kInf)
-                    stack[top++] = b;
-                node = a;
-                continue;
-            }
-        }
-        if (top == 0)
-            return false;
-        node = stack[--top];
-    }
+    Real bestT = tmax;
+    std::uint32_t unused = kNoTriangle;
+    return traverse<true>(r, tmin, tmax, bestT, unused);
 }

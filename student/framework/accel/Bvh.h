@@ -3,8 +3,10 @@
 //
 // Build: top-down, each node split where the surface area heuristic (SAH) says,
 // with the candidate planes taken from a few bins per axis (BvhBuild.cpp).
-// Traversal: the nearer child first, the farther one on a stack, and a node is
-// skipped once the nearest hit so far lies in front of it (Bvh.cpp).
+// The binary tree is then collapsed into one with four children per node.
+// Traversal: the four child boxes tested at once, the nearest child entered first,
+// the others on a stack, and a child skipped once the nearest hit so far lies in
+// front of it (Bvh.cpp).
 //
 // Exactness: triangles are tested with the very arithmetic of intersectTriangle,
 // node boxes are widened a little so that rounding never loses a triangle, and ties
@@ -27,20 +29,29 @@
 #include "accel/CacheAligned.h"
 #include "geometry/Triangle.h"
 
-// One node, 32 bytes: two nodes (siblings) share a 64-byte cache line.
-struct BvhNode
+// One node of the tree: up to four children, each a box and either another node
+// or a leaf (a short run of triangles). 128 bytes, two cache lines. The boxes are
+// stored axis by axis (all four children's low x, then their low y, ...) so that
+// the traversal tests the four of them together (Bvh.cpp).
+struct alignas(64) BvhNode
 {
-    // The box: m_Bounds[0..2] its low corner (x, y, z), m_Bounds[3..5] its high corner.
-    // Stored as floats rounded outwards, so the box still holds everything inside it.
-    float m_Bounds[6];
-    // Interior node (m_Count == 0): its children are nodes m_First and m_First + 1.
-    // Leaf (m_Count > 0): triangles m_First .. m_First + m_Count - 1 in leaf order.
-    std::uint32_t m_First;
-    std::uint32_t m_Count;
+    static constexpr int kWidth = 4;
+    static constexpr std::uint8_t kNode = 0xFF; // m_Count of a child that is a node
 
-    bool isLeaf() const { return m_Count > 0; }
+    // Child c's box: m_Lo[axis][c] .. m_Hi[axis][c]. Floats rounded outwards, so the
+    // box still holds everything inside it. An unused slot has an empty box
+    // (low +infinity, high -infinity), which no ray enters.
+    float m_Lo[3][kWidth];
+    float m_Hi[3][kWidth];
+    // Child c is a node (m_Count[c] == kNode) with index m_First[c], or a leaf of
+    // triangles m_First[c] .. m_First[c] + m_Count[c] - 1 in leaf order (an unused
+    // slot: m_Count[c] == 0).
+    std::uint32_t m_First[kWidth];
+    std::uint8_t m_Count[kWidth];
+
+    bool isNode(int c) const { return m_Count[c] == kNode; }
 };
-static_assert(sizeof(BvhNode) == 32, "BvhNode is meant to be 32 bytes");
+static_assert(sizeof(BvhNode) == 128, "BvhNode is meant to be two cache lines");
 
 // Where a ray first hits the mesh: which triangle (an index into the triangles the
 // mesh was built from) and at what ray parameter.
@@ -55,6 +66,8 @@ class BvhMesh : public GeometricObject
 public:
     // No path from the root to a leaf has more nodes than this (the build sees to it).
     static constexpr int kMaxDepth = 128;
+    // Leaves hold at most this many triangles.
+    static constexpr unsigned kMaxLeafSize = 4;
 
     // Builds the hierarchy. The triangles are kept as they are for shading.
     explicit BvhMesh(std::vector<Triangle> triangles);
@@ -75,30 +88,41 @@ public:
     // Triangles in the leaves, and thin ones tested on every ray (see above).
     std::size_t numTreeTriangles() const { return m_FirstThin; }
     std::size_t numThinTriangles() const { return m_TestTriangles.size() - m_FirstThin; }
+    // Which of triangles() sits at position k of the leaf order.
+    std::size_t leafTriangle(std::size_t k) const { return m_TriangleIndex[k]; }
 
     // Memory of the acceleration structure itself (nodes, per-triangle test data and
     // the leaf-order-to-triangle map), not counting the Triangle objects.
     std::size_t memoryBytes() const;
 
 private:
-    // What the traversal needs of one triangle, in leaf order: exactly the values
-    // intersectTriangle computes from the vertices (e1 = v1 - v0, e2 = v2 - v0).
+    // What the traversal needs of one triangle, in leaf order: its corners v0, v1, v2
+    // as indices into m_Vertices. Each distinct vertex is stored once, in the order
+    // the leaves first use it: a third of the memory of three corners per triangle,
+    // so more of the tree stays in the processor's caches.
     struct TestTriangle
     {
-        vec3 m_V0, m_E1, m_E2;
+        std::uint32_t m_V[3];
     };
 
     friend class BvhBuilder;
 
+    Real test(std::uint32_t k, const Ray &r, Real tmin, Real tmax) const;
     void testTriangles(std::uint32_t first, std::uint32_t end, const Ray &r, Real tmin, Real tmax,
                        Real &bestT, std::uint32_t &best) const;
+    bool blocks(std::uint32_t first, std::uint32_t end, const Ray &r, Real tmin, Real tmax) const;
+    // The walk through the tree shared by nearestHit (kAnyHit false: keeps the nearest
+    // hit with tmin < t < tmax in bestT, best) and shadowHit (kAnyHit true: returns
+    // true at the first blocker).
+    template <bool kAnyHit>
+    bool traverse(const Ray &r, Real tmin, Real tmax, Real &bestT, std::uint32_t &best) const;
 
     std::vector<Triangle> m_Triangles;
-    // m_Nodes[0] is the root; m_Nodes[1] is unused so that siblings start at even
-    // indices and share a cache line.
+    // m_Nodes[0] is the root (empty when no triangle is in the tree).
     CacheAlignedVector<BvhNode> m_Nodes;
     // Leaf order, then the thin triangles from m_FirstThin on (tested on every ray).
     CacheAlignedVector<TestTriangle> m_TestTriangles;
     std::uint32_t m_FirstThin = 0;
+    CacheAlignedVector<vec3> m_Vertices;
     CacheAlignedVector<std::uint32_t> m_TriangleIndex; // leaf order -> index in m_Triangles
 };

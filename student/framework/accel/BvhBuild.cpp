@@ -7,8 +7,13 @@
 //     leaf:  kTriangleCost * count
 // The probability that a ray through a box also passes through a sub-box is about the
 // ratio of their surface areas, hence the weights.
+//
+// The binary tree is then collapsed into the 4-wide one the traversal walks: a node
+// takes its two children, and while it has fewer than four, the child with the
+// largest box is replaced by that child's own two children.
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <stdexcept>
 
@@ -18,7 +23,7 @@
 namespace {
 
 constexpr int kBins = 16;
-constexpr unsigned kMaxLeafSize = 4;  // a node with more triangles is always split
+constexpr unsigned kMaxLeafSize = BvhMesh::kMaxLeafSize; // a node with more is always split
 constexpr float kTraversalCost = 1.0f; // cost of visiting a node, in units of ...
 constexpr float kTriangleCost = 1.0f;  // ... one ray-triangle test
 
@@ -62,6 +67,23 @@ struct Box
     {
         const Float4 d = m_Hi - m_Lo;
         return d[0] * d[1] + d[1] * d[2] + d[2] * d[0];
+    }
+};
+
+// A node of the binary tree built first: m_Bounds[0..2] its low corner, [3..5] its
+// high corner; children m_First and m_First + 1 (m_Count == 0) or a leaf of
+// triangles m_First .. m_First + m_Count - 1.
+struct BinaryNode
+{
+    float m_Bounds[6];
+    std::uint32_t m_First;
+    std::uint32_t m_Count;
+
+    bool isLeaf() const { return m_Count > 0; }
+    float halfArea() const
+    {
+        const float dx = m_Bounds[3] - m_Bounds[0], dy = m_Bounds[4] - m_Bounds[1], dz = m_Bounds[5] - m_Bounds[2];
+        return dx * dy + dy * dz + dz * dx;
     }
 };
 
@@ -132,17 +154,21 @@ public:
     void build()
     {
         collectTriangles();
-        if (!m_Boxes.empty())
+        if (!m_Boxes.empty()) {
             buildTree();
+            m_Mesh.m_Nodes.clear();
+            m_Mesh.m_Nodes.reserve(m_Nodes.size() / 2 + 1);
+            collapse(0);
+        }
         writeLeafOrder();
     }
 
 private:
     void buildTree()
     {
-        m_Mesh.m_Nodes.clear();
-        m_Mesh.m_Nodes.reserve(2 * m_Boxes.size() + 1);
-        m_Mesh.m_Nodes.resize(2); // the root and the unused slot after it
+        m_Nodes.clear();
+        m_Nodes.reserve(2 * m_Boxes.size());
+        m_Nodes.resize(1); // the root
 
         Task root{0, 0, static_cast<std::uint32_t>(m_Boxes.size()), Box{}, 0};
         setBox(0, boundsOf(root, root.m_Centres));
@@ -161,7 +187,8 @@ private:
     void collectTriangles()
     {
         const std::vector<Triangle> &tris = m_Mesh.m_Triangles;
-        if (tris.size() > std::numeric_limits<std::uint32_t>::max())
+        // Triangle and vertex numbers must fit 32 bits.
+        if (tris.size() > std::numeric_limits<std::uint32_t>::max() / 3)
             throw std::length_error("BvhMesh: too many triangles");
         Real largest = 0;
         for (const Triangle &t : tris)
@@ -196,9 +223,55 @@ private:
         }
     }
 
+    // Writes the 4-wide node for binary node b (see the top of this file) and the
+    // nodes below it; returns its index in m_Mesh.m_Nodes.
+    std::uint32_t collapse(std::uint32_t b)
+    {
+        std::uint32_t kids[BvhNode::kWidth];
+        int n = 0;
+        if (m_Nodes[b].isLeaf()) {
+            kids[n++] = b; // only the root can be a leaf: a tree of one leaf
+        } else {
+            kids[n++] = m_Nodes[b].m_First;
+            kids[n++] = m_Nodes[b].m_First + 1;
+        }
+        while (n < BvhNode::kWidth) {
+            int widest = -1;
+            for (int i = 0; i < n; i++)
+                if (!m_Nodes[kids[i]].isLeaf() &&
+                    (widest < 0 || m_Nodes[kids[i]].halfArea() > m_Nodes[kids[widest]].halfArea()))
+                    widest = i;
+            if (widest < 0)
+                break;
+            const std::uint32_t first = m_Nodes[kids[widest]].m_First;
+            kids[widest] = first;
+            kids[n++] = first + 1;
+        }
+
+        const auto index = static_cast<std::uint32_t>(m_Mesh.m_Nodes.size());
+        BvhNode node;
+        for (int c = 0; c < BvhNode::kWidth; c++) {
+            for (int a = 0; a < 3; a++) {
+                node.m_Lo[a][c] = c < n ? m_Nodes[kids[c]].m_Bounds[a] : kInf;
+                node.m_Hi[a][c] = c < n ? m_Nodes[kids[c]].m_Bounds[3 + a] : -kInf;
+            }
+            node.m_First[c] = c < n && m_Nodes[kids[c]].isLeaf() ? m_Nodes[kids[c]].m_First : 0;
+            node.m_Count[c] = c >= n ? 0
+                              : m_Nodes[kids[c]].isLeaf() ? static_cast<std::uint8_t>(m_Nodes[kids[c]].m_Count)
+                                                          : BvhNode::kNode;
+        }
+        m_Mesh.m_Nodes.push_back(node);
+        for (int c = 0; c < n; c++)
+            if (!m_Nodes[kids[c]].isLeaf()) {
+                const std::uint32_t child = collapse(kids[c]);
+                m_Mesh.m_Nodes[index].m_First[c] = child;
+            }
+        return index;
+    }
+
     void setBox(std::uint32_t node, const Box &box)
     {
-        BvhNode &n = m_Mesh.m_Nodes[node];
+        BinaryNode &n = m_Nodes[node];
         for (int a = 0; a < 3; a++) {
             n.m_Bounds[a] = box.m_Lo[a];
             n.m_Bounds[3 + a] = box.m_Hi[a];
@@ -207,7 +280,7 @@ private:
 
     void makeLeaf(const Task &task)
     {
-        BvhNode &n = m_Mesh.m_Nodes[task.m_Node];
+        BinaryNode &n = m_Nodes[task.m_Node];
         n.m_First = task.m_Begin;
         n.m_Count = task.m_End - task.m_Begin;
     }
@@ -241,11 +314,10 @@ private:
         }
 
         // Children are allocated in pairs, so siblings are neighbours in memory.
-        CacheAlignedVector<BvhNode> &nodes = m_Mesh.m_Nodes;
-        const auto first = static_cast<std::uint32_t>(nodes.size());
-        nodes.resize(nodes.size() + 2);
-        nodes[task.m_Node].m_First = first;
-        nodes[task.m_Node].m_Count = 0;
+        const auto first = static_cast<std::uint32_t>(m_Nodes.size());
+        m_Nodes.resize(m_Nodes.size() + 2);
+        m_Nodes[task.m_Node].m_First = first;
+        m_Nodes[task.m_Node].m_Count = 0;
         left.m_Node = first;
         right.m_Node = first + 1;
         setBox(left.m_Node, leftBox);
@@ -376,21 +448,51 @@ private:
     }
 
     // The leaves refer to the final order of m_Boxes: store the test data in that
-    // order, followed by the thin triangles.
+    // order, followed by the thin triangles. Each distinct vertex (the same bits) is
+    // stored once, numbered in the order the leaves first use it, found again through
+    // a hash table (open addressing, at most half full; a slot holds number + 1).
     void writeLeafOrder()
     {
         m_Mesh.m_FirstThin = static_cast<std::uint32_t>(m_Index.size());
         m_Index.insert(m_Index.end(), m_Thin.begin(), m_Thin.end());
         m_Mesh.m_TestTriangles.resize(m_Index.size());
         m_Mesh.m_TriangleIndex.assign(m_Index.begin(), m_Index.end());
+        CacheAlignedVector<vec3> &vertices = m_Mesh.m_Vertices;
+        vertices.clear();
+        vertices.reserve(m_Index.size());
+        std::size_t size = 16;
+        while (size < 6 * m_Index.size())
+            size *= 2;
+        std::vector<std::uint32_t> slots(size, 0);
         for (std::size_t k = 0; k < m_Index.size(); k++) {
             const Triangle &t = m_Mesh.m_Triangles[m_Index[k]];
-            m_Mesh.m_TestTriangles[k] = {t.m_Vertices[0], t.m_Vertices[1] - t.m_Vertices[0],
-                                         t.m_Vertices[2] - t.m_Vertices[0]};
+            for (int c = 0; c < 3; c++) {
+                const vec3 &v = t.m_Vertices[c];
+                for (std::size_t h = hashOf(v) & (size - 1);; h = (h + 1) & (size - 1)) {
+                    if (slots[h] == 0) {
+                        vertices.push_back(v);
+                        slots[h] = static_cast<std::uint32_t>(vertices.size());
+                    } else if (std::memcmp(&vertices[slots[h] - 1], &v, sizeof(vec3)) != 0) {
+                        continue;
+                    }
+                    m_Mesh.m_TestTriangles[k].m_V[c] = slots[h] - 1;
+                    break;
+                }
+            }
         }
     }
 
+    static std::size_t hashOf(const vec3 &v)
+    {
+        std::uint64_t bits[3];
+        std::memcpy(bits, &v, sizeof(bits));
+        std::uint64_t h = bits[0] * 0x9E3779B97F4A7C15u ^ bits[1] * 0xC2B2AE3D27D4EB4Fu ^ bits[2] * 0x165667B19E3779F9u;
+        h ^= h >> 31;
+        return static_cast<std::size_t>(h * 0xD6E8FEB86659FD93u >> 16);
+    }
+
     BvhMesh &m_Mesh;
+    std::vector<BinaryNode> m_Nodes; // the binary tree, m_Nodes[0] its root
     // Per triangle still to be placed, in the order of the leaves once built:
     CacheAlignedVector<Box> m_Boxes;          // its widened box
     CacheAlignedVector<std::uint32_t> m_Index; // its index in m_Mesh.m_Triangles
@@ -405,5 +507,5 @@ BvhMesh::BvhMesh(std::vector<Triangle> triangles) : m_Triangles(std::move(triang
 std::size_t BvhMesh::memoryBytes() const
 {
     return m_Nodes.size() * sizeof(BvhNode) + m_TestTriangles.size() * sizeof(TestTriangle) +
-           m_TriangleIndex.size() * sizeof(std::uint32_t);
+           m_Vertices.size() * sizeof(vec3) + m_TriangleIndex.size() * sizeof(std::uint32_t);
 }
