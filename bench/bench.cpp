@@ -92,6 +92,7 @@ struct Settings
     size_t m_BruteForceRays = 2000;    // brute force only gets the first this many rays
     double m_MinSeconds = 0.1;         // per timing trial
     int m_Trials = 5;
+    int m_RenderTrials = 15; // each of one and two threads
 };
 
 // What both sides of a comparison said about one ray.
@@ -406,7 +407,7 @@ std::string writeRenderScene(const std::string &meshPath)
     const std::string path = (std::filesystem::temp_directory_path() / "raylab_bench_scene.cfg").string();
     std::ofstream f(path);
     f << "camera { position = (0.9, 0.9, 2.6); target = (0, -0.05, 0); fov = 30; }\n"
-         "image { width = 640; height = 480; }\n"
+         "image { width = 960; height = 720; }\n"
          "point_light { position = (-2, 3, 2); intensity = (0.9, 0.9, 0.9); }\n"
          "triangle_mesh {\n"
          "  phong_material { ambient = (0.2, 0.4, 0.2); diffuse = (0.5, 1, 0.5); specular = (0, 1, 0); shininess = 32; };\n"
@@ -419,17 +420,49 @@ std::string writeRenderScene(const std::string &meshPath)
     return path;
 }
 
+// The control for the render scaling: pure arithmetic that needs no memory (eight
+// independent multiply-add chains), split over the given number of threads. On a
+// machine whose two cores are both free it runs twice as fast on two threads; when
+// another program holds the second core it does not, and neither can the render.
+volatile double g_controlSink;
+void controlWork(int threads)
+{
+    constexpr long kSteps = 20'000'000;
+    auto chains = [](long steps) {
+        double a[8] = {1, 2, 3, 4, 5, 6, 7, 8};
+        for (long i = 0; i < steps; i++)
+            for (double &x : a)
+                x = x * 1.0000001 + 1e-9;
+        g_controlSink = a[0] + a[1] + a[2] + a[3] + a[4] + a[5] + a[6] + a[7];
+    };
+    std::vector<std::thread> helpers;
+    for (int t = 1; t < threads; t++)
+        helpers.emplace_back(chains, kSteps / threads);
+    chains(kSteps / threads);
+    for (std::thread &t : helpers)
+        t.join();
+}
+
 void benchRenderScaling(const std::string &meshPath, const Settings &s)
 {
     const Scene scene = loadScene(writeRenderScene(meshPath));
     Image images[2];
-    double secs[2];
-    for (int threads = 1; threads <= 2; threads++) {
-        RenderOptions options;
-        options.m_Threads = threads;
-        options.m_ShowProgress = false;
-        secs[threads - 1] = bestWallSeconds([&] { images[threads - 1] = render(scene, options); }, s.m_Trials);
+    double secs[2] = {INFINITY, INFINITY};
+    double control[2] = {INFINITY, INFINITY};
+    // One and two threads take turns, so that both meet the same moments of a shared
+    // machine (another program on the second core slows only the two-thread render);
+    // the best of m_RenderTrials each.
+    for (int trial = 0; trial < s.m_RenderTrials; trial++) {
+        for (int threads = 1; threads <= 2; threads++) {
+            RenderOptions options;
+            options.m_Threads = threads;
+            options.m_ShowProgress = false;
+            secs[threads - 1] = std::min(secs[threads - 1],
+                                         bestWallSeconds([&] { images[threads - 1] = render(scene, options); }, 1));
+            control[threads - 1] = std::min(control[threads - 1], bestWallSeconds([&] { controlWork(threads); }, 1));
+        }
     }
+    const double ceiling = control[0] / control[1];
     const bool identical = images[0].m_Pixels == images[1].m_Pixels;
     const double speedup = secs[0] / secs[1];
     std::printf("\nrender %dx%d, %s (BVH, Phong, shadows): 1 thread %.1f ms, 2 threads %.1f ms: "
@@ -437,7 +470,11 @@ void benchRenderScaling(const std::string &meshPath, const Settings &s)
                 scene.m_Image.m_Width, scene.m_Image.m_Height,
                 std::filesystem::path(meshPath).filename().c_str(), 1e3 * secs[0], 1e3 * secs[1], speedup,
                 identical ? "identical" : "DIFFER", std::thread::hardware_concurrency());
-    std::printf("bench: render threads=2 speedup=%.2f identical=%d\n", speedup, identical ? 1 : 0);
+    std::printf("control (arithmetic only, same turns): 1 thread %.1f ms, 2 threads %.1f ms: x%.2f, "
+                "so the render reached %.0f %% of what the machine gave\n",
+                1e3 * control[0], 1e3 * control[1], ceiling, 100 * (speedup - 1) / std::max(ceiling - 1, 1e-9));
+    std::printf("bench: render threads=2 speedup=%.2f control=%.2f identical=%d\n", speedup, ceiling,
+                identical ? 1 : 0);
 }
 
 // The first three fields of /proc/loadavg (Linux), or "unknown": how busy the
@@ -460,7 +497,7 @@ int main(int argc, char **argv)
     std::set<std::string> parts; // --part NAME (repeatable): only those parts
     for (int i = 1; i < argc; i++) {
         if (std::strcmp(argv[i], "--quick") == 0) {
-            s = Settings{128, 128, 128 * 128, 200, 0.02, 2};
+            s = Settings{128, 128, 128 * 128, 200, 0.02, 2, 2};
         } else if (std::strcmp(argv[i], "--mesh") == 0 && i + 1 < argc) {
             only = argv[++i];
         } else if (std::strcmp(argv[i], "--part") == 0 && i + 1 < argc) {
