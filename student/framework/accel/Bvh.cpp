@@ -13,9 +13,9 @@
 namespace {
 
 constexpr std::uint32_t kNoTriangle = std::numeric_limits<std::uint32_t>::max();
-// Each node visited pushes at most three children, and each level of the tree is
-// visited once on the way down.
-constexpr int kStackSize = 3 * BvhMesh::kMaxDepth + 1;
+// Each node visited pushes at most all but one of its children, and each level of
+// the tree is visited once on the way down.
+constexpr int kStackSize = (BvhNode::kWidth - 1) * BvhMesh::kMaxDepth + 1;
 
 // The ray as the box test wants it: origin, inverse direction, and for each axis
 // whether the ray meets the high face first (a negative direction component).
@@ -46,7 +46,7 @@ struct BoxRay
         }
     }
 
-    // Where the ray enters each of the node's four child boxes (entry[c]), and as
+    // Where the ray enters each of the node's child boxes (entry[c]), and as
     // a bit mask the children it enters within [tmin, tmax]. In double precision:
     //     t = (bound - origin) * inverse direction
     // for the entry and exit face of each axis; entered if the latest entry is not
@@ -54,22 +54,27 @@ struct BoxRay
     int enter(const BvhNode &n, Real tmin, Real tmax, Real entry[4]) const
     {
 #ifdef RAYLAB_BOX_SSE2
-        // Two children per register: lanes 0, 1 in ...01, lanes 2, 3 in ...23.
-        __m128d near01 = _mm_set1_pd(tmin), near23 = near01;
-        __m128d far01 = _mm_set1_pd(tmax), far23 = far01;
-        for (int a = 0; a < 3; a++) {
-            const __m128 nearFace = _mm_load_ps(m_Negative[a] ? n.m_Hi[a] : n.m_Lo[a]);
-            const __m128 farFace = _mm_load_ps(m_Negative[a] ? n.m_Lo[a] : n.m_Hi[a]);
-            const __m128d n01 = _mm_cvtps_pd(nearFace), n23 = _mm_cvtps_pd(_mm_movehl_ps(nearFace, nearFace));
-            const __m128d f01 = _mm_cvtps_pd(farFace), f23 = _mm_cvtps_pd(_mm_movehl_ps(farFace, farFace));
-            near01 = _mm_max_pd(near01, _mm_mul_pd(_mm_sub_pd(n01, m_O[a]), m_Inv[a]));
-            near23 = _mm_max_pd(near23, _mm_mul_pd(_mm_sub_pd(n23, m_O[a]), m_Inv[a]));
-            far01 = _mm_min_pd(far01, _mm_mul_pd(_mm_sub_pd(f01, m_O[a]), m_Inv[a]));
-            far23 = _mm_min_pd(far23, _mm_mul_pd(_mm_sub_pd(f23, m_O[a]), m_Inv[a]));
+        // Four children at a time, two per register: lanes 0, 1 in ...01, 2, 3 in ...23.
+        int mask = 0;
+        for (int g = 0; g < BvhNode::kWidth; g += 4) {
+            __m128d near01 = _mm_set1_pd(tmin), near23 = near01;
+            __m128d far01 = _mm_set1_pd(tmax), far23 = far01;
+            for (int a = 0; a < 3; a++) {
+                const __m128 nearFace = _mm_load_ps((m_Negative[a] ? n.m_Hi[a] : n.m_Lo[a]) + g);
+                const __m128 farFace = _mm_load_ps((m_Negative[a] ? n.m_Lo[a] : n.m_Hi[a]) + g);
+                const __m128d n01 = _mm_cvtps_pd(nearFace), n23 = _mm_cvtps_pd(_mm_movehl_ps(nearFace, nearFace));
+                const __m128d f01 = _mm_cvtps_pd(farFace), f23 = _mm_cvtps_pd(_mm_movehl_ps(farFace, farFace));
+                near01 = _mm_max_pd(near01, _mm_mul_pd(_mm_sub_pd(n01, m_O[a]), m_Inv[a]));
+                near23 = _mm_max_pd(near23, _mm_mul_pd(_mm_sub_pd(n23, m_O[a]), m_Inv[a]));
+                far01 = _mm_min_pd(far01, _mm_mul_pd(_mm_sub_pd(f01, m_O[a]), m_Inv[a]));
+                far23 = _mm_min_pd(far23, _mm_mul_pd(_mm_sub_pd(f23, m_O[a]), m_Inv[a]));
+            }
+            _mm_storeu_pd(entry + g, near01);
+            _mm_storeu_pd(entry + g + 2, near23);
+            mask |= (_mm_movemask_pd(_mm_cmple_pd(near01, far01)) | _mm_movemask_pd(_mm_cmple_pd(near23, far23)) << 2)
+                    << g;
         }
-        _mm_storeu_pd(entry, near01);
-        _mm_storeu_pd(entry + 2, near23);
-        return _mm_movemask_pd(_mm_cmple_pd(near01, far01)) | _mm_movemask_pd(_mm_cmple_pd(near23, far23)) << 2;
+        return mask;
 #else
         int mask = 0;
         for (int c = 0; c < BvhNode::kWidth; c++) {

@@ -3,8 +3,8 @@
 //
 // Build: top-down, each node split where the surface area heuristic (SAH) says,
 // with the candidate planes taken from a few bins per axis (BvhBuild.cpp).
-// The binary tree is then collapsed into one with four children per node.
-// Traversal: the four child boxes tested at once, the nearest child entered first,
+// The binary tree is then collapsed into one with eight children per node.
+// Traversal: the child boxes tested four at a time, the nearest child entered first,
 // the others on a stack, and a child skipped once the nearest hit so far lies in
 // front of it (Bvh.cpp).
 //
@@ -29,13 +29,13 @@
 #include "accel/CacheAligned.h"
 #include "geometry/Triangle.h"
 
-// One node of the tree: up to four children, each a box and either another node
-// or a leaf (a short run of triangles). 128 bytes, two cache lines. The boxes are
-// stored axis by axis (all four children's low x, then their low y, ...) so that
-// the traversal tests the four of them together (Bvh.cpp).
+// One node of the tree: up to eight children, each a box and either another node
+// or a leaf (a short run of triangles). 256 bytes, four cache lines. The boxes are
+// stored axis by axis (all children's low x, then their low y, ...) so that the
+// traversal tests them four at a time (Bvh.cpp).
 struct alignas(64) BvhNode
 {
-    static constexpr int kWidth = 4;
+    static constexpr int kWidth = 8;
     static constexpr std::uint8_t kNode = 0xFF; // m_Count of a child that is a node
 
     // Child c's box: m_Lo[axis][c] .. m_Hi[axis][c]. Floats rounded outwards, so the
@@ -51,7 +51,7 @@ struct alignas(64) BvhNode
 
     bool isNode(int c) const { return m_Count[c] == kNode; }
 };
-static_assert(sizeof(BvhNode) == 128, "BvhNode is meant to be two cache lines");
+static_assert(sizeof(BvhNode) % 64 == 0 && BvhNode::kWidth % 4 == 0, "BvhNode: whole cache lines, children in fours");
 
 // Where a ray first hits the mesh: which triangle (an index into the triangles the
 // mesh was built from) and at what ray parameter.

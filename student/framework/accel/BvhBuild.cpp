@@ -8,9 +8,9 @@
 // The probability that a ray through a box also passes through a sub-box is about the
 // ratio of their surface areas, hence the weights.
 //
-// The binary tree is then collapsed into the 4-wide one the traversal walks: a node
-// takes its two children, and while it has fewer than four, the child with the
-// largest box is replaced by that child's own two children.
+// The binary tree is then collapsed into the wide one the traversal walks: a node
+// takes its two children, and while it has fewer than BvhNode::kWidth, the child
+// with the largest box is replaced by that child's own two children.
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -223,7 +223,7 @@ private:
         }
     }
 
-    // Writes the 4-wide node for binary node b (see the top of this file) and the
+    // Writes the wide node for binary node b (see the top of this file) and the
     // nodes below it; returns its index in m_Mesh.m_Nodes.
     std::uint32_t collapse(std::uint32_t b)
     {
@@ -235,11 +235,18 @@ private:
             kids[n++] = m_Nodes[b].m_First;
             kids[n++] = m_Nodes[b].m_First + 1;
         }
+        // Which child to open next: the largest box, but a child with two leaves
+        // counts four times its area, since left closed it would become a node of
+        // its own with only two slots used.
+        auto priority = [this](std::uint32_t kid) {
+            const BinaryNode &k = m_Nodes[kid];
+            const bool twoLeaves = m_Nodes[k.m_First].isLeaf() && m_Nodes[k.m_First + 1].isLeaf();
+            return k.halfArea() * (twoLeaves ? 4.0f : 1.0f);
+        };
         while (n < BvhNode::kWidth) {
             int widest = -1;
             for (int i = 0; i < n; i++)
-                if (!m_Nodes[kids[i]].isLeaf() &&
-                    (widest < 0 || m_Nodes[kids[i]].halfArea() > m_Nodes[kids[widest]].halfArea()))
+                if (!m_Nodes[kids[i]].isLeaf() && (widest < 0 || priority(kids[i]) > priority(kids[widest])))
                     widest = i;
             if (widest < 0)
                 break;
