@@ -26,7 +26,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "accel/CacheAligned.h"
+#include "core/CacheAligned.h"
 #include "geometry/Triangle.h"
 
 // One node of the tree: up to eight children, each a box and either another node

@@ -455,9 +455,12 @@ private:
     }
 
     // The leaves refer to the final order of m_Boxes: store the test data in that
-    // order, followed by the thin triangles. Each distinct vertex (the same bits) is
-    // stored once, numbered in the order the leaves first use it, found again through
-    // a hash table (open addressing, at most half full; a slot holds number + 1).
+    // order, followed by the thin triangles. A vertex is stored once for the
+    // triangles near each other in leaf order that share it (the same bits), found
+    // again through a small table of the vertices stored last (direct-mapped by a
+    // hash, kRecentVertices slots): it stays in the processor's fastest cache, while
+    // a table of every vertex of a large mesh would not. A vertex met again only
+    // after it has dropped out of the table is stored a second time.
     void writeLeafOrder()
     {
         m_Mesh.m_FirstThin = static_cast<std::uint32_t>(m_Index.size());
@@ -467,24 +470,23 @@ private:
         CacheAlignedVector<vec3> &vertices = m_Mesh.m_Vertices;
         vertices.clear();
         vertices.reserve(m_Index.size());
-        std::size_t size = 16;
-        while (size < 6 * m_Index.size())
-            size *= 2;
-        std::vector<std::uint32_t> slots(size, 0);
+        constexpr std::size_t kRecentVertices = 4096;
+        std::vector<std::uint32_t> recent(kRecentVertices, 0); // vertex number + 1; 0: empty
         for (std::size_t k = 0; k < m_Index.size(); k++) {
+            // The triangles are read in leaf order, out of their own: ask for the
+            // one a few steps ahead, so that it is on its way from memory.
+            constexpr std::size_t kAhead = 8;
+            if (k + kAhead < m_Index.size())
+                __builtin_prefetch(m_Mesh.m_Triangles[m_Index[k + kAhead]].m_Vertices);
             const Triangle &t = m_Mesh.m_Triangles[m_Index[k]];
             for (int c = 0; c < 3; c++) {
                 const vec3 &v = t.m_Vertices[c];
-                for (std::size_t h = hashOf(v) & (size - 1);; h = (h + 1) & (size - 1)) {
-                    if (slots[h] == 0) {
-                        vertices.push_back(v);
-                        slots[h] = static_cast<std::uint32_t>(vertices.size());
-                    } else if (std::memcmp(&vertices[slots[h] - 1], &v, sizeof(vec3)) != 0) {
-                        continue;
-                    }
-                    m_Mesh.m_TestTriangles[k].m_V[c] = slots[h] - 1;
-                    break;
+                std::uint32_t &slot = recent[hashOf(v) % kRecentVertices];
+                if (slot == 0 || std::memcmp(&vertices[slot - 1], &v, sizeof(vec3)) != 0) {
+                    vertices.push_back(v);
+                    slot = static_cast<std::uint32_t>(vertices.size());
                 }
+                m_Mesh.m_TestTriangles[k].m_V[c] = slot - 1;
             }
         }
     }
@@ -499,7 +501,7 @@ private:
     }
 
     BvhMesh &m_Mesh;
-    std::vector<BinaryNode> m_Nodes; // the binary tree, m_Nodes[0] its root
+    CacheAlignedVector<BinaryNode> m_Nodes; // the binary tree, m_Nodes[0] its root
     // Per triangle still to be placed, in the order of the leaves once built:
     CacheAlignedVector<Box> m_Boxes;          // its widened box
     CacheAlignedVector<std::uint32_t> m_Index; // its index in m_Mesh.m_Triangles

@@ -4,13 +4,17 @@
 #include <string>
 #include <vector>
 
+#include "core/CacheAligned.h"
 #include "core/Real.h"
 
 struct Image
 {
     int m_Width = 0;
     int m_Height = 0;
-    std::vector<vec3> m_Pixels; // row-major, row 0 at the top
+    // Row-major, row 0 at the top. Large images sit in huge pages where the system
+    // offers them: a 1000 x 1000 image is 24 MB, and touching it 4 KiB at a time can
+    // take longer than rendering a simple scene into it.
+    CacheAlignedVector<vec3> m_Pixels;
 
     Image() = default;
     Image(int width, int height) : m_Width(width), m_Height(height), m_Pixels(size_t(width) * height) {}

@@ -1,4 +1,4 @@
-#include "accel/CacheAligned.h"
+#include "core/CacheAligned.h"
 
 #if defined(__linux__)
 #include <sys/mman.h>
