@@ -11,11 +11,13 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <random>
 #include <set>
 #include <string>
 #include <thread>
@@ -420,7 +422,7 @@ std::string writeRenderScene(const std::string &meshPath)
     return path;
 }
 
-// The control for the render scaling: pure arithmetic that needs no memory (eight
+// The first control for the render scaling: pure arithmetic that needs no memory (eight
 // independent multiply-add chains), split over the given number of threads. On a
 // machine whose two cores are both free it runs twice as fast on two threads; when
 // another program holds the second core it does not, and neither can the render.
@@ -443,8 +445,43 @@ void controlWork(int threads)
         t.join();
 }
 
+// The second control: random reads, each depending on the one before, all over a
+// table as large as a big scene's data (the threads share it, as they share the
+// scene). On a machine whose memory and caches the two cores do not have to share
+// with other programs this too runs twice as fast on two threads.
+std::vector<std::uint32_t> makeControlTable()
+{
+    // A single cycle through all entries (Sattolo's shuffle), so reads never settle
+    // into a short loop.
+    std::vector<std::uint32_t> next(std::size_t(4) << 20); // 16 MB
+    for (std::uint32_t i = 0; i < next.size(); i++)
+        next[i] = i;
+    std::mt19937 rng(7);
+    for (std::size_t i = next.size() - 1; i > 0; i--)
+        std::swap(next[i], next[std::uniform_int_distribution<std::size_t>(0, i - 1)(rng)]);
+    return next;
+}
+
+void controlMemory(const std::vector<std::uint32_t> &next, int threads)
+{
+    constexpr long kReads = 1'000'000;
+    auto chase = [&next](std::uint32_t at, long reads) {
+        for (long i = 0; i < reads; i++)
+            at = next[at];
+        g_controlSink = at;
+    };
+    std::vector<std::thread> helpers;
+    for (int t = 1; t < threads; t++)
+        helpers.emplace_back(chase, static_cast<std::uint32_t>(t * 977), kReads / threads);
+    chase(0, kReads / threads);
+    for (std::thread &t : helpers)
+        t.join();
+}
+
 void benchRenderScaling(const std::string &meshPath, const Settings &s)
 {
+    const std::vector<std::uint32_t> table = makeControlTable();
+    double memory[2] = {INFINITY, INFINITY};
     const Scene scene = loadScene(writeRenderScene(meshPath));
     Image images[2];
     double secs[2] = {INFINITY, INFINITY};
@@ -460,9 +497,11 @@ void benchRenderScaling(const std::string &meshPath, const Settings &s)
             secs[threads - 1] = std::min(secs[threads - 1],
                                          bestWallSeconds([&] { images[threads - 1] = render(scene, options); }, 1));
             control[threads - 1] = std::min(control[threads - 1], bestWallSeconds([&] { controlWork(threads); }, 1));
+            memory[threads - 1] = std::min(memory[threads - 1], bestWallSeconds([&] { controlMemory(table, threads); }, 1));
         }
     }
     const double ceiling = control[0] / control[1];
+    const double memoryCeiling = memory[0] / memory[1];
     const bool identical = images[0].m_Pixels == images[1].m_Pixels;
     const double speedup = secs[0] / secs[1];
     std::printf("\nrender %dx%d, %s (BVH, Phong, shadows): 1 thread %.1f ms, 2 threads %.1f ms: "
@@ -470,11 +509,11 @@ void benchRenderScaling(const std::string &meshPath, const Settings &s)
                 scene.m_Image.m_Width, scene.m_Image.m_Height,
                 std::filesystem::path(meshPath).filename().c_str(), 1e3 * secs[0], 1e3 * secs[1], speedup,
                 identical ? "identical" : "DIFFER", std::thread::hardware_concurrency());
-    std::printf("control (arithmetic only, same turns): 1 thread %.1f ms, 2 threads %.1f ms: x%.2f, "
-                "so the render reached %.0f %% of what the machine gave\n",
-                1e3 * control[0], 1e3 * control[1], ceiling, 100 * (speedup - 1) / std::max(ceiling - 1, 1e-9));
-    std::printf("bench: render threads=2 speedup=%.2f control=%.2f identical=%d\n", speedup, ceiling,
-                identical ? 1 : 0);
+    std::printf("controls, in the same turns: arithmetic 1 thread %.1f ms, 2 threads %.1f ms: x%.2f; "
+                "random reads over 16 MB 1 thread %.1f ms, 2 threads %.1f ms: x%.2f\n",
+                1e3 * control[0], 1e3 * control[1], ceiling, 1e3 * memory[0], 1e3 * memory[1], memoryCeiling);
+    std::printf("bench: render threads=2 speedup=%.2f control_arith=%.2f control_memory=%.2f identical=%d\n",
+                speedup, ceiling, memoryCeiling, identical ? 1 : 0);
 }
 
 // The first three fields of /proc/loadavg (Linux), or "unknown": how busy the
