@@ -31,7 +31,7 @@ RaySet shadowRays(const RaySet &primary, const BvhMesh &bvh, const vec3 &light)
 {
     RaySet set{"shadow", true, {}};
     for (const BenchRay &p : primary.m_Rays) {
-        BvhHit hit;
+        MeshHit hit;
         if (!bvh.nearestHit(p.m_Ray, p.m_TMin, p.m_TMax, hit))
             continue;
         const vec3 from = p.m_Ray.at(hit.m_ParamT);

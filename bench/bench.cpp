@@ -29,6 +29,7 @@
 #include "LoaderBench.h"
 #include "RaySets.h"
 #include "accel/Bvh.h"
+#include "accel/Grid.h"
 #include "geometry/TriangleIntersection.h"
 #include "geometry/TriangleMesh.h"
 #include "render/Renderer.h"
@@ -142,7 +143,7 @@ void compare(const Answer &a, const Answer &b, const BenchRay &ray, Agreement &o
 Answer bvhAnswer(const BvhMesh &bvh, const BenchRay &ray)
 {
     Answer a;
-    BvhHit hit;
+    MeshHit hit;
     a.m_Hit = bvh.nearestHit(ray.m_Ray, ray.m_TMin, ray.m_TMax, hit);
     if (a.m_Hit) {
         const Triangle &t = bvh.triangles()[hit.m_Triangle];
@@ -215,18 +216,42 @@ Agreement compareWithBruteForce(const RaySet &set, size_t count, const BvhMesh &
     return agreement;
 }
 
+// The grid must give exactly what the BVH gives (both give what brute force gives):
+// the same triangle at the same t, or for shadow rays the same answer.
+Agreement compareGridWithBvh(const RaySet &set, const GridMesh &grid, const BvhMesh &bvh)
+{
+    Agreement agreement;
+    for (const BenchRay &ray : set.m_Rays) {
+        agreement.m_Rays++;
+        bool same;
+        if (set.m_AnyHit) {
+            same = grid.shadowHit(ray.m_Ray, ray.m_TMin, ray.m_TMax) == bvh.shadowHit(ray.m_Ray, ray.m_TMin, ray.m_TMax);
+        } else {
+            MeshHit a, b;
+            const bool ha = grid.nearestHit(ray.m_Ray, ray.m_TMin, ray.m_TMax, a);
+            const bool hb = bvh.nearestHit(ray.m_Ray, ray.m_TMin, ray.m_TMax, b);
+            same = ha == hb && (!ha || (a.m_Triangle == b.m_Triangle && a.m_ParamT == b.m_ParamT));
+        }
+        if (!same)
+            agreement.m_Disagree++;
+    }
+    return agreement;
+}
+
 // ---- timing ----------------------------------------------------------------------
 
 volatile size_t g_Sink; // keeps the compiler from dropping the work
 
-double bvhMrays(const RaySet &set, const BvhMesh &bvh, const Settings &s)
+// The BVH or the grid.
+template <class Structure>
+double structureMrays(const RaySet &set, const Structure &structure, const Settings &s)
 {
     const double secs = bestSecondsPerPass([&] {
         size_t hits = 0;
-        BvhHit hit;
+        MeshHit hit;
         for (const BenchRay &r : set.m_Rays)
-            hits += set.m_AnyHit ? bvh.shadowHit(r.m_Ray, r.m_TMin, r.m_TMax)
-                                 : bvh.nearestHit(r.m_Ray, r.m_TMin, r.m_TMax, hit);
+            hits += set.m_AnyHit ? structure.shadowHit(r.m_Ray, r.m_TMin, r.m_TMax)
+                                 : structure.nearestHit(r.m_Ray, r.m_TMin, r.m_TMax, hit);
         g_Sink = hits;
     }, s.m_MinSeconds, s.m_Trials);
     return set.m_Rays.size() / secs / 1e6;
@@ -348,6 +373,13 @@ std::vector<Row> benchMesh(const BenchMesh &mesh, const Settings &s)
             embreeBuildMs = std::min(embreeBuildMs, embree->buildMs());
         }
     }
+    std::unique_ptr<GridMesh> grid;
+    double gridBuildMs = INFINITY;
+    for (int i = 0; i < 3; i++) {
+        std::vector<Triangle> triangles = mesh.m_Triangles;
+        grid.reset();
+        gridBuildMs = std::min(gridBuildMs, millisecondsOf([&] { grid = std::make_unique<GridMesh>(std::move(triangles)); }));
+    }
     std::unique_ptr<TriangleMesh> brute;
     if (mesh.m_Small)
         brute = std::make_unique<TriangleMesh>(mesh.m_Triangles);
@@ -358,9 +390,10 @@ std::vector<Row> benchMesh(const BenchMesh &mesh, const Settings &s)
 
     std::vector<Row> rows;
     for (const RaySet &set : sets) {
+        const size_t firstRow = rows.size();
         Row b(mesh.m_Name, set.m_Name, "bvh");
         b.m_NumRays = set.m_Rays.size();
-        b.m_Mrays = bvhMrays(set, *bvh, s);
+        b.m_Mrays = structureMrays(set, *bvh, s);
         b.m_BuildMs = bvhBuildMs;
         b.m_BytesPerTriangle = double(bvh->memoryBytes()) / nTris;
         if (embree) {
@@ -394,7 +427,17 @@ std::vector<Row> benchMesh(const BenchMesh &mesh, const Settings &s)
                        agreementNote(f.m_Agreement, "bvh");
             rows.push_back(f);
         }
-        for (size_t i = rows.size() - (brute ? 1 : 0) - (embree ? 2 : 1); i < rows.size(); i++)
+        Row g(mesh.m_Name, set.m_Name, "grid");
+        g.m_NumRays = set.m_Rays.size();
+        g.m_Mrays = structureMrays(set, *grid, s);
+        g.m_BuildMs = gridBuildMs;
+        g.m_BytesPerTriangle = double(grid->memoryBytes()) / nTris;
+        if (embree)
+            g.m_VsEmbree = g.m_Mrays / rows[firstRow + 1].m_Mrays;
+        g.m_Agreement = compareGridWithBvh(set, *grid, *bvh);
+        g.m_Note = "bvh is x" + fixed(b.m_Mrays / g.m_Mrays, 1) + " faster; " + agreementNote(g.m_Agreement, "bvh");
+        rows.push_back(g);
+        for (size_t i = firstRow; i < rows.size(); i++)
             printRow(rows[i]);
         std::fflush(stdout);
     }

@@ -1,17 +1,20 @@
-// Tests of the BVH (accel/Bvh.h): its answers against brute force, and its structure.
+// Tests of the acceleration structures, the BVH (accel/Bvh.h) and the uniform grid
+// (accel/Grid.h): their answers against brute force, and their structure.
 //
 // The reference is a brute-force loop over intersectTriangle written here, not
 // TriangleMesh::hit (an assignment function, unfinished in the skeleton). It keeps
 // the nearest hit, and on a tie the lowest triangle index, like any front-to-back
-// loop that only accepts strictly nearer hits. The BVH must find the same triangle at
-// the same t for every ray: random rays, camera rays, rays aimed exactly at vertices
-// and edge midpoints, rays along the axes, rays leaving the surface, shadow rays.
+// loop that only accepts strictly nearer hits. Both structures must find the same
+// triangle at the same t for every ray: random rays, camera rays, rays aimed exactly
+// at vertices and edge midpoints, rays along the axes, rays leaving the surface,
+// shadow rays.
 //
 // Framework tests: they pass with the skeleton too. Triangle::hit (assignment code)
 // is only relied on for what the skeleton already does: t, position and material.
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -23,6 +26,8 @@
 #include <vector>
 
 #include "accel/Bvh.h"
+#include "accel/Grid.h"
+#include "accel/TriangleBounds.h"
 #include "geometry/MeshLoader.h"
 #include "geometry/TriangleIntersection.h"
 #include "geometry/TriangleMesh.h"
@@ -323,42 +328,60 @@ std::vector<TestRay> allKindsOfRays(const std::vector<Triangle> &tris, size_t pe
 // ---- the comparison -------------------------------------------------------------------------
 
 // For every ray: nearestHit (triangle and t), hit (the HitRecord of the same triangle
-// at the same t) and shadowHit (whether anything is hit) against brute force.
-void expectSameAsBruteForce(const TaggedMesh &mesh, const std::vector<TestRay> &rays)
+// at the same t) and shadowHit (whether anything is hit) of each structure against
+// brute force.
+template <class Accelerator>
+struct Checked
 {
-    const auto start = std::chrono::steady_clock::now();
-    const BvhMesh bvh(mesh.m_Triangles);
-    size_t hits = 0, wrong = 0;
-    for (size_t i = 0; i < rays.size(); i++) {
-        const TestRay &ray = rays[i];
-        const Nearest expected = bruteForceNearest(mesh.m_Triangles, ray);
-        BvhHit got;
-        const bool gotHit = bvh.nearestHit(ray.m_Ray, ray.m_TMin, ray.m_TMax, got);
+    const char *m_Name;
+    Accelerator m_Structure;
+    size_t m_Wrong = 0;
+
+    void check(const TaggedMesh &mesh, size_t i, const TestRay &ray, const Nearest &expected)
+    {
+        MeshHit got;
+        const bool gotHit = m_Structure.nearestHit(ray.m_Ray, ray.m_TMin, ray.m_TMax, got);
         HitRecord rec;
-        const bool recHit = bvh.hit(ray.m_Ray, ray.m_TMin, ray.m_TMax, rec);
-        const bool blocked = bvh.shadowHit(ray.m_Ray, ray.m_TMin, ray.m_TMax);
+        const bool recHit = m_Structure.hit(ray.m_Ray, ray.m_TMin, ray.m_TMax, rec);
+        const bool blocked = m_Structure.shadowHit(ray.m_Ray, ray.m_TMin, ray.m_TMax);
 
         bool ok = gotHit == expected.m_Hit && recHit == expected.m_Hit && blocked == expected.m_Hit;
         if (ok && expected.m_Hit)
             ok = got.m_Triangle == expected.m_Index && got.m_ParamT == expected.m_ParamT &&
                  mesh.indexOf(rec.m_pMaterial) == expected.m_Index && rec.m_ParamT == expected.m_ParamT &&
                  rec.m_HitPos == ray.m_Ray.at(expected.m_ParamT);
-        hits += expected.m_Hit;
-        if (!ok && ++wrong <= 5) {
+        if (!ok && ++m_Wrong <= 5) {
             ADD_FAILURE() << mesh.m_Name << ": ray " << i << " (origin " << ray.m_Ray.m_Origin.x << ", "
                           << ray.m_Ray.m_Origin.y << ", " << ray.m_Ray.m_Origin.z << "; direction "
                           << ray.m_Ray.m_Direction.x << ", " << ray.m_Ray.m_Direction.y << ", "
                           << ray.m_Ray.m_Direction.z << "; t in " << ray.m_TMin << " .. " << ray.m_TMax
                           << "): brute force " << (expected.m_Hit ? "hits triangle " + std::to_string(expected.m_Index) : "misses")
-                          << " at t = " << expected.m_ParamT << "; the BVH "
+                          << " at t = " << expected.m_ParamT << "; the " << m_Name << " "
                           << (gotHit ? "hits triangle " + std::to_string(got.m_Triangle) : "misses") << " at t = "
                           << got.m_ParamT << " (hit(): " << recHit << ", shadowHit(): " << blocked << ")";
         }
     }
-    EXPECT_EQ(wrong, 0u) << mesh.m_Name << ": " << wrong << " of " << rays.size() << " rays differ";
+};
+
+void expectSameAsBruteForce(const TaggedMesh &mesh, const std::vector<TestRay> &rays)
+{
+    const auto start = std::chrono::steady_clock::now();
+    Checked<BvhMesh> bvh{"BVH", BvhMesh(mesh.m_Triangles)};
+    Checked<GridMesh> grid{"grid", GridMesh(mesh.m_Triangles)};
+    size_t hits = 0;
+    for (size_t i = 0; i < rays.size(); i++) {
+        const Nearest expected = bruteForceNearest(mesh.m_Triangles, rays[i]);
+        hits += expected.m_Hit;
+        bvh.check(mesh, i, rays[i], expected);
+        grid.check(mesh, i, rays[i], expected);
+    }
+    EXPECT_EQ(bvh.m_Wrong, 0u) << mesh.m_Name << ": " << bvh.m_Wrong << " of " << rays.size() << " rays differ (BVH)";
+    EXPECT_EQ(grid.m_Wrong, 0u) << mesh.m_Name << ": " << grid.m_Wrong << " of " << rays.size() << " rays differ (grid)";
     const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    std::printf("  %s: %zu triangles, %zu rays (%zu hit), all compared with brute force in %.2f s\n",
-                mesh.m_Name.c_str(), mesh.m_Triangles.size(), rays.size(), hits, secs);
+    std::printf("  %s: %zu triangles, %zu rays (%zu hit), BVH and grid (%d x %d x %d cells) compared with brute "
+                "force in %.2f s\n",
+                mesh.m_Name.c_str(), mesh.m_Triangles.size(), rays.size(), hits, grid.m_Structure.resolution(0),
+                grid.m_Structure.resolution(1), grid.m_Structure.resolution(2), secs);
 }
 
 void expectSameAsBruteForce(const std::string &name, std::vector<Triangle> tris, size_t raysPerKind,
@@ -372,33 +395,33 @@ std::filesystem::path sharedModel(const char *file) { return std::filesystem::pa
 
 // ---- agreement with brute force ---------------------------------------------------------------
 
-TEST(framework_BvhAgreement, FlatGridThroughSharedEdgesAndVertices)
+TEST(framework_AcceleratorAgreement, FlatGridThroughSharedEdgesAndVertices)
 {
     expectSameAsBruteForce("flat grid 40x40", flatGrid(40), 10000);
 }
 
-TEST(framework_BvhAgreement, SphereWithPoleFans)
+TEST(framework_AcceleratorAgreement, SphereWithPoleFans)
 {
     expectSameAsBruteForce("uv sphere 40x80", uvSphere(40, 80), 6000);
 }
 
-TEST(framework_BvhAgreement, TriangleSoupWithDuplicatesAndDegenerates)
+TEST(framework_AcceleratorAgreement, TriangleSoupWithDuplicatesAndDegenerates)
 {
     expectSameAsBruteForce("triangle soup", triangleSoup(3000, 7), 6000);
 }
 
-TEST(framework_BvhAgreement, AxisAlignedFaces)
+TEST(framework_AcceleratorAgreement, AxisAlignedFaces)
 {
     expectSameAsBruteForce("axis-aligned faces", axisAlignedFaces(12), 8000);
 }
 
-TEST(framework_BvhAgreement, FarFromTheOrigin)
+TEST(framework_AcceleratorAgreement, FarFromTheOrigin)
 {
     // Coordinates near 1e4: float box bounds are coarse there, and must still hold.
     expectSameAsBruteForce("sphere at 1e4", translated(uvSphere(20, 40), vec3(1e4, -2e4, 3e3)), 4000);
 }
 
-TEST(framework_BvhAgreement, LabModels)
+TEST(framework_AcceleratorAgreement, LabModels)
 {
     for (const char *file : {"bunny.obj", "teapot.obj", "torus.obj"}) {
         const std::filesystem::path path = std::filesystem::path(RAYLAB_MODELS_DIR) / file;
@@ -410,7 +433,7 @@ TEST(framework_BvhAgreement, LabModels)
 
 // The scanned meshes: fewer rays (brute force over ~50,000 triangles is the cost), and
 // a patch of the bunny with many rays (real scanned geometry, cheaper to check).
-TEST(framework_BvhAgreement, ScannedMeshes)
+TEST(framework_AcceleratorAgreement, ScannedMeshes)
 {
     const std::filesystem::path bunny = sharedModel("stanford-bunny.obj");
     const std::filesystem::path dragon = sharedModel("dragon_vrip_res3.ply");
@@ -433,67 +456,79 @@ TEST(framework_BvhAgreement, ScannedMeshes)
 
 // ---- small and odd cases -------------------------------------------------------------------------
 
-TEST(framework_Bvh, EmptyMeshIsNeverHit)
+// The same small cases for both structures.
+template <class Accelerator>
+class framework_Accelerator : public ::testing::Test
 {
-    const BvhMesh bvh({});
+};
+using Accelerators = ::testing::Types<BvhMesh, GridMesh>;
+TYPED_TEST_SUITE(framework_Accelerator, Accelerators);
+
+TYPED_TEST(framework_Accelerator, EmptyMeshIsNeverHit)
+{
+    const TypeParam mesh({});
     HitRecord rec;
-    EXPECT_FALSE(bvh.hit(Ray(vec3(0), vec3(0, 0, -1)), 0, kInf, rec));
-    EXPECT_FALSE(bvh.shadowHit(Ray(vec3(0), vec3(0, 0, -1)), 0, kInf));
-    EXPECT_EQ(bvh.numNodes(), 0u);
+    EXPECT_FALSE(mesh.hit(Ray(vec3(0), vec3(0, 0, -1)), 0, kInf, rec));
+    EXPECT_FALSE(mesh.shadowHit(Ray(vec3(0), vec3(0, 0, -1)), 0, kInf));
 }
 
-TEST(framework_Bvh, OneTriangle)
+TYPED_TEST(framework_Accelerator, OneTriangle)
 {
-    const BvhMesh bvh({Triangle(vec3(0, 0, 0), vec3(1, 0, 0), vec3(0, 1, 0), nullptr)});
-    BvhHit hit;
-    ASSERT_TRUE(bvh.nearestHit(Ray(vec3(0.25, 0.25, 1), vec3(0, 0, -1)), 0, kInf, hit));
+    const TypeParam mesh({Triangle(vec3(0, 0, 0), vec3(1, 0, 0), vec3(0, 1, 0), nullptr)});
+    MeshHit hit;
+    ASSERT_TRUE(mesh.nearestHit(Ray(vec3(0.25, 0.25, 1), vec3(0, 0, -1)), 0, kInf, hit));
     EXPECT_EQ(hit.m_Triangle, 0u);
     EXPECT_EQ(hit.m_ParamT, 1.0);
     // The open interval: t = 1 exactly is outside (0, 1).
-    EXPECT_FALSE(bvh.nearestHit(Ray(vec3(0.25, 0.25, 1), vec3(0, 0, -1)), 0, 1, hit));
-    EXPECT_FALSE(bvh.shadowHit(Ray(vec3(0.25, 0.25, 1), vec3(0, 0, -1)), 1, kInf));
-    EXPECT_FALSE(bvh.nearestHit(Ray(vec3(2, 2, 1), vec3(0, 0, -1)), 0, kInf, hit));
+    EXPECT_FALSE(mesh.nearestHit(Ray(vec3(0.25, 0.25, 1), vec3(0, 0, -1)), 0, 1, hit));
+    EXPECT_FALSE(mesh.shadowHit(Ray(vec3(0.25, 0.25, 1), vec3(0, 0, -1)), 1, kInf));
+    EXPECT_FALSE(mesh.nearestHit(Ray(vec3(2, 2, 1), vec3(0, 0, -1)), 0, kInf, hit));
 }
 
-TEST(framework_Bvh, TiesGoToTheLowestIndex)
+TYPED_TEST(framework_Accelerator, TiesGoToTheLowestIndex)
 {
     // The same triangle three times, and a ray through the shared edge of a quad.
     const Triangle t(vec3(0, 0, 0), vec3(1, 0, 0), vec3(0, 1, 0), nullptr);
     std::vector<Triangle> tris(40, Triangle(vec3(5, 5, 5), vec3(6, 5, 5), vec3(5, 6, 5), nullptr));
     tris[17] = tris[3] = tris[29] = t;
     tris[8] = Triangle(vec3(1, 0, 0), vec3(1, 1, 0), vec3(0, 1, 0), nullptr);
-    const BvhMesh bvh(tris);
-    BvhHit hit;
-    ASSERT_TRUE(bvh.nearestHit(Ray(vec3(0.2, 0.2, 1), vec3(0, 0, -1)), 0, kInf, hit));
+    const TypeParam mesh(tris);
+    MeshHit hit;
+    ASSERT_TRUE(mesh.nearestHit(Ray(vec3(0.2, 0.2, 1), vec3(0, 0, -1)), 0, kInf, hit));
     EXPECT_EQ(hit.m_Triangle, 3u);
-    ASSERT_TRUE(bvh.nearestHit(Ray(vec3(0.5, 0.5, 1), vec3(0, 0, -1)), 0, kInf, hit));
+    ASSERT_TRUE(mesh.nearestHit(Ray(vec3(0.5, 0.5, 1), vec3(0, 0, -1)), 0, kInf, hit));
     EXPECT_EQ(hit.m_Triangle, 3u); // (0.5, 0.5) is on the edge both 3 and 8 have
 }
 
-TEST(framework_Bvh, TrianglesWithNonFiniteVerticesAreNeverHit)
+TYPED_TEST(framework_Accelerator, TrianglesWithNonFiniteVerticesAreNeverHit)
 {
     const Real nan = std::numeric_limits<Real>::quiet_NaN();
     std::vector<Triangle> tris = {Triangle(vec3(0, 0, 0), vec3(1, 0, 0), vec3(0, 1, 0), nullptr),
                                   Triangle(vec3(0, 0, -1), vec3(kInf, 0, -1), vec3(0, 1, -1), nullptr),
                                   Triangle(vec3(0, 0, 0.5), vec3(nan, 0, 0.5), vec3(0, 1, 0.5), nullptr)};
-    const BvhMesh bvh(tris);
-    BvhHit hit;
-    ASSERT_TRUE(bvh.nearestHit(Ray(vec3(0.2, 0.2, 1), vec3(0, 0, -1)), 0, kInf, hit));
+    const TypeParam mesh(tris);
+    MeshHit hit;
+    ASSERT_TRUE(mesh.nearestHit(Ray(vec3(0.2, 0.2, 1), vec3(0, 0, -1)), 0, kInf, hit));
     EXPECT_EQ(hit.m_Triangle, 0u);
-    EXPECT_FALSE(bvh.nearestHit(Ray(vec3(0.2, 0.2, -0.5), vec3(0, 0, -1)), 0, kInf, hit));
+    EXPECT_FALSE(mesh.nearestHit(Ray(vec3(0.2, 0.2, -0.5), vec3(0, 0, -1)), 0, kInf, hit));
 }
 
-TEST(framework_Bvh, NonFiniteRaysDoNotCrash)
+TYPED_TEST(framework_Accelerator, NonFiniteAndZeroRaysHitNothing)
 {
-    const BvhMesh bvh(uvSphere(8, 16));
+    // intersectTriangle never reports a hit for a NaN or infinite origin or
+    // direction, nor for a zero direction (the determinant is 0 or not finite), so
+    // brute force finds nothing and neither may the structure (nor loop forever).
+    const std::vector<Triangle> tris = uvSphere(8, 16);
+    const TypeParam mesh(tris);
     const Real nan = std::numeric_limits<Real>::quiet_NaN();
-    BvhHit hit;
     for (const Ray &r : {Ray(vec3(nan, 0, 3), vec3(0, 0, -1)), Ray(vec3(0, 0, 3), vec3(0, nan, -1)),
-                         Ray(vec3(0, 0, kInf), vec3(0, 0, -1)), Ray(vec3(0, 0, 3), vec3(0, 0, 0))}) {
-        bvh.nearestHit(r, 0, kInf, hit);
-        bvh.shadowHit(r, 0, kInf);
+                         Ray(vec3(0, 0, kInf), vec3(0, 0, -1)), Ray(vec3(0, 0, 3), vec3(0, 0, 0)),
+                         Ray(vec3(0, 0, 0.2), vec3(0, 0, 0))}) {
+        ASSERT_FALSE(bruteForceNearest(tris, {r, 0, kInf}).m_Hit);
+        MeshHit hit;
+        EXPECT_FALSE(mesh.nearestHit(r, 0, kInf, hit));
+        EXPECT_FALSE(mesh.shadowHit(r, 0, kInf));
     }
-    SUCCEED();
 }
 
 // ---- the structure ---------------------------------------------------------------------------------
@@ -590,12 +625,58 @@ TEST(framework_Bvh, SceneKeyAcceleratorChoosesTheObject)
     const auto *b = dynamic_cast<const BvhMesh *>(bvh.m_Objects[0].get());
     ASSERT_NE(b, nullptr);
     EXPECT_EQ(b->triangles().size(), 12u);
+    const Scene grid = build("accelerator = grid;");
+    const auto *g = dynamic_cast<const GridMesh *>(grid.m_Objects[0].get());
+    ASSERT_NE(g, nullptr);
+    EXPECT_EQ(g->triangles().size(), 12u);
     try {
         build("accelerator = kdtree;");
         FAIL() << "accelerator = kdtree; was accepted";
     } catch (const InputError &e) {
-        EXPECT_NE(std::string(e.what()).find("expected none or bvh"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("expected none or bvh or grid"), std::string::npos) << e.what();
     }
+}
+
+// ---- the grid's structure ----------------------------------------------------------------------
+
+TEST(framework_Grid, EveryTriangleIsListedInTheCellsOfItsCorners)
+{
+    // The cell holding a point p is floor((p - low corner) / cell size) on each axis;
+    // every corner of a triangle lies in its box, so that cell must list it.
+    const std::vector<Triangle> tris = uvSphere(20, 40);
+    const GridMesh grid(tris);
+    ASSERT_GT(grid.resolution(0) * grid.resolution(1) * grid.resolution(2), 1);
+    size_t checked = 0;
+    for (size_t i = 0; i < tris.size(); i++) {
+        for (const vec3 &v : tris[i].m_Vertices) {
+            int c[3];
+            for (int a = 0; a < 3; a++) {
+                const Real k = std::floor((v[a] - grid.lowCorner()[a]) / grid.cellSize()[a]);
+                c[a] = static_cast<int>(std::clamp<Real>(k, 0, grid.resolution(a) - 1));
+            }
+            const std::vector<uint32_t> cell = grid.cell(c[0], c[1], c[2]);
+            // Thin triangles are tested on every ray instead, and those with a zero
+            // edge (at the poles) never hit anything.
+            if (triangleBounds(tris[i], 0).m_Kind != TriangleKind::Boxed)
+                continue;
+            EXPECT_NE(std::find(cell.begin(), cell.end(), uint32_t(i)), cell.end())
+                << "triangle " << i << " is missing from cell (" << c[0] << ", " << c[1] << ", " << c[2] << ")";
+            checked++;
+        }
+    }
+    EXPECT_GT(checked, tris.size() * 2); // most triangles are not thin
+}
+
+TEST(framework_Grid, AboutTwoCellsPerTriangleAndCubeShaped)
+{
+    // The cells are cubes of side longest extent / cbrt(2 n), so the 1 x 1 x 0 box of a
+    // flat 40 x 40 grid (3,200 triangles, cbrt(6,400) = 18.6) gets 18 x 18 x 1 or so.
+    const GridMesh flat(flatGrid(40));
+    EXPECT_EQ(flat.resolution(2), 1);
+    EXPECT_GE(flat.resolution(0), 17);
+    EXPECT_LE(flat.resolution(0), 20);
+    EXPECT_EQ(flat.resolution(0), flat.resolution(1));
+    EXPECT_EQ(GridMesh({}).resolution(0), 0); // no triangles, no cells
 }
 
 } // namespace

@@ -208,7 +208,7 @@ bool BvhMesh::traverse(const Ray &r, Real tmin, Real tmax, Real &bestT, std::uin
     }
 }
 
-bool BvhMesh::nearestHit(const Ray &r, Real tmin, Real tmax, BvhHit &hit) const
+bool BvhMesh::nearestHit(const Ray &r, Real tmin, Real tmax, MeshHit &hit) const
 {
     Real bestT = tmax;
     std::uint32_t best = kNoTriangle; // in leaf order
@@ -219,15 +219,6 @@ bool BvhMesh::nearestHit(const Ray &r, Real tmin, Real tmax, BvhHit &hit) const
     hit.m_Triangle = m_TriangleIndex[best];
     hit.m_ParamT = bestT;
     return true;
-}
-
-bool BvhMesh::hit(const Ray &r, Real tmin, Real tmax, HitRecord &record) const
-{
-    BvhHit nearest;
-    if (!nearestHit(r, tmin, tmax, nearest))
-        return false;
-    // The triangle's own hit() repeats the same test (same t) and adds the shading.
-    return m_Triangles[nearest.m_Triangle].hit(r, tmin, tmax, record);
 }
 
 bool BvhMesh::shadowHit(const Ray &r, Real tmin, Real tmax) const

@@ -14,20 +14,17 @@
 // do in a front-to-back loop that only accepts strictly nearer hits. So hit() finds
 // the same triangle at the same t as brute force.
 //
-// Thin triangles (zero or almost zero area, like the fans at the poles of a
-// latitude-longitude sphere) are the exception to boxes: for them the test's
-// rounding error can exceed the triangle itself, so that intersectTriangle reports
-// hits anywhere along the ray, outside any box. To give the same answers those few
-// are tested on every ray, outside the tree. Triangles with a zero edge can never be
-// hit (their determinant is exactly 0) and are left out.
+// Thin triangles (TriangleBounds.h), whose hits the test may report outside any
+// box, are tested on every ray, outside the tree; triangles that can never be hit
+// are left out.
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
 #include <vector>
 
+#include "accel/AcceleratedMesh.h"
 #include "core/CacheAligned.h"
-#include "geometry/Triangle.h"
 
 // One node of the tree: up to eight children, each a box and either another node
 // or a leaf (a short run of triangles). 256 bytes, four cache lines. The boxes are
@@ -53,15 +50,7 @@ struct alignas(64) BvhNode
 };
 static_assert(sizeof(BvhNode) % 64 == 0 && BvhNode::kWidth % 4 == 0, "BvhNode: whole cache lines, children in fours");
 
-// Where a ray first hits the mesh: which triangle (an index into the triangles the
-// mesh was built from) and at what ray parameter.
-struct BvhHit
-{
-    std::size_t m_Triangle = 0;
-    Real m_ParamT = 0;
-};
-
-class BvhMesh : public GeometricObject
+class BvhMesh final : public AcceleratedMesh
 {
 public:
     // No path from the root to a leaf has more nodes than this (the build sees to it).
@@ -72,17 +61,9 @@ public:
     // Builds the hierarchy. The triangles are kept as they are for shading.
     explicit BvhMesh(std::vector<Triangle> triangles);
 
-    // Nearest hit with tmin < t < tmax, filled in by that triangle's own Triangle::hit
-    // (so normals and texture coordinates are interpolated as the Triangle does it).
-    bool hit(const Ray &r, Real tmin, Real tmax, HitRecord &record) const override;
-
-    // True as soon as any triangle blocks the ray with tmin < t < tmax.
+    bool nearestHit(const Ray &r, Real tmin, Real tmax, MeshHit &hit) const override;
     bool shadowHit(const Ray &r, Real tmin, Real tmax) const override;
 
-    // The nearest triangle with tmin < t < tmax, without shading.
-    bool nearestHit(const Ray &r, Real tmin, Real tmax, BvhHit &hit) const;
-
-    const std::vector<Triangle> &triangles() const { return m_Triangles; }
     const BvhNode &node(std::size_t i) const { return m_Nodes[i]; }
     std::size_t numNodes() const { return m_Nodes.size(); }
     // Triangles in the leaves, and thin ones tested on every ray (see above).
@@ -117,7 +98,6 @@ private:
     template <bool kAnyHit>
     bool traverse(const Ray &r, Real tmin, Real tmax, Real &bestT, std::uint32_t &best) const;
 
-    std::vector<Triangle> m_Triangles;
     // m_Nodes[0] is the root (empty when no triangle is in the tree).
     CacheAlignedVector<BvhNode> m_Nodes;
     // Leaf order, then the thin triangles from m_FirstThin on (tested on every ray).

@@ -19,6 +19,7 @@
 
 #include "accel/Bvh.h"
 #include "accel/Float4.h"
+#include "accel/TriangleBounds.h"
 
 namespace {
 
@@ -28,10 +29,6 @@ constexpr float kTraversalCost = 1.0f; // cost of visiting a node, in units of .
 constexpr float kTriangleCost = 1.0f;  // ... one ray-triangle test
 
 constexpr float kInf = std::numeric_limits<float>::infinity();
-
-// Triangles whose angle at v0 has a smaller sine are "thin" (see Bvh.h): kept out of
-// the tree and tested on every ray.
-constexpr Real kThinSine = 1e-3;
 
 // Deeper than this, nodes are split at their median instead, which halves them: so
 // no tree is deeper than kMaxSahDepth + 32, and a traversal stack of
@@ -180,44 +177,27 @@ private:
         }
     }
 
-    // Sorts the triangles: those that can never be hit (a vertex not finite, or an
-    // edge of length zero: intersectTriangle's determinant is then not finite, or
-    // exactly 0) are left out; thin ones go to m_Thin; the others get a box,
-    // widened by a margin far above the rounding error of the triangle test.
+    // Sorts the triangles (TriangleBounds.h): those that can never be hit are left
+    // out, thin ones go to m_Thin, the others get their widened box in floats
+    // rounded outwards.
     void collectTriangles()
     {
         const std::vector<Triangle> &tris = m_Mesh.m_Triangles;
         // Triangle and vertex numbers must fit 32 bits.
         if (tris.size() > std::numeric_limits<std::uint32_t>::max() / 3)
             throw std::length_error("BvhMesh: too many triangles");
-        Real largest = 0;
-        for (const Triangle &t : tris)
-            for (const vec3 &v : t.m_Vertices)
-                if (std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z))
-                    largest = std::max({largest, std::fabs(v.x), std::fabs(v.y), std::fabs(v.z)});
-        // About 8 float steps at the mesh's largest coordinate.
-        const Real margin = std::ldexp(largest, -20);
-
+        const Real margin = boundsMargin(tris);
         m_Boxes.reserve(tris.size());
         m_Index.reserve(tris.size());
         for (std::size_t i = 0; i < tris.size(); i++) {
-            const vec3 *v = tris[i].m_Vertices;
-            const vec3 lo = glm::min(v[0], glm::min(v[1], v[2]));
-            const vec3 hi = glm::max(v[0], glm::max(v[1], v[2]));
-            if (!(std::isfinite(lo.x + lo.y + lo.z) && std::isfinite(hi.x + hi.y + hi.z)))
-                continue;
-            const vec3 e1 = v[1] - v[0], e2 = v[2] - v[0];
-            if (e1 == vec3(0) || e2 == vec3(0))
-                continue;
-            // The sine of the angle at v0 (the corner intersectTriangle works from):
-            // the test's error in position grows like 1 / sine.
-            if (glm::length(glm::cross(e1, e2)) < kThinSine * glm::length(e1) * glm::length(e2)) {
+            const TriangleBounds t = triangleBounds(tris[i], margin);
+            if (t.m_Kind == TriangleKind::Thin)
                 m_Thin.push_back(static_cast<std::uint32_t>(i));
+            if (t.m_Kind != TriangleKind::Boxed)
                 continue;
-            }
             Box b;
-            b.m_Lo = Float4(floatDown(lo.x - margin), floatDown(lo.y - margin), floatDown(lo.z - margin), 0);
-            b.m_Hi = Float4(floatUp(hi.x + margin), floatUp(hi.y + margin), floatUp(hi.z + margin), 0);
+            b.m_Lo = Float4(floatDown(t.m_Lo.x), floatDown(t.m_Lo.y), floatDown(t.m_Lo.z), 0);
+            b.m_Hi = Float4(floatUp(t.m_Hi.x), floatUp(t.m_Hi.y), floatUp(t.m_Hi.z), 0);
             m_Boxes.push_back(b);
             m_Index.push_back(static_cast<std::uint32_t>(i));
         }
@@ -508,7 +488,7 @@ private:
     std::vector<std::uint32_t> m_Thin;          // the thin triangles' indices
 };
 
-BvhMesh::BvhMesh(std::vector<Triangle> triangles) : m_Triangles(std::move(triangles))
+BvhMesh::BvhMesh(std::vector<Triangle> triangles) : AcceleratedMesh(std::move(triangles))
 {
     BvhBuilder(*this).build();
 }

@@ -8,6 +8,7 @@
 #include <map>
 
 #include "accel/Bvh.h"
+#include "accel/Grid.h"
 #include "geometry/MeshLoader.h"
 #include "geometry/Sphere.h"
 #include "geometry/TriangleMesh.h"
@@ -323,10 +324,11 @@ private:
         const SceneStatement *filenameStatement = nullptr;
         bool normalize = true;
         vec3 scale(1), rotate(0), translate(0);
-        // none: the student's brute-force TriangleMesh; bvh: the framework's BvhMesh.
+        // none: the student's brute-force TriangleMesh; bvh, grid: the framework's
+        // BvhMesh, GridMesh.
         std::string accelerator = "none";
         std::map<std::string, Handler> keys = {
-            {"accelerator", [&](const SceneStatement &c) { accelerator = choice(c, {"none", "bvh"}); }},
+            {"accelerator", [&](const SceneStatement &c) { accelerator = choice(c, {"none", "bvh", "grid"}); }},
             {"shading_type", [&](const SceneStatement &c) {
                  shading = choice(c, {"flat", "smooth"}) == "smooth" ? ShadingType::Smooth
                                                                      : ShadingType::Flat;
@@ -360,6 +362,8 @@ private:
         std::vector<Triangle> triangles = loader.makeTriangles(mesh, shading, material);
         if (accelerator == "bvh")
             m_Scene.m_Objects.push_back(std::make_unique<BvhMesh>(std::move(triangles)));
+        else if (accelerator == "grid")
+            m_Scene.m_Objects.push_back(std::make_unique<GridMesh>(std::move(triangles)));
         else
             m_Scene.m_Objects.push_back(std::make_unique<TriangleMesh>(std::move(triangles)));
     }
