@@ -72,8 +72,8 @@ public:
     // Which of triangles() sits at position k of the leaf order.
     std::size_t leafTriangle(std::size_t k) const { return m_TriangleIndex[k]; }
 
-    // Memory of the acceleration structure itself (nodes, per-triangle test data and
-    // the leaf-order-to-triangle map), not counting the Triangle objects.
+    // Memory of the acceleration structure itself (nodes, per-triangle vertex numbers,
+    // the vertices, the leaf-order-to-triangle map), not counting the Triangle objects.
     std::size_t memoryBytes() const;
 
 private:
