@@ -32,6 +32,14 @@ std::string join(const std::vector<std::string> &parts, const std::string &sep)
     return s;
 }
 
+// The last line of a failure report: how many of how many answers were wrong, e.g.
+// "3 of 40 rays were answered wrongly." / "40 本のレイのうち 3 本の結果が間違っています。"
+std::string tally(int wrong, size_t total, const std::string &en, const std::string &jaOf, const std::string &jaRest)
+{
+    return say("\n  " + std::to_string(wrong) + " of " + std::to_string(total) + " " + en,
+               "\n  " + std::to_string(total) + " " + jaOf + std::to_string(wrong) + jaRest);
+}
+
 std::string kindWords(ProbeFailure::Kind kind)
 {
     switch (kind) {
@@ -564,10 +572,8 @@ int checkMeshHits(const std::vector<TriangleSpec> &mesh, const std::vector<RayQu
     if (wrong > 0) {
         ADD_FAILURE() << say("TriangleMesh::hit on " + what + ":\n", "TriangleMesh::hit: " + what + ":\n")
                       << join(reports, "\n")
-                      << say("\n  " + std::to_string(wrong) + " of " + std::to_string(queries.size()) +
-                                 " rays were answered wrongly.",
-                             "\n  " + std::to_string(queries.size()) + " 本のレイのうち " + std::to_string(wrong) +
-                                 " 本の結果が間違っています。");
+                      << tally(wrong, queries.size(), "rays were answered wrongly.", "本のレイのうち ",
+                               " 本の結果が間違っています。");
     }
     return wrong;
 }
@@ -653,10 +659,8 @@ int checkShadowHits(const std::vector<TriangleSpec> &mesh, const std::vector<Ray
     if (wrong > 0) {
         ADD_FAILURE() << say("TriangleMesh::shadowHit on " + what + ":\n", "TriangleMesh::shadowHit: " + what + ":\n")
                       << join(reports, "\n")
-                      << say("\n  " + std::to_string(wrong) + " of " + std::to_string(queries.size()) +
-                                 " shadow rays were answered wrongly.",
-                             "\n  " + std::to_string(queries.size()) + " 本のシャドウレイのうち " +
-                                 std::to_string(wrong) + " 本の結果が間違っています。");
+                      << tally(wrong, queries.size(), "shadow rays were answered wrongly.", "本のシャドウレイのうち ",
+                               " 本の結果が間違っています。");
     }
     return wrong;
 }
@@ -790,10 +794,8 @@ int checkNormals(const std::vector<vec3> &verts, const std::vector<unsigned int>
                                  std::to_string(verts.size()) + " 個、三角形 " + std::to_string(tris.size() / 3) +
                                  " 個)。\n")
                       << join(reports, "\n")
-                      << say("\n  " + std::to_string(wrong) + " of " + std::to_string(verts.size()) +
-                                 " vertex normals are wrong.",
-                             "\n  " + std::to_string(verts.size()) + " 個の頂点法線のうち " + std::to_string(wrong) +
-                                 " 個が間違っています。");
+                      << tally(wrong, verts.size(), "vertex normals are wrong.", "個の頂点法線のうち ",
+                               " 個が間違っています。");
     }
     return wrong;
 }
@@ -985,10 +987,8 @@ int checkTriangleHits(const TriangleSpec &tri, const std::vector<RayQuery> &quer
                              "Triangle::hit: " + what + "。\n  三角形: m_Vertices " + str(tri) + "、m_Normals " +
                                  normals + "、m_Texcoords " + texcoords + "。\n")
                       << join(reports, "\n")
-                      << say("\n  " + std::to_string(wrong) + " of " + std::to_string(queries.size()) +
-                                 " rays were answered wrongly.",
-                             "\n  " + std::to_string(queries.size()) + " 本のレイのうち " + std::to_string(wrong) +
-                                 " 本の結果が間違っています。");
+                      << tally(wrong, queries.size(), "rays were answered wrongly.", "本のレイのうち ",
+                               " 本の結果が間違っています。");
     }
     return wrong;
 }
