@@ -470,22 +470,29 @@ std::string writeRenderScene(const std::string &meshPath)
 // machine whose two cores are both free it runs twice as fast on two threads; when
 // another program holds the second core it does not, and neither can the render.
 volatile double g_controlSink;
+// Runs share(t) for t = 0 .. threads - 1, share 0 on the calling thread, the others
+// on threads of their own, and waits for all.
+template <class Share>
+void onThreads(int threads, Share share)
+{
+    std::vector<std::thread> helpers;
+    for (int t = 1; t < threads; t++)
+        helpers.emplace_back(share, t);
+    share(0);
+    for (std::thread &t : helpers)
+        t.join();
+}
+
 void controlWork(int threads)
 {
     constexpr long kSteps = 20'000'000;
-    auto chains = [](long steps) {
+    onThreads(threads, [threads](int) {
         double a[8] = {1, 2, 3, 4, 5, 6, 7, 8};
-        for (long i = 0; i < steps; i++)
+        for (long i = 0; i < kSteps / threads; i++)
             for (double &x : a)
                 x = x * 1.0000001 + 1e-9;
         g_controlSink = a[0] + a[1] + a[2] + a[3] + a[4] + a[5] + a[6] + a[7];
-    };
-    std::vector<std::thread> helpers;
-    for (int t = 1; t < threads; t++)
-        helpers.emplace_back(chains, kSteps / threads);
-    chains(kSteps / threads);
-    for (std::thread &t : helpers)
-        t.join();
+    });
 }
 
 // The second control: random reads, each depending on the one before, all over a
@@ -508,17 +515,12 @@ std::vector<std::uint32_t> makeControlTable()
 void controlMemory(const std::vector<std::uint32_t> &next, int threads)
 {
     constexpr long kReads = 1'000'000;
-    auto chase = [&next](std::uint32_t at, long reads) {
-        for (long i = 0; i < reads; i++)
+    onThreads(threads, [&next, threads](int t) {
+        auto at = static_cast<std::uint32_t>(t * 977); // each thread its own place in the cycle
+        for (long i = 0; i < kReads / threads; i++)
             at = next[at];
         g_controlSink = at;
-    };
-    std::vector<std::thread> helpers;
-    for (int t = 1; t < threads; t++)
-        helpers.emplace_back(chase, static_cast<std::uint32_t>(t * 977), kReads / threads);
-    chase(0, kReads / threads);
-    for (std::thread &t : helpers)
-        t.join();
+    });
 }
 
 void benchRenderScaling(const std::string &meshPath, const Settings &s)
