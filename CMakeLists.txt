@@ -1,4 +1,4 @@
-cmake_minimum_required(VERSION 3.25)
+cmake_minimum_required(VERSION 3.21)
 project(raylab LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 17)
@@ -15,29 +15,37 @@ if(RAYLAB_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-find_package(Threads REQUIRED)
-find_package(GTest REQUIRED)
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
-find_path(GLM_INCLUDE_DIR glm/glm.hpp REQUIRED)
-find_path(FAST_FLOAT_INCLUDE_DIR fast_float/fast_float.h REQUIRED)
-find_package(nlohmann_json 3 REQUIRED)
+include(cmake/RaylabDependencies.cmake)
+raylab_find_gtest()
 
-set(RAYLAB_WARNINGS -Wall -Wextra -Wpedantic -Werror=return-type)
+# Warnings for our own code, per compiler. Sources are UTF-8 (comments and messages
+# hold Japanese; without /utf-8, MSVC on a Japanese Windows reads them as code page 932).
+if(MSVC)
+  set(RAYLAB_WARNINGS /W4 /permissive-)
+  add_compile_options(/utf-8 /bigobj)
+  add_compile_definitions(NOMINMAX _CRT_SECURE_NO_WARNINGS)
+else()
+  set(RAYLAB_WARNINGS -Wall -Wextra -Wpedantic -Werror=return-type)
+  # No fused multiply-add where the processor has it (arm64 Macs): the same image,
+  # pixel for pixel, on every platform.
+  add_compile_options(-ffp-contract=off)
+  if(MINGW)
+    add_compile_options(-Wa,-mbig-obj)
+  endif()
+endif()
 
 # ---------------------------------------------------------------------------
 # The framework: everything under student/framework except the program's main().
 # Compiled once and shared by every implementation.
 file(GLOB RAYLAB_FRAMEWORK_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_SOURCE_DIR}/student/framework/*/*.cpp)
-list(FILTER RAYLAB_FRAMEWORK_SOURCES EXCLUDE REGEX "/app/")
+list(FILTER RAYLAB_FRAMEWORK_SOURCES EXCLUDE REGEX "/app/|StbImplementation")
 add_library(raylab_framework STATIC ${RAYLAB_FRAMEWORK_SOURCES})
-target_include_directories(raylab_framework PUBLIC
-  ${CMAKE_SOURCE_DIR}/student/framework ${GLM_INCLUDE_DIR} ${FAST_FLOAT_INCLUDE_DIR})
+target_include_directories(raylab_framework PUBLIC ${CMAKE_SOURCE_DIR}/student/framework)
 target_compile_options(raylab_framework PRIVATE ${RAYLAB_WARNINGS})
 target_compile_definitions(raylab_framework PUBLIC
   RAYLAB_MODELS_DIR="${CMAKE_SOURCE_DIR}/models")
-target_link_libraries(raylab_framework PUBLIC PkgConfig::STB Threads::Threads)
+target_link_libraries(raylab_framework PUBLIC raylab::glm raylab_stb Threads::Threads PRIVATE raylab::fast_float)
 
 # The files a student edits, as the handout names them.
 set(RAYLAB_ASSIGNMENT_FILES TriangleMesh.cpp MeshLoader.cpp Triangle.cpp)
@@ -97,6 +105,8 @@ if("solution" IN_LIST RAYLAB_IMPLEMENTATIONS)
            COMMAND ${CMAKE_COMMAND} -DTEST_BINARY=$<TARGET_FILE:public_tests_student>
                    -DWORK_DIR=${CMAKE_BINARY_DIR}/skeleton-check
                    -P ${CMAKE_SOURCE_DIR}/tools/check_skeleton.cmake)
+  # No operating-system header outside core/Platform.cpp; no CMake newer than stated.
+  add_test(NAME lab.portable COMMAND sh tools/check_portable.sh WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 else()
   # In the handout: the public tests against the student's own code.
   gtest_discover_tests(public_tests_student TEST_PREFIX "student." DISCOVERY_TIMEOUT 60)
@@ -128,6 +138,7 @@ if("solution" IN_LIST RAYLAB_IMPLEMENTATIONS AND TARGET raylab_grade AND NOT RAY
            WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
   # The corpus of known-wrong and valid submissions is well formed, and the grader
   # tells every one of them apart.
+  raylab_find_nlohmann_json()
   add_executable(check_corpus grader/corpus/check_corpus.cpp)
   target_link_libraries(check_corpus PRIVATE nlohmann_json::nlohmann_json)
   target_compile_options(check_corpus PRIVATE ${RAYLAB_WARNINGS})

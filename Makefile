@@ -11,6 +11,8 @@
 #   make gradescope       dist/raylab-gradescope.zip (Gradescope autograder)
 #   make bench            benchmarks (docs/performance.md)
 #   make test-sanitize    every test in an ASan + UBSan build
+#   make test-platforms   the handout built and tested with mingw-w64 + wine (Windows),
+#                         clang + libc++ (as on macOS) and g++-11 (Ubuntu 22.04)
 #   make fuzz [FUZZ_SECONDS=60]
 #   make clean
 
@@ -23,7 +25,7 @@ BIN   := $(BUILD)/bin
 FUZZ_SECONDS ?= 60
 
 .PHONY: all deps build render test check grade grade-class references handout gradescope \
-        bench test-sanitize fuzz clean
+        bench test-sanitize test-platforms fuzz clean
 
 all: build
 
@@ -74,6 +76,10 @@ test-sanitize: deps
 	cmake --preset sanitize >/dev/null
 	cmake --build build/sanitize -j $(JOBS)
 	ctest --test-dir build/sanitize --output-on-failure -j $(JOBS)
+
+test-platforms: deps
+	@sh tools/install-deps.sh platforms
+	sh tools/test_platforms.sh build/platforms
 
 fuzz: deps
 	@sh tools/install-deps.sh fuzz

@@ -5,7 +5,7 @@
 #   fuzz_scene  parseSceneText, then buildScene on what parses
 #   fuzz_obj    parseObj
 #   fuzz_ply    parsePly (ascii, binary_little_endian, binary_big_endian)
-cmake_minimum_required(VERSION 3.25)
+cmake_minimum_required(VERSION 3.21)
 project(raylab_fuzz LANGUAGES CXX)
 
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
@@ -21,11 +21,7 @@ endif()
 
 get_filename_component(RAYLAB_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/.. ABSOLUTE)
 
-find_package(Threads REQUIRED)
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
-find_path(GLM_INCLUDE_DIR glm/glm.hpp REQUIRED)
-find_path(FAST_FLOAT_INCLUDE_DIR fast_float/fast_float.h REQUIRED)
+include(${RAYLAB_ROOT}/cmake/RaylabDependencies.cmake)
 
 set(FUZZ_WARNINGS -Wall -Wextra -Wpedantic -Werror=return-type)
 set(FUZZ_SANITIZERS -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
@@ -39,16 +35,15 @@ file(MAKE_DIRECTORY ${FUZZ_EMPTY_DIR})
 # The framework and the skeleton's assignment files (which no fuzz target reaches),
 # with coverage for libFuzzer.
 file(GLOB FRAMEWORK_SOURCES CONFIGURE_DEPENDS ${RAYLAB_ROOT}/student/framework/*/*.cpp)
-list(FILTER FRAMEWORK_SOURCES EXCLUDE REGEX "/app/")
+list(FILTER FRAMEWORK_SOURCES EXCLUDE REGEX "/app/|StbImplementation")
 add_library(fuzz_framework STATIC ${FRAMEWORK_SOURCES}
             ${RAYLAB_ROOT}/student/assignment/TriangleMesh.cpp
             ${RAYLAB_ROOT}/student/assignment/MeshLoader.cpp
             ${RAYLAB_ROOT}/student/assignment/Triangle.cpp)
-target_include_directories(fuzz_framework PUBLIC
-  ${RAYLAB_ROOT}/student/framework ${GLM_INCLUDE_DIR} ${FAST_FLOAT_INCLUDE_DIR})
+target_include_directories(fuzz_framework PUBLIC ${RAYLAB_ROOT}/student/framework)
 target_compile_options(fuzz_framework PRIVATE ${FUZZ_WARNINGS} -fsanitize=fuzzer-no-link PUBLIC ${FUZZ_SANITIZERS})
 target_compile_definitions(fuzz_framework PUBLIC RAYLAB_MODELS_DIR="${FUZZ_EMPTY_DIR}")
-target_link_libraries(fuzz_framework PUBLIC PkgConfig::STB Threads::Threads)
+target_link_libraries(fuzz_framework PUBLIC raylab::glm raylab::fast_float raylab_stb Threads::Threads)
 target_link_options(fuzz_framework PUBLIC -fsanitize=address,undefined)
 
 foreach(target fuzz_scene fuzz_obj fuzz_ply)

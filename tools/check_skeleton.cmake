@@ -2,12 +2,13 @@
 # tests fail: every test whose suite starts with "assignment_" must fail (its TODO is
 # still open) and every other test must pass (the framework works without the TODOs).
 #
-# cmake -DTEST_BINARY=<public_tests_student> -DWORK_DIR=<dir> -P check_skeleton.cmake
+# cmake -DTEST_BINARY=<public_tests_student> -DWORK_DIR=<dir> [-DTEST_EMULATOR=wine]
+#       -P check_skeleton.cmake
 
 file(MAKE_DIRECTORY ${WORK_DIR})
 set(report ${WORK_DIR}/skeleton-results.json)
 file(REMOVE ${report})
-execute_process(COMMAND ${TEST_BINARY} --gtest_output=json:${report}
+execute_process(COMMAND ${TEST_EMULATOR} ${TEST_BINARY} --gtest_output=json:${report}
                 OUTPUT_VARIABLE out ERROR_VARIABLE out RESULT_VARIABLE rc)
 if(NOT EXISTS ${report})
   message(FATAL_ERROR "the skeleton's test binary wrote no report (exit ${rc}):\n${out}")

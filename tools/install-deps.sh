@@ -1,37 +1,93 @@
 #!/bin/sh
-# Installs the Debian packages the lab needs, if any are missing.
-#   sh tools/install-deps.sh          what building and testing need
-#   sh tools/install-deps.sh bench    what `make bench` needs besides (Embree, tinyobjloader)
-#   sh tools/install-deps.sh fuzz     what `make fuzz` needs besides (clang, libFuzzer)
-# As root: apt-get. Otherwise: sudo apt-get (it may ask for a password) when sudo
-# exists and can ask; else prints the one command to run and fails.
+# Installs what the lab needs, if anything is missing.
+#   sh tools/install-deps.sh            what building and testing need
+#   sh tools/install-deps.sh bench      what `make bench` needs besides (Embree, tinyobjloader)
+#   sh tools/install-deps.sh fuzz       what `make fuzz` needs besides (clang, libFuzzer)
+#   sh tools/install-deps.sh platforms  what `make test-platforms` needs besides (mingw-w64,
+#                                       wine, libc++, g++-11)
+#   sh tools/install-deps.sh grader     a grading machine (the Gradescope image)
+#
+# In the lab's own tree the libraries come from Debian's packages. A packed lab (the
+# student handout, the Gradescope package) carries them in third_party/, and needs only
+# CMake and a C++ compiler: on macOS or Windows this script installs nothing and says
+# what to install if one is missing.
+# Debian/Ubuntu as root: apt-get. Otherwise: sudo apt-get (it may ask for a password)
+# when sudo exists and can ask; else prints the one command to run and fails.
 set -eu
+here=$(cd "$(dirname "$0")/.." && pwd)
 
+# Packages apt may install; OPTIONAL ones are skipped where this apt does not know them
+# (Ubuntu 22.04 has no libfast-float-dev): the bundled copy serves then.
+OPTIONAL=""
 case "${1:-}" in
-    bench) PACKAGES="libembree-dev libtinyobjloader-dev" ;;
-    fuzz)  PACKAGES="clang libclang-rt-14-dev llvm" ;;
-    *)     PACKAGES="cmake make g++ pkg-config libgtest-dev libglm-dev libstb-dev libfast-float-dev
-                     nlohmann-json3-dev bubblewrap tar" ;;
+    bench)     PACKAGES="libembree-dev libtinyobjloader-dev" ;;
+    fuzz)      PACKAGES="clang libclang-rt-14-dev llvm" ;;
+    platforms) PACKAGES="g++-mingw-w64-x86-64-posix wine64 clang-14 libc++-14-dev libc++abi-14-dev g++-11" ;;
+    grader)    PACKAGES="cmake make g++ bubblewrap tar"
+               OPTIONAL="libgtest-dev libglm-dev libstb-dev libfast-float-dev nlohmann-json3-dev" ;;
+    *)         if [ -d "$here/third_party" ]; then
+                   PACKAGES=""
+               else
+                   PACKAGES="cmake make g++ pkg-config libgtest-dev libglm-dev libstb-dev libfast-float-dev
+                             nlohmann-json3-dev bubblewrap tar"
+               fi ;;
 esac
 
+# A packed lab: CMake and a compiler are all it needs.
+if [ -z "$PACKAGES" ]; then
+    cxx=""
+    for c in c++ g++ clang++; do command -v "$c" >/dev/null 2>&1 && cxx=$c && break; done
+    if command -v cmake >/dev/null 2>&1 && [ -n "$cxx" ]; then
+        exit 0
+    fi
+    if command -v apt-get >/dev/null 2>&1; then
+        PACKAGES="cmake make g++"
+    elif [ "$(uname -s)" = Darwin ]; then
+        echo "raylab: CMake and a C++ compiler are needed. Install them with:" >&2
+        echo "  xcode-select --install     (the compiler: Xcode's command line tools)" >&2
+        echo "  brew install cmake         (or the installer from https://cmake.org/download/)" >&2
+        exit 1
+    else
+        echo "raylab: CMake (3.21 or newer) and a C++17 compiler are needed; please install them." >&2
+        exit 1
+    fi
+fi
+
+if ! command -v dpkg-query >/dev/null 2>&1; then
+    echo "raylab: this is not Debian or Ubuntu; please install the equivalents of:" $PACKAGES >&2
+    exit 1
+fi
+
+installed() { dpkg-query -W -f='${Status}' "$1" 2>/dev/null | grep -q "install ok installed"; }
 missing=""
 for p in $PACKAGES; do
-    if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
-        missing="$missing $p"
-    fi
+    installed "$p" || missing="$missing $p"
 done
-[ -z "$missing" ] && exit 0
+optional=""
+for p in $OPTIONAL; do
+    installed "$p" || optional="$optional $p"
+done
+[ -z "$missing$optional" ] && exit 0
 
-echo "raylab: installing missing Debian packages:$missing" >&2
 if [ "$(id -u)" -eq 0 ]; then
     SUDO=""
 elif command -v sudo >/dev/null 2>&1 && { sudo -n true 2>/dev/null || [ -t 0 ]; }; then
     SUDO="sudo"
 else
-    echo "raylab: please run:  sudo apt-get install -y$missing" >&2
+    echo "raylab: please run:  sudo apt-get install -y$missing$optional" >&2
     exit 1
 fi
 export DEBIAN_FRONTEND=noninteractive
 $SUDO apt-get update -qq
+# Optional packages only where this distribution has them.
+for p in $optional; do
+    if apt-cache show "$p" >/dev/null 2>&1; then
+        missing="$missing $p"
+    else
+        echo "raylab: $p is not packaged here; the copy in third_party/ serves" >&2
+    fi
+done
+[ -z "$missing" ] && exit 0
+echo "raylab: installing missing Debian packages:$missing" >&2
 # shellcheck disable=SC2086
 $SUDO apt-get install -y -qq --no-install-recommends $missing

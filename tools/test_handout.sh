@@ -34,6 +34,10 @@ for f in solution/*.cpp; do
     done < "$work/answers.txt"
 done
 
+# Portable: no operating-system header outside the guarded place, no CMake too new.
+sh tools/check_portable.sh "$h"
+[ -f "$h/third_party/README.md" ] || fail "carries no third_party/"
+
 # It builds on its own and its public tests run.
 cmake -S "$h" -B "$h/build" -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build "$h/build" -j 2 --target public_tests_student raytracer_student raylab_check

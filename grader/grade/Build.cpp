@@ -51,6 +51,16 @@ bool runCompiler(std::vector<std::string> argv, const std::string &srcDir,
     return r.exitedCleanly();
 }
 
+// Where a submission's compiler finds GLM: its own folder when the sandbox shows it
+// (under /usr), else the copy staged beside the framework's headers.
+fs::path glmIncludeDir(const std::string &inputsDir)
+{
+    const std::string dir = config::kGlmIncludeDir;
+    if (dir.rfind("/usr/", 0) == 0)
+        return dir;
+    return fs::path(inputsDir) / "glm-include";
+}
+
 std::string readFile(const fs::path &p)
 {
     std::ifstream in(p, std::ios::binary);
@@ -103,6 +113,12 @@ void stageBuildInputs(const std::string &inputsDir)
         fs::create_directories(dest.parent_path());
         fs::copy_file(e.path(), dest, fs::copy_options::overwrite_existing);
     }
+    const fs::path glm = glmIncludeDir(inputsDir);
+    if (glm != fs::path(config::kGlmIncludeDir)) {
+        fs::create_directories(glm);
+        fs::copy(fs::path(config::kGlmIncludeDir) / "glm", glm / "glm",
+                 fs::copy_options::recursive | fs::copy_options::overwrite_existing);
+    }
     fs::create_directories(fs::path(inputsDir) / "lib");
     for (const char *list : {config::kProbeLibs, config::kRaytracerLibs})
         for (const std::string &entry : split(list, ';'))
@@ -117,6 +133,7 @@ BuildResult buildSubmission(const std::string &srcDir, const std::string &buildD
     fs::create_directories(buildDir);
     std::vector<std::string> flags = split(config::kCompileFlags, ';');
     flags.push_back("-I" + (fs::path(inputsDir) / "framework").string());
+    flags.push_back("-I" + glmIncludeDir(inputsDir).string());
     std::vector<std::string> objects;
     bool ok = true;
     for (const std::string &file : assignmentFiles()) {

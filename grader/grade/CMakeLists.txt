@@ -14,8 +14,8 @@ if(RAYLAB_SANITIZE)
   set(sanitize_flags ";-fsanitize=address,undefined")
 endif()
 set(RAYLAB_SUBMISSION_COMPILE_FLAGS
-    "-std=c++17;-O2;-Wall;-Wextra;-I${GLM_INCLUDE_DIR};-I${FAST_FLOAT_INCLUDE_DIR}${sanitize_flags}")
-set(libs_tail "$<TARGET_FILE:raylab_framework>;-lstb;-pthread${sanitize_flags}")
+    "-std=c++17;-O2;-Wall;-Wextra${sanitize_flags}")
+set(libs_tail "$<TARGET_FILE:raylab_framework>;$<TARGET_FILE:raylab_stb>;-pthread${sanitize_flags}")
 set(RAYLAB_PROBE_LINK
     "$<TARGET_FILE:raylab_probe_main>;$<TARGET_FILE:raylab_probe_protocol>;${libs_tail}")
 set(RAYLAB_RAYTRACER_LINK "$<TARGET_FILE:raylab_app_main>;${libs_tail}")
@@ -27,8 +27,9 @@ file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/GraderConfig.h
 add_executable(raylab_grade grade_main.cpp Grade.cpp Class.cpp Build.cpp Submission.cpp
                             Rubric.cpp TrustedRun.cpp)
 target_include_directories(raylab_grade PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
+raylab_find_nlohmann_json()
 target_link_libraries(raylab_grade PRIVATE raylab_sandbox raylab_imgdiff nlohmann_json::nlohmann_json
                                            Threads::Threads)
 target_compile_options(raylab_grade PRIVATE ${RAYLAB_WARNINGS})
 # Everything a grading run links or runs is built with the grader.
-add_dependencies(raylab_grade raylab_probe_main raylab_app_main raylab_framework hidden_tests)
+add_dependencies(raylab_grade raylab_probe_main raylab_app_main raylab_framework raylab_stb hidden_tests)

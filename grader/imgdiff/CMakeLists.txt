@@ -1,37 +1,28 @@
 # Image comparison (idiff's rules plus silhouette tolerance), the grader's HTML report,
 # the standalone imgdiff command and their tests.
 
-# The top level normally provides these; find them when this folder is built on its own.
-if(NOT TARGET PkgConfig::STB)
-  find_package(PkgConfig REQUIRED)
-  pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
-endif()
-if(NOT TARGET GTest::gtest)
-  find_package(GTest REQUIRED)
-endif()
-if(NOT DEFINED RAYLAB_WARNINGS)
-  set(RAYLAB_WARNINGS -Wall -Wextra -Wpedantic -Werror=return-type)
-endif()
+# The student handout carries this folder for raylab_check, without the tests.
 
 add_library(raylab_imgdiff STATIC ImageDiff.cpp Report.cpp AtomicWrite.cpp)
 target_include_directories(raylab_imgdiff PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_features(raylab_imgdiff PUBLIC cxx_std_17)
 target_compile_options(raylab_imgdiff PRIVATE ${RAYLAB_WARNINGS})
-target_link_libraries(raylab_imgdiff PRIVATE PkgConfig::STB)
+target_link_libraries(raylab_imgdiff PRIVATE raylab_stb)
 
 add_executable(imgdiff imgdiff_main.cpp)
 target_link_libraries(imgdiff PRIVATE raylab_imgdiff)
 target_compile_options(imgdiff PRIVATE ${RAYLAB_WARNINGS})
 
-add_executable(imgdiff_tests imgdiff_test.cpp)
-target_link_libraries(imgdiff_tests PRIVATE raylab_imgdiff PkgConfig::STB GTest::gtest GTest::gtest_main)
-target_compile_options(imgdiff_tests PRIVATE ${RAYLAB_WARNINGS})
-# The command-line tests run the built imgdiff.
-target_compile_definitions(imgdiff_tests PRIVATE IMGDIFF_EXE="$<TARGET_FILE:imgdiff>")
-add_dependencies(imgdiff_tests imgdiff)
-
-include(GoogleTest)
-gtest_discover_tests(imgdiff_tests TEST_PREFIX "grader." DISCOVERY_TIMEOUT 60)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/imgdiff_test.cpp)
+  add_executable(imgdiff_tests imgdiff_test.cpp)
+  target_link_libraries(imgdiff_tests PRIVATE raylab_imgdiff raylab_stb GTest::gtest GTest::gtest_main)
+  target_compile_options(imgdiff_tests PRIVATE ${RAYLAB_WARNINGS})
+  # The command-line tests run the built imgdiff.
+  target_compile_definitions(imgdiff_tests PRIVATE IMGDIFF_EXE="$<TARGET_FILE:imgdiff>")
+  add_dependencies(imgdiff_tests imgdiff)
+  include(GoogleTest)
+  gtest_discover_tests(imgdiff_tests TEST_PREFIX "grader." DISCOVERY_TIMEOUT 60)
+endif()
 
 # raylab_check: the students' self-check (`make check`).
 add_executable(raylab_check check_main.cpp)

@@ -1,0 +1,144 @@
+#!/bin/sh
+# The student handout on other platforms (make test-platforms): for each toolchain the
+# handout is unpacked into an empty folder (under a Japanese name), configured with RAYLAB_BUNDLED_ONLY=ON (only
+# its third_party/ copies, never this machine's packages) and built, and then
+#   - its public tests run: every framework_* test passes, exactly the assignment_* fail;
+#   - the same scene renders twice to the same file;
+#   - a scene and its model in a folder with a Japanese name render;
+#   - with the solution's three files copied in, every public scene renders to an image
+#     equal, pixel for pixel, to the reference image (which the Linux build made).
+#
+#   sh tools/test_platforms.sh WORK [mingw] [libcxx] [gcc11]    (default: all three)
+#
+#   mingw   Windows: mingw-w64 (g++ 12, posix threads), the programs run under wine
+#   libcxx  clang 14 with libc++, the standard library of macOS
+#   gcc11   g++ 11, the compiler of Ubuntu 22.04 (Gradescope's default image)
+# A toolchain whose tools are not installed is skipped with a message
+# (sh tools/install-deps.sh platforms installs them).
+set -eu
+work=$(mkdir -p "$1" && cd "$1" && pwd)
+shift
+platforms=${*:-mingw libcxx gcc11}
+lab=$(pwd)
+jobs=$(nproc 2>/dev/null || echo 2)
+# Scenes whose images must equal the references exactly (the three); the other
+# public scenes are compared too and reported.
+required="mesh_test mesh_test_smooth textured"
+
+fail() { echo "platforms: $*" >&2; exit 1; }
+say() { echo "platforms: $*"; }
+
+tarball=$work/raylab-handout.tar.gz
+sh tools/make_handout.sh "$tarball" >/dev/null
+
+summary=""
+for platform in $platforms; do
+    run=""
+    case $platform in
+        mingw)
+            wine=$(command -v wine64 || command -v wine || echo /usr/lib/wine/wine64)
+            if ! command -v x86_64-w64-mingw32-g++-posix >/dev/null 2>&1 || [ ! -x "$wine" ]; then
+                say "$platform: skipped (x86_64-w64-mingw32-g++-posix or wine64 missing: sh tools/install-deps.sh platforms)"
+                summary="$summary\n  $platform: skipped"
+                continue
+            fi
+            configure="-DCMAKE_TOOLCHAIN_FILE=$lab/tools/platforms/mingw-w64.cmake -DCMAKE_CROSSCOMPILING_EMULATOR=$wine"
+            run=$wine
+            exe=.exe
+            export WINEPREFIX="$work/wineprefix" WINEDEBUG=-all
+            ;;
+        libcxx)
+            if ! command -v clang++-14 >/dev/null 2>&1 || [ ! -f /usr/lib/llvm-14/include/c++/v1/vector ]; then
+                say "$platform: skipped (clang++-14 or libc++-14-dev missing: sh tools/install-deps.sh platforms)"
+                summary="$summary\n  $platform: skipped"
+                continue
+            fi
+            configure="-DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_FLAGS=-stdlib=libc++ -DCMAKE_EXE_LINKER_FLAGS=-stdlib=libc++"
+            exe=""
+            ;;
+        gcc11)
+            if ! command -v g++-11 >/dev/null 2>&1; then
+                say "$platform: skipped (g++-11 missing: sh tools/install-deps.sh platforms)"
+                summary="$summary\n  $platform: skipped"
+                continue
+            fi
+            configure="-DCMAKE_CXX_COMPILER=g++-11 -DCMAKE_C_COMPILER=gcc-11"
+            exe=""
+            ;;
+        *) fail "unknown platform '$platform' (mingw, libcxx or gcc11)" ;;
+    esac
+
+    dir=$work/$platform
+    rm -rf "$dir"
+    mkdir -p "$dir"
+    # Unpacked under a folder with a Japanese name, like C:\Users\山田\ on Windows.
+    mkdir -p "$dir/山田"
+    tar -xzf "$tarball" -C "$dir/山田"
+    h=$dir/山田/raylab-handout
+    bin=$h/build/bin
+    started=$(date +%s)
+    say "$platform: configuring and building the handout (only its bundled libraries)"
+    # shellcheck disable=SC2086
+    cmake -S "$h" -B "$h/build" -DCMAKE_BUILD_TYPE=Release -DRAYLAB_BUNDLED_ONLY=ON $configure \
+        >"$dir/configure.log" 2>&1 || { cat "$dir/configure.log"; fail "$platform: configure failed"; }
+    grep -q 'GoogleTest from third_party' "$dir/configure.log" || fail "$platform: GoogleTest did not come from third_party/"
+    # Everything, as "Build All" in Visual Studio does.
+    cmake --build "$h/build" -j "$jobs" >"$dir/build.log" 2>&1 || { tail -50 "$dir/build.log"; fail "$platform: build failed"; }
+    if grep -n 'warning:' "$dir/build.log" | grep -v '/third_party/' >"$dir/warnings.txt"; then
+        cat "$dir/warnings.txt"
+        fail "$platform: the build printed warnings in the lab's own code"
+    fi
+    built=$(($(date +%s) - started))
+
+    # The public tests on the skeleton.
+    cmake -DTEST_BINARY="$bin/public_tests_student$exe" -DTEST_EMULATOR="$run" \
+          -DWORK_DIR="$dir/skeleton-check" -P tools/check_skeleton.cmake >"$dir/tests.log" 2>&1 ||
+        { cat "$dir/tests.log"; fail "$platform: the public tests did not give the skeleton's result"; }
+    tests=$(sed -n 's/.*skeleton: //p' "$dir/tests.log")
+    say "$platform: $tests"
+
+    # Paths relative to the handout, as a student types them.
+    cd "$h"
+    mkdir -p out
+    for i in 1 2; do
+        $run "build/bin/raytracer_student$exe" scenes/mesh_test.cfg -o out/twice.png -q ||
+            fail "$platform: rendering to the same file a second time failed (run $i)"
+    done
+    say "$platform: rendered the same scene twice to out/twice.png"
+
+    # A scene and its model in a folder with a Japanese name.
+    jp="日本語のフォルダ"
+    mkdir -p "$jp"
+    sed 's/bunny_409\.obj/うさぎ.obj/' scenes/mesh_test.cfg >"$jp/うさぎ.cfg"
+    cp models/bunny_409.obj "$jp/うさぎ.obj"
+
+    # The solution's files in the unpacked handout, so that the images show the meshes.
+    cp "$lab"/solution/TriangleMesh.cpp "$lab"/solution/MeshLoader.cpp "$lab"/solution/Triangle.cpp student/assignment/
+    cmake --build build -j "$jobs" --target raytracer_student >>"$dir/build.log" 2>&1 ||
+        { tail -30 "$dir/build.log"; fail "$platform: the build with the solution's files failed"; }
+    $run "build/bin/raytracer_student$exe" "$jp/うさぎ.cfg" -o "$jp/うさぎ.png" -q ||
+        fail "$platform: the scene in $jp/ did not render"
+    cmp -s "$jp/うさぎ.png" scenes/references/mesh_test.png ||
+        fail "$platform: $jp/うさぎ.png differs from scenes/references/mesh_test.png"
+    say "$platform: rendered $jp/うさぎ.cfg (model $jp/うさぎ.obj), equal to the mesh_test reference"
+
+    same=0
+    differ=""
+    for scene in scenes/*.cfg; do
+        name=$(basename "$scene" .cfg)
+        $run "build/bin/raytracer_student$exe" "$scene" -o "out/$name.png" -q ||
+            fail "$platform: $scene did not render"
+        if cmp -s "out/$name.png" "scenes/references/$name.png"; then
+            same=$((same + 1))
+        else
+            differ="$differ $name"
+            case " $required " in
+                *" $name "*) fail "$platform: out/$name.png differs from the Linux reference scenes/references/$name.png" ;;
+            esac
+        fi
+    done
+    cd "$lab"
+    say "$platform: $same public scenes render equal to the Linux references${differ:+ (differ:$differ)}"
+    summary="$summary\n  $platform: built in ${built} s; $tests; $same scenes pixel-identical${differ:+, differ:$differ}"
+done
+printf "platforms:%b\n" "$summary"
