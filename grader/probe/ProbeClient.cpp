@@ -1,8 +1,12 @@
 #include "probe/ProbeClient.h"
 
+#include <fcntl.h>
 #include <sys/stat.h>
+#include <time.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cstdio>
 #include <cstdlib>
 #include <stdexcept>
 
@@ -89,7 +93,9 @@ ProbeFailure::Kind failureKind(SandboxResult::Status status)
              "While running " + asked + ", the program exited without answering (exit status " +
                  std::to_string(result.m_ExitCode) + "). Does the code call exit()?",
              result.m_Output);
-    fail(failureKind(result.m_Status), "While running " + asked + ", the program " + result.describe() + ".",
+    const std::string how = result.describe();
+    fail(failureKind(result.m_Status),
+         "While running " + asked + ", the program " + (how.rfind("killed after", 0) == 0 ? "was " : "") + how + ".",
          result.m_Output);
 }
 
@@ -100,6 +106,50 @@ ProbeFailure::Kind failureKind(SandboxResult::Status status)
     if (!probePath.empty())
         message += " (no program " + probePath + ")";
     throw ProbeFailure(ProbeFailure::Kind::NotBuilt, message);
+}
+
+double environmentNumber(const char *name, double fallback)
+{
+    const char *text = std::getenv(name);
+    if (!text || !*text)
+        return fallback;
+    char *end = nullptr;
+    const double value = std::strtod(text, &end);
+    return end && *end == '\0' && value >= 0 ? value : fallback;
+}
+
+const char *statusWord(SandboxResult::Status status)
+{
+    using Status = SandboxResult::Status;
+    switch (status) {
+    case Status::Exited: return "exited";
+    case Status::Signaled: return "crashed";
+    case Status::TimedOut: return "wall-limit";
+    case Status::CpuLimit: return "cpu-limit";
+    case Status::MemoryLimit: return "memory-limit";
+    case Status::OutputLimit: return "output-limit";
+    case Status::FileLimit: return "file-limit";
+    case Status::StartFailed: return "not-started";
+    }
+    return "?";
+}
+
+// One line per call to RAYLAB_PROBE_LOG, when it is set: "<function> <wall> <cpu> <how it ended>".
+void logCall(const ProbeRequest &request, const SandboxResult &result)
+{
+    const char *path = std::getenv("RAYLAB_PROBE_LOG");
+    if (!path || !*path)
+        return;
+    char line[256];
+    const int n = std::snprintf(line, sizeof line, "%s %.6f %.6f %s\n", probeFunctionName(request.m_Kind),
+                                result.m_WallSeconds, result.m_CpuSeconds, statusWord(result.m_Status));
+    const int fd = open(path, O_WRONLY | O_APPEND | O_CREAT | O_CLOEXEC, 0600);
+    if (fd < 0)
+        return;
+    if (n > 0 && write(fd, line, size_t(std::min(n, int(sizeof line) - 1))) < 0) {
+        // The log is only for timing; nothing to do.
+    }
+    close(fd);
 }
 
 void validate(const ProbeRequest &request)
@@ -137,7 +187,24 @@ TriangleSpec TriangleSpec::flat(const vec3 &v0, const vec3 &v1, const vec3 &v2, 
     return t;
 }
 
-ProbeClient::ProbeClient(std::string probePath) : m_ProbePath(std::move(probePath))
+double monotonicSeconds()
+{
+    timespec now {};
+    clock_gettime(CLOCK_MONOTONIC, &now);
+    return double(now.tv_sec) + double(now.tv_nsec) * 1e-9;
+}
+
+ProbeLimits ProbeLimits::fromEnvironment()
+{
+    ProbeLimits limits;
+    limits.m_CpuSeconds = environmentNumber("RAYLAB_PROBE_CPU_SECONDS", limits.m_CpuSeconds);
+    limits.m_WallSeconds = environmentNumber("RAYLAB_PROBE_WALL_SECONDS", limits.m_WallSeconds);
+    limits.m_Deadline = environmentNumber("RAYLAB_PROBE_DEADLINE", 0);
+    return limits;
+}
+
+ProbeClient::ProbeClient(std::string probePath)
+    : m_ProbePath(std::move(probePath)), m_Limits(ProbeLimits::fromEnvironment())
 {
     if (m_ProbePath.empty()) {
         const char *fromEnvironment = std::getenv("RAYLAB_PROBE");
@@ -159,15 +226,25 @@ ProbeAnswer ProbeClient::ask(const ProbeRequest &request) const
     if (m_ProbePath.empty() || stat(m_ProbePath.c_str(), &st) != 0 || !S_ISREG(st.st_mode))
         failNotBuilt(request, m_ProbePath);
 
+    const std::string asked = whatWasAsked(request);
     SandboxSpec spec;
     spec.m_Argv = {m_ProbePath};
     spec.m_Stdin = encodeProbeRequest(request);
     spec.m_AnswerPipe = true;
     spec.m_Limits = sandboxLimits(m_Limits);
+    if (m_Limits.m_Deadline > 0) {
+        const double left = m_Limits.m_Deadline - monotonicSeconds();
+        if (left < 0.05)
+            throw ProbeFailure(ProbeFailure::Kind::TimedOut,
+                               "Not run: " + asked + " (the test's time was used up by the calls before it).");
+        spec.m_Limits.m_WallSeconds = std::min(spec.m_Limits.m_WallSeconds, left);
+    }
     const SandboxResult result = runSandboxed(spec);
     m_LastOutput = result.m_Output;
+    m_LastWall = result.m_WallSeconds;
+    m_LastCpu = result.m_CpuSeconds;
+    logCall(request, result);
 
-    const std::string asked = whatWasAsked(request);
     if (!result.exitedCleanly() || result.m_Answer.empty())
         failRun(result, asked);
     try {

@@ -76,7 +76,17 @@ struct ProbeLimits
     double m_WallSeconds = 20;
     size_t m_MemoryBytes = size_t(1) << 30;
     size_t m_MaxOutputBytes = size_t(64) << 10;
+    // No call runs past this point of the monotonic clock (CLOCK_MONOTONIC, seconds); 0: none.
+    double m_Deadline = 0;
+
+    // The defaults, with what the grader passes to a hidden test in the environment:
+    // RAYLAB_PROBE_CPU_SECONDS, RAYLAB_PROBE_WALL_SECONDS (each call's limits) and
+    // RAYLAB_PROBE_DEADLINE (the end of the test's own time).
+    static ProbeLimits fromEnvironment();
 };
+
+// Seconds on the monotonic clock that RAYLAB_PROBE_DEADLINE counts in.
+double monotonicSeconds();
 
 struct ProbeRequest; // ProbeProtocol.h
 struct ProbeAnswer;
@@ -86,6 +96,9 @@ class ProbeClient
 public:
     // probePath: the submission's probe executable. Empty: taken from the
     // environment variable RAYLAB_PROBE (how the grader passes it to hidden tests).
+    // The limits are ProbeLimits::fromEnvironment(). When RAYLAB_PROBE_LOG names a
+    // file, every call appends a line to it: the function, its wall-clock and CPU
+    // seconds, and how it ended (the grader reads it to time the reference).
     explicit ProbeClient(std::string probePath = "");
 
     // TriangleMesh{triangles}.hit(q.m_Ray, q.m_Tmin, q.m_Tmax, record) for each query.
@@ -107,6 +120,9 @@ public:
 
     // What the submission printed on stdout/stderr during the last call (capped).
     const std::string &lastOutput() const { return m_LastOutput; }
+    // The wall-clock and CPU seconds of the last call's process.
+    double lastWallSeconds() const { return m_LastWall; }
+    double lastCpuSeconds() const { return m_LastCpu; }
 
     void setLimits(const ProbeLimits &limits) { m_Limits = limits; }
     const ProbeLimits &limits() const { return m_Limits; }
@@ -122,4 +138,6 @@ private:
     std::string m_ProbePath;
     ProbeLimits m_Limits;
     mutable std::string m_LastOutput;
+    mutable double m_LastWall = 0;
+    mutable double m_LastCpu = 0;
 };
