@@ -884,7 +884,7 @@ bool bubblewrapAvailable() { return bubblewrapProbe().m_Works; }
 
 std::string bubblewrapUnavailableReason() { return bubblewrapProbe().m_Reason; }
 
-std::string sandboxDescription(const SandboxLimits &limits)
+std::string isolationDescription()
 {
     std::ostringstream text;
     if (bubblewrapAvailable())
@@ -896,6 +896,15 @@ std::string sandboxDescription(const SandboxLimits &limits)
              << (runningAsRoot() ? "files readable by any user are visible; "
                                  : "files readable by the grader's user are visible, and the grader's "
                                    "processes can be signalled; ");
+    text << (runningAsRoot() ? "runs as a throwaway unprivileged user id" : "runs as the grader's user");
+    return text.str();
+}
+
+std::string sandboxDescription(const SandboxLimits &limits)
+{
+    std::ostringstream text;
+    const std::string isolation = isolationDescription();
+    text << isolation.substr(0, isolation.rfind("; ") + 2);
     text << "rlimits: " << formatSeconds(limits.m_CpuSeconds) << " CPU, "
          << (limits.m_MemoryBytes ? formatBytes(limits.m_MemoryBytes) : std::string("unlimited"))
          << " address space, " << limits.m_MaxProcesses << " processes, " << formatBytes(limits.m_MaxFileBytes)

@@ -93,3 +93,6 @@ std::string bubblewrapUnavailableReason();
 
 // One line saying which protections hold on this machine under these limits.
 std::string sandboxDescription(const SandboxLimits &limits = SandboxLimits());
+
+// The same without the limits (a grader describes its limits job by job).
+std::string isolationDescription();
