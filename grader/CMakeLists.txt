@@ -85,3 +85,17 @@ endif()
 add_subdirectory(imgdiff)
 add_subdirectory(hidden_tests)
 add_subdirectory(grade)
+
+if(RAYLAB_HAVE_SOLUTION)
+  # Purpose-written submissions graded end to end (tests/grade_test.cmake): one whose
+  # TriangleMesh::hit never returns, one whose static initializer sleeps, and the
+  # solution under a deadline too short for all of it. The checks are on what
+  # results.json says, not on how long grading took.
+  foreach(case endless_hit slow_static_init deadline)
+    add_test(NAME grader.grade.${case}
+             COMMAND ${CMAKE_COMMAND} -DGRADE=$<TARGET_FILE:raylab_grade> -DSOURCE=${CMAKE_SOURCE_DIR}
+                     -DWORK=${CMAKE_BINARY_DIR}/grade-test-${case} -DCASE=${case}
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/grade_test.cmake)
+    set_tests_properties(grader.grade.${case} PROPERTIES TIMEOUT 900)
+  endforeach()
+endif()

@@ -31,23 +31,26 @@ std::string stagedLib(const std::string &entry, const std::string &inputsDir)
 }
 
 // Runs one compiler command in the sandbox; appends its output to log.
-bool runCompiler(std::vector<std::string> argv, const std::string &srcDir,
-                 const std::string &buildDir, const std::string &inputsDir, std::string &log)
+bool runCompiler(const std::string &job, std::vector<std::string> argv, const std::string &srcDir,
+                 const std::string &buildDir, const std::string &inputsDir, const JobRunner &run,
+                 BuildResult &result)
 {
     SandboxSpec spec;
     spec.m_Argv = std::move(argv);
     spec.m_ReadOnlyPaths = {inputsDir, srcDir};
     spec.m_WritableDir = buildDir;
     spec.m_Environment = {"PATH=/usr/bin:/bin", "TMPDIR=/tmp", "LC_ALL=C"};
-    spec.m_Limits.m_CpuSeconds = 120;
-    spec.m_Limits.m_WallSeconds = 180;
-    spec.m_Limits.m_MemoryBytes = size_t(3) << 30;
     spec.m_Limits.m_MaxFileBytes = size_t(256) << 20;
     spec.m_Limits.m_MaxOutputBytes = size_t(32) << 10;
-    const SandboxResult r = runSandboxed(spec);
-    log += r.m_Output;
+    const SandboxResult r = run(job, spec);
+    if (r.m_Status == SandboxResult::Status::StartFailed && r.m_Error == kBudgetUsedUp) {
+        result.m_OutOfTime = true;
+        result.m_Log += "[" + job + " was not run: " + kBudgetUsedUp + "]\n";
+        return false;
+    }
+    result.m_Log += r.m_Output;
     if (r.m_Status != SandboxResult::Status::Exited)
-        log += "\n[the compiler " + r.describe() + "]\n";
+        result.m_Log += "\n[the compiler " + r.describe() + "]\n";
     return r.exitedCleanly();
 }
 
@@ -70,6 +73,8 @@ std::string readFile(const fs::path &p)
 }
 
 } // namespace
+
+const char *const kBudgetUsedUp = "the time budget was used up";
 
 std::string checkSource(const std::string &fileName, const std::string &text)
 {
@@ -127,7 +132,7 @@ void stageBuildInputs(const std::string &inputsDir)
 }
 
 BuildResult buildSubmission(const std::string &srcDir, const std::string &buildDir,
-                            const std::string &inputsDir)
+                            const std::string &inputsDir, const JobRunner &run)
 {
     BuildResult result;
     fs::create_directories(buildDir);
@@ -148,7 +153,7 @@ BuildResult buildSubmission(const std::string &srcDir, const std::string &buildD
         std::vector<std::string> argv = {config::kCompiler};
         argv.insert(argv.end(), flags.begin(), flags.end());
         argv.insert(argv.end(), {"-c", src.string(), "-o", obj});
-        ok = runCompiler(argv, srcDir, buildDir, inputsDir, result.m_Log) && ok;
+        ok = runCompiler("build.compile/" + file, argv, srcDir, buildDir, inputsDir, run, result) && ok;
         objects.push_back(obj);
     }
     if (!ok)
@@ -159,7 +164,8 @@ BuildResult buildSubmission(const std::string &srcDir, const std::string &buildD
         argv.insert(argv.end(), objects.begin(), objects.end());
         for (const std::string &lib : split(libs, ';'))
             argv.push_back(stagedLib(lib, inputsDir));
-        return runCompiler(argv, srcDir, buildDir, inputsDir, result.m_Log);
+        return runCompiler("build.link/" + fs::path(out).filename().string(), argv, srcDir, buildDir,
+                           inputsDir, run, result);
     };
     result.m_ProbePath = (fs::path(buildDir) / "probe").string();
     result.m_RaytracerPath = (fs::path(buildDir) / "raytracer").string();

@@ -20,16 +20,21 @@ set(RAYLAB_PROBE_LINK
     "$<TARGET_FILE:raylab_probe_main>;$<TARGET_FILE:raylab_probe_protocol>;${libs_tail}")
 set(RAYLAB_RAYTRACER_LINK "$<TARGET_FILE:raylab_app_main>;${libs_tail}")
 set(RAYLAB_HIDDEN_TESTS "$<TARGET_FILE:hidden_tests>")
+if(RAYLAB_HAVE_SOLUTION)
+  set(RAYLAB_HAVE_SOLUTION_01 true)
+else()
+  set(RAYLAB_HAVE_SOLUTION_01 false)
+endif()
 configure_file(GraderConfig.h.in ${CMAKE_CURRENT_BINARY_DIR}/GraderConfig.h.in2 @ONLY)
 file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/GraderConfig.h
      INPUT ${CMAKE_CURRENT_BINARY_DIR}/GraderConfig.h.in2)
 
 add_executable(raylab_grade grade_main.cpp Grade.cpp Class.cpp Build.cpp Submission.cpp
-                            Rubric.cpp TrustedRun.cpp)
+                            Rubric.cpp TrustedRun.cpp Limits.cpp Calibration.cpp)
 target_include_directories(raylab_grade PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 raylab_find_nlohmann_json()
-target_link_libraries(raylab_grade PRIVATE raylab_sandbox raylab_imgdiff nlohmann_json::nlohmann_json
-                                           Threads::Threads)
+target_link_libraries(raylab_grade PRIVATE raylab_sandbox raylab_probe_client raylab_imgdiff
+                                           nlohmann_json::nlohmann_json Threads::Threads)
 target_compile_options(raylab_grade PRIVATE ${RAYLAB_WARNINGS})
 # Everything a grading run links or runs is built with the grader.
 add_dependencies(raylab_grade raylab_probe_main raylab_app_main raylab_framework raylab_stb hidden_tests)

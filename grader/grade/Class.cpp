@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "AtomicWrite.h"
+#include "Calibration.h"
 #include "Submission.h"
 #include "TrustedRun.h"
 
@@ -65,6 +66,13 @@ int gradeClass(const std::string &classDir, const GradeOptions &options, int job
     // Renders share the cores among the graders running at once.
     const int cores = std::max(1u, std::thread::hardware_concurrency());
     const int threads = std::max(1, cores / jobs);
+    // Measured (if need be) before the graders start, so that they all find it.
+    GradeOptions timing = options;
+    timing.m_RenderThreads = threads;
+    referenceTimes(timing);
+    std::vector<std::string> deadline;
+    if (options.m_DeadlineSeconds > 0)
+        deadline = {"--deadline", std::to_string(options.m_DeadlineSeconds)};
     std::vector<TrustedResult> results(subs.size());
     std::vector<std::thread> pool;
     std::atomic<size_t> next{0};
@@ -72,10 +80,11 @@ int gradeClass(const std::string &classDir, const GradeOptions &options, int job
         pool.emplace_back([&]() {
             for (size_t i; (i = next.fetch_add(1)) < subs.size();) {
                 const fs::path dir = out / stem(subs[i]);
-                results[i] = runTrusted({self, "--submission", subs[i].string(), "--out", dir.string(),
-                                         "--lang", options.m_Lang, "--threads", std::to_string(threads),
-                                         "--quiet"},
-                                        {}, 3600);
+                std::vector<std::string> argv = {self, "--submission", subs[i].string(), "--out", dir.string(),
+                                                 "--lang", options.m_Lang, "--threads", std::to_string(threads),
+                                                 "--quiet"};
+                argv.insert(argv.end(), deadline.begin(), deadline.end());
+                results[i] = runTrusted(argv, {}, 3600);
                 std::printf("%-32s %s\n", stem(subs[i]).c_str(),
                             results[i].m_ExitCode == 0 ? "graded" : ("grader failed: " + results[i].describe()).c_str());
                 std::fflush(stdout);

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdlib>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -15,12 +15,15 @@
 
 #include "AtomicWrite.h"
 #include "Build.h"
+#include "Calibration.h"
 #include "GraderConfig.h"
 #include "ImageDiff.h"
+#include "Limits.h"
 #include "Report.h"
 #include "Rubric.h"
 #include "Submission.h"
 #include "TrustedRun.h"
+#include "probe/ProbeClient.h"
 #include "sandbox/Sandbox.h"
 
 namespace fs = std::filesystem;
@@ -38,13 +41,6 @@ struct TestResult
     std::string m_Output;
     std::string m_Visibility = "visible";
 };
-
-bool japanese(const GradeOptions &o) { return o.m_Lang == "ja"; }
-
-std::string say(const GradeOptions &o, const std::string &en, const std::string &ja)
-{
-    return japanese(o) ? ja : en;
-}
 
 // The file appears complete or not at all (see AtomicWrite.h); failing is a grader error.
 void writeAtomically(const fs::path &path, const std::string &text)
@@ -80,8 +76,6 @@ private:
     fs::path m_Path;
 };
 
-// ---- hidden tests ----------------------------------------------------------
-
 // "suite.test" names of the hidden tests, in their order.
 std::vector<std::pair<std::string, std::string>> listHiddenTests()
 {
@@ -103,23 +97,164 @@ std::vector<std::pair<std::string, std::string>> listHiddenTests()
     return tests;
 }
 
+// The width and height of a PNG file (from its IHDR chunk); 0, 0 when unreadable.
+std::pair<int, int> pngSize(const fs::path &png)
+{
+    std::ifstream in(png, std::ios::binary);
+    unsigned char header[24] = {};
+    if (!in.read(reinterpret_cast<char *>(header), sizeof header))
+        return {0, 0};
+    const auto be32 = [&](int at) {
+        return int(unsigned(header[at]) << 24 | unsigned(header[at + 1]) << 16 | unsigned(header[at + 2]) << 8 |
+                   unsigned(header[at + 3]));
+    };
+    return {be32(16), be32(20)};
+}
+
+std::string secondsText(double s)
+{
+    char text[32];
+    std::snprintf(text, sizeof text, "%.1f s", s);
+    return text;
+}
+
+bool timeLimit(SandboxResult::Status status)
+{
+    return status == SandboxResult::Status::TimedOut || status == SandboxResult::Status::CpuLimit;
+}
+
+// Threads per render; they count against the sandbox's process limit: at most 16.
+int renderThreads(const GradeOptions &o)
+{
+    if (o.m_RenderThreads > 0)
+        return o.m_RenderThreads;
+    return static_cast<int>(std::min(16u, std::max(1u, std::thread::hardware_concurrency())));
+}
+
+// One grading run: the submission's build, tests and renders, each as a job of the
+// schedule (Limits.h).
+class Grading
+{
+public:
+    Grading(const GradeOptions &o, const Limits &limits, ReferenceTimes *record)
+        : m_O(o), m_Limits(limits), m_Record(record), m_Start(std::chrono::steady_clock::now())
+    {
+    }
+
+    double run();
+
+private:
+    std::string say(const std::string &en, const std::string &ja) const
+    {
+        return m_O.m_Lang == "ja" ? ja : en;
+    }
+    std::string notRunBudget() const
+    {
+        return say("Not run: the time budget was used up.", "実行していません: 採点の持ち時間を使い切りました。");
+    }
+    std::string stoppedBudget(double seconds) const
+    {
+        return say("Stopped after " + secondsText(seconds) + ": the time budget was used up.",
+                   secondsText(seconds) + " で打ち切りました: 採点の持ち時間を使い切りました。");
+    }
+
+    void recordTime(const std::string &job, double wall, double cpu)
+    {
+        if (!m_Record)
+            return;
+        ReferenceTime &t = m_Record->m_Jobs[job]; // the longest, for jobs measured many times
+        t.m_Wall = std::max(t.m_Wall, wall);
+        t.m_Cpu = std::max(t.m_Cpu, cpu);
+    }
+
+    SandboxResult runJob(const std::string &job, SandboxSpec spec);
+    TestResult runHiddenTest(const std::string &suite, const std::string &test, const std::string &probe);
+    std::string probeStartFailure(const std::string &probe);
+    struct ImageOutcome
+    {
+        TestResult m_Test;
+        ReportImageRow m_Row;
+    };
+    ImageOutcome gradeImage(const RubricImage &img, const Rubric &rubric, const BuildResult &build);
+    SandboxResult render(const std::string &job, const RubricImage &img, const std::string &raytracer,
+                         int width, int height, const fs::path &outputPng);
+
+    std::vector<std::string> plan(const Rubric &rubric,
+                                  const std::vector<std::pair<std::string, std::string>> &hidden) const;
+    json limitsJson() const;
+    std::string limitsSummary() const;
+
+    const GradeOptions &m_O;
+    const Limits &m_Limits;
+    ReferenceTimes *m_Record;
+    std::chrono::steady_clock::time_point m_Start;
+    std::unique_ptr<Schedule> m_Schedule;
+    Schedule::Slot m_LastSlot;
+    fs::path m_Work, m_OutDir;
+    int m_Threads = 1;
+};
+
+SandboxResult Grading::runJob(const std::string &job, SandboxSpec spec)
+{
+    m_LastSlot = m_Schedule->start(job);
+    if (!m_LastSlot.m_Run) {
+        SandboxResult r;
+        r.m_Status = SandboxResult::Status::StartFailed;
+        r.m_Error = kBudgetUsedUp;
+        return r;
+    }
+    spec.m_Limits = sandboxLimitsFor(m_LastSlot.m_Limit, spec.m_Limits);
+    const SandboxResult r = runSandboxed(spec);
+    if (r.exitedCleanly())
+        recordTime(job, r.m_WallSeconds, r.m_CpuSeconds);
+    return r;
+}
+
 // Runs one hidden test in a process of its own and reads its verdict from the report
 // that GoogleTest writes. The submission runs only inside the probe that test starts.
-TestResult runHiddenTest(const std::string &suite, const std::string &test, const std::string &probe,
-                         const fs::path &workDir, const GradeOptions &o)
+TestResult Grading::runHiddenTest(const std::string &suite, const std::string &test, const std::string &probe)
 {
     TestResult t;
     t.m_Name = suite + "/" + test;
-    const fs::path report = workDir / ("hidden-" + suite + "." + test + ".json");
+    const std::string job = "test/" + t.m_Name;
+    const Schedule::Slot slot = m_Schedule->start(job);
+    if (!slot.m_Run) {
+        t.m_Output = notRunBudget();
+        return t;
+    }
+    const fs::path report = m_Work / ("hidden-" + suite + "." + test + ".json");
+    const fs::path calls = m_Work / "probe-calls.log";
     fs::remove(report);
-    const TrustedResult r = runTrusted(
-        {config::kHiddenTests, "--gtest_filter=" + suite + "." + test,
-         "--gtest_output=json:" + report.string(), "--gtest_brief=1"},
-        {"RAYLAB_PROBE=" + probe, "RAYLAB_LANG=" + o.m_Lang}, 120);
-    json j;
+    fs::remove(calls);
+    const JobLimit query = m_Limits.forJob("probe.query");
+    const double wall = slot.m_Limit.m_Wall;
+    char numbers[160];
+    std::snprintf(numbers, sizeof numbers, "RAYLAB_PROBE_WALL_SECONDS=%.3f|RAYLAB_PROBE_CPU_SECONDS=%.3f|"
+                  "RAYLAB_PROBE_DEADLINE=%.3f", query.m_Wall, query.m_Cpu, monotonicSeconds() + wall);
+    std::vector<std::string> env = {"RAYLAB_PROBE=" + probe, "RAYLAB_LANG=" + m_O.m_Lang,
+                                    "RAYLAB_PROBE_LOG=" + calls.string()};
+    std::stringstream split(numbers);
+    for (std::string entry; std::getline(split, entry, '|');)
+        env.push_back(entry);
+    const auto started = std::chrono::steady_clock::now();
+    // The test ends itself at its deadline (each call is cut to it); the grace is for
+    // writing its report.
+    const TrustedResult r = runTrusted({config::kHiddenTests, "--gtest_filter=" + suite + "." + test,
+                                        "--gtest_output=json:" + report.string(), "--gtest_brief=1"},
+                                       env, wall + 2);
+    const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    bool ranOutOfTime = r.m_TimedOut;
+    std::ifstream log(calls);
+    for (std::string function, ended; log >> function;) {
+        double callWall = 0, callCpu = 0;
+        log >> callWall >> callCpu >> ended;
+        if (ended == "exited")
+            recordTime("probe.query", callWall, callCpu);
+        ranOutOfTime = ranOutOfTime || ended == "wall-limit";
+    }
     try {
         std::ifstream in(report);
-        j = json::parse(in);
+        const json j = json::parse(in);
         const json &tc = j.at("testsuites").at(0).at("testsuite").at(0);
         t.m_Passed = !tc.contains("failures");
         if (tc.contains("failures"))
@@ -135,22 +270,75 @@ TestResult runHiddenTest(const std::string &suite, const std::string &test, cons
             }
     } catch (const std::exception &) {
         t.m_Passed = false;
-        t.m_Output = say(o, "The test could not finish: ", "テストが最後まで実行できませんでした: ") +
-                     r.describe() + "\n" + r.m_Output;
+        t.m_Output = r.m_TimedOut
+                         ? say("The test did not finish within its limit of " + secondsText(wall) + ".",
+                               "テストが制限時間 " + secondsText(wall) + " 以内に終わりませんでした。") + "\n"
+                         : say("The test could not finish: ", "テストが最後まで実行できませんでした: ") +
+                               r.describe() + "\n" + r.m_Output;
     }
+    if (t.m_Passed)
+        recordTime(job, took, 0);
+    else if (slot.m_CutByDeadline && ranOutOfTime && took >= wall - 0.5)
+        t.m_Output = stoppedBudget(took) + "\n" + t.m_Output;
     return t;
 }
 
-// ---- images ----------------------------------------------------------------
-
-struct ImageOutcome
+// "" when the probe answers a question that runs none of the submission's code (an
+// empty mesh, no rays) within its limit; else why not, for every test's feedback. A
+// program that cannot even start (a static initialiser that never returns) so costs
+// one limit, not one per test.
+std::string Grading::probeStartFailure(const std::string &probe)
 {
-    TestResult m_Test;
-    ReportImageRow m_Row;
-};
+    m_LastSlot = m_Schedule->start("probe.start");
+    if (!m_LastSlot.m_Run)
+        return notRunBudget();
+    ProbeClient client(probe);
+    ProbeLimits limits;
+    limits.m_WallSeconds = m_LastSlot.m_Limit.m_Wall;
+    limits.m_CpuSeconds = m_LastSlot.m_Limit.m_Cpu;
+    client.setLimits(limits);
+    try {
+        client.meshHit({}, {});
+        recordTime("probe.start", client.lastWallSeconds(), client.lastCpuSeconds());
+        return "";
+    } catch (const ProbeFailure &f) {
+        if (m_LastSlot.m_CutByDeadline && f.kind() == ProbeFailure::Kind::TimedOut)
+            return stoppedBudget(client.lastWallSeconds());
+        return say("Not run: your program did not start properly, so no test could run: it was asked a question "
+                   "that calls none of your functions (an empty mesh, no rays), and did not answer within " +
+                   describeTimes(limits.m_WallSeconds, limits.m_CpuSeconds) +
+                   ". Does something run before main (a static initializer) that is slow, loops or crashes?",
+                   "実行していません: プログラムが正常に起動しなかったため、どのテストも実行できませんでした。"
+                   "あなたの関数を一つも呼ばない問い合わせ (空のメッシュ、レイなし) に " +
+                   describeTimes(limits.m_WallSeconds, limits.m_CpuSeconds) +
+                   " 以内に答えませんでした。main より前に実行される処理 (静的初期化) が遅い、"
+                   "止まらない、または異常終了していませんか?") +
+               "\n" + f.what();
+    }
+}
 
-ImageOutcome gradeImage(const RubricImage &img, const Rubric &rubric, const std::string &raytracer,
-                        const fs::path &outDir, const fs::path &work, const GradeOptions &o, bool built)
+SandboxResult Grading::render(const std::string &job, const RubricImage &img, const std::string &raytracer,
+                              int width, int height, const fs::path &outputPng)
+{
+    // The render sees a copy of the scene file, the models and its output folder;
+    // nothing of the source tree (not the references).
+    const fs::path dir = outputPng.parent_path();
+    fs::create_directories(dir);
+    const fs::path scene = m_Work / "inputs" / "scenes" / (img.m_Name + ".cfg");
+    fs::create_directories(scene.parent_path());
+    fs::copy_file(fs::path(config::kSourceDir) / img.m_Scene, scene, fs::copy_options::overwrite_existing);
+    const fs::path models = m_Work / "inputs" / "models";
+    SandboxSpec spec;
+    spec.m_Argv = {raytracer, scene.string(), "-o", outputPng.string(), "-q", "--threads", std::to_string(m_Threads)};
+    if (width > 0)
+        spec.m_Argv.insert(spec.m_Argv.end(), {"--width", std::to_string(width), "--height", std::to_string(height)});
+    spec.m_ReadOnlyPaths = {raytracer, scene.string(), models.string()};
+    spec.m_Environment = {"RAYLAB_MODELS_DIR=" + models.string()};
+    spec.m_WritableDir = dir.string();
+    return runJob(job, spec);
+}
+
+Grading::ImageOutcome Grading::gradeImage(const RubricImage &img, const Rubric &rubric, const BuildResult &build)
 {
     ImageOutcome out;
     out.m_Test.m_Name = "image/" + img.m_Name;
@@ -160,59 +348,63 @@ ImageOutcome gradeImage(const RubricImage &img, const Rubric &rubric, const std:
     row.m_Scene = img.m_Name;
     row.m_MaxScore = img.m_Points;
 
-    const fs::path src = config::kSourceDir;
-    const fs::path images = outDir / "images";
+    const fs::path images = m_OutDir / "images";
     fs::create_directories(images);
     const fs::path ref = images / (img.m_Name + ".reference.png");
-    fs::copy_file(src / img.m_Reference, ref, fs::copy_options::overwrite_existing);
-    row.m_RefPng = fs::relative(ref, outDir).string();
-    if (!built) {
-        row.m_Verdict = "NOT BUILT";
-        out.m_Test.m_Output = say(o, "Not rendered: the submission did not build (see 'build').",
-                                  "ビルドできなかったのでレンダリングしていません ('build' を参照)。");
-        row.m_Message = out.m_Test.m_Output;
+    fs::copy_file(fs::path(config::kSourceDir) / img.m_Reference, ref, fs::copy_options::overwrite_existing);
+    row.m_RefPng = fs::relative(ref, m_OutDir).string();
+    const auto noImage = [&](const std::string &verdict, const std::string &message) {
+        row.m_Verdict = verdict;
+        out.m_Test.m_Output = row.m_Message = message;
         return out;
-    }
+    };
+    if (!build.m_Ok)
+        return noImage(build.m_OutOfTime ? "NOT RUN" : "NOT BUILT",
+                       build.m_OutOfTime ? notRunBudget()
+                                         : say("Not rendered: the submission did not build (see 'build').",
+                                               "ビルドできなかったのでレンダリングしていません ('build' を参照)。"));
 
-    // The render sees a copy of the scene file, the models and its output folder;
-    // nothing of the source tree (not the references).
-    const fs::path renderDir = work / "render" / img.m_Name;
-    fs::create_directories(renderDir);
-    const fs::path scene = work / "inputs" / "scenes" / (img.m_Name + ".cfg");
-    fs::create_directories(scene.parent_path());
-    fs::copy_file(src / img.m_Scene, scene, fs::copy_options::overwrite_existing);
-    const fs::path models = work / "inputs" / "models";
+    // First a preview at 1/16 of the width and height: a raytracer that cannot finish
+    // that within its limit would not finish the full image either, and costs one short
+    // limit instead of a long one.
+    const auto [width, height] = pngSize(ref);
+    const fs::path renderDir = m_Work / "render" / img.m_Name;
+    const int pw = std::max(1, width / 16), ph = std::max(1, height / 16);
+    const SandboxResult preview =
+        render("render.preview/" + img.m_Name, img, build.m_RaytracerPath, pw, ph, renderDir / "preview.png");
+    const auto budgetOrLimit = [&](const SandboxResult &r, const std::string &what) -> std::string {
+        if (r.m_Status == SandboxResult::Status::StartFailed && r.m_Error == kBudgetUsedUp)
+            return notRunBudget();
+        if (m_LastSlot.m_CutByDeadline && timeLimit(r.m_Status))
+            return stoppedBudget(r.m_WallSeconds);
+        return what;
+    };
+    if (!preview.exitedCleanly() && (timeLimit(preview.m_Status) || preview.m_Error == kBudgetUsedUp))
+        return noImage(preview.m_Error == kBudgetUsedUp ? "NOT RUN" : "NO IMAGE",
+                       budgetOrLimit(preview, say("Not rendered at full size: the raytracer did not finish a " +
+                                                      std::to_string(pw) + "x" + std::to_string(ph) +
+                                                      " preview of this scene: ",
+                                                  "フルサイズではレンダリングしていません: この場面の " +
+                                                      std::to_string(pw) + "x" + std::to_string(ph) +
+                                                      " のプレビューが終わりませんでした: ") +
+                                                  preview.describe() + "\n" + preview.m_Output));
+
     const fs::path rendered = renderDir / "image.png";
-    SandboxSpec spec;
-    // Threads count against the sandbox's process limit: at most 16.
-    const int threads = o.m_RenderThreads > 0
-                            ? o.m_RenderThreads
-                            : static_cast<int>(std::min(16u, std::max(1u, std::thread::hardware_concurrency())));
-    spec.m_Argv = {raytracer, scene.string(), "-o", rendered.string(), "-q",
-                   "--threads", std::to_string(threads)};
-    spec.m_ReadOnlyPaths = {raytracer, scene.string(), models.string()};
-    spec.m_Environment = {"RAYLAB_MODELS_DIR=" + models.string()};
-    spec.m_WritableDir = renderDir.string();
-    spec.m_Limits.m_CpuSeconds = 240;
-    spec.m_Limits.m_WallSeconds = 120;
-    spec.m_Limits.m_MemoryBytes = size_t(2) << 30;
-    const SandboxResult r = runSandboxed(spec);
-    if (!r.exitedCleanly() || !fs::is_regular_file(rendered)) {
-        row.m_Verdict = "NO IMAGE";
-        out.m_Test.m_Output = say(o, "The raytracer did not produce an image: ",
-                                  "レイトレーサが画像を出力しませんでした: ") + r.describe() + "\n" + r.m_Output;
-        row.m_Message = out.m_Test.m_Output;
-        return out;
-    }
+    const SandboxResult r = render("render/" + img.m_Name, img, build.m_RaytracerPath, 0, 0, rendered);
+    if (!r.exitedCleanly() || !fs::is_regular_file(rendered))
+        return noImage(r.m_Error == kBudgetUsedUp ? "NOT RUN" : "NO IMAGE",
+                       budgetOrLimit(r, say("The raytracer did not produce an image: ",
+                                            "レイトレーサが画像を出力しませんでした: ") +
+                                            r.describe() + "\n" + r.m_Output));
     const fs::path test = images / (img.m_Name + ".png");
     const fs::path diff = images / (img.m_Name + ".diff.png");
     fs::copy_file(rendered, test, fs::copy_options::overwrite_existing);
     const DiffResult d = compareFiles(ref.string(), test.string(), rubric.m_Diff, diff.string());
     const double credit = partialCredit(d, rubric.m_Diff);
 
-    row.m_TestPng = fs::relative(test, outDir).string();
+    row.m_TestPng = fs::relative(test, m_OutDir).string();
     if (fs::exists(diff))
-        row.m_DiffPng = fs::relative(diff, outDir).string();
+        row.m_DiffPng = fs::relative(diff, m_OutDir).string();
     row.m_FailingPercent = d.m_FailingPercent;
     row.m_ForgivenPixels = d.m_ForgivenPixels;
     row.m_MaxError = d.m_MaxError;
@@ -227,15 +419,121 @@ ImageOutcome gradeImage(const RubricImage &img, const Rubric &rubric, const std:
                   verdictName(d.m_Verdict), d.m_FailingPercent, rubric.m_Diff.m_Fail,
                   d.m_ForgivenPixels, d.m_MaxError, d.m_MaxX, d.m_MaxY);
     out.m_Test.m_Output = std::string(numbers) + "\n" + d.m_Message + "\n" +
-                          say(o, "See report.html for the reference, your image and their difference.",
+                          say("See report.html for the reference, your image and their difference.",
                               "参照画像・あなたの画像・差分は report.html で見られます。");
     return out;
 }
 
-// ---- output ----------------------------------------------------------------
+// Every job of the run in the order it runs.
+std::vector<std::string> Grading::plan(const Rubric &rubric,
+                                       const std::vector<std::pair<std::string, std::string>> &hidden) const
+{
+    std::vector<std::string> jobs;
+    for (const std::string &file : assignmentFiles())
+        jobs.push_back("build.compile/" + file);
+    jobs.push_back("build.link/probe");
+    jobs.push_back("build.link/raytracer");
+    jobs.push_back("probe.start");
+    for (const RubricSuite &suite : rubric.m_Suites)
+        for (const auto &t : hidden)
+            if (t.first == suite.m_Name)
+                jobs.push_back("test/" + t.first + "/" + t.second);
+    for (const RubricImage &img : rubric.m_Images) {
+        jobs.push_back("render.preview/" + img.m_Name);
+        jobs.push_back("render/" + img.m_Name);
+    }
+    return jobs;
+}
 
-json resultsJson(const std::vector<TestResult> &tests, double score, double seconds,
-                 const std::string &output)
+// The limits each job really had, for results.json.
+json Grading::limitsJson() const
+{
+    json jobs = json::array();
+    for (const Schedule::Slot &s : m_Schedule->slots()) {
+        json j = {{"job", s.m_Limit.m_Job}, {"run", s.m_Run}, {"wall_seconds", s.m_Limit.m_Wall},
+                  {"basis", s.m_Limit.m_Basis}, {"cut_by_deadline", s.m_CutByDeadline}};
+        if (s.m_Limit.m_Cpu > 0)
+            j["cpu_seconds"] = s.m_Limit.m_Cpu;
+        jobs.push_back(j);
+    }
+    json j = {{"references", m_Limits.references().m_Source.empty() ? "none measured: typical times"
+                                                                    : m_Limits.references().m_Source},
+              {"jobs", jobs}};
+    if (m_Schedule->hasDeadline())
+        j["deadline_seconds"] = m_Schedule->deadline();
+    return j;
+}
+
+// Per profile: the range of the limits applied, how they were derived, what was cut.
+std::string Grading::limitsSummary() const
+{
+    std::ostringstream text;
+    text << say("Limits (each a multiple of the reference solution's time for the same job; ",
+                "制限時間 (それぞれ、同じ仕事に参照解答がかかる時間の倍数。")
+         << (m_Limits.references().m_Source.empty()
+                 ? say("no reference times measured on this machine: typical ones", "この計算機での計測なし: 標準的な時間")
+                 : m_Limits.references().m_Source)
+         << "):\n";
+    const JobLimit query = m_Limits.forJob("probe.query");
+    for (const LimitProfile &p : limitProfiles()) {
+        double lo = 1e300, hi = 0, cpuLo = 1e300, cpuHi = 0;
+        int count = 0, cut = 0, notRun = 0;
+        std::string basis;
+        for (const Schedule::Slot &s : m_Schedule->slots()) {
+            if (s.m_Limit.m_Job.substr(0, s.m_Limit.m_Job.find('/')) != p.m_Name)
+                continue;
+            count++;
+            notRun += !s.m_Run;
+            cut += s.m_CutByDeadline;
+            lo = std::min(lo, s.m_Limit.m_Wall);
+            hi = std::max(hi, s.m_Limit.m_Wall);
+            cpuLo = std::min(cpuLo, s.m_Limit.m_Cpu);
+            cpuHi = std::max(cpuHi, s.m_Limit.m_Cpu);
+            basis = s.m_Limit.m_Basis;
+        }
+        if (p.m_Name == std::string("probe.query")) {
+            count = 1;
+            lo = hi = query.m_Wall;
+            cpuLo = cpuHi = query.m_Cpu;
+            basis = query.m_Basis;
+        }
+        if (count == 0)
+            continue;
+        char line[512];
+        const auto range = [](double a, double b) {
+            char t[64];
+            if (b - a < 0.05)
+                std::snprintf(t, sizeof t, "%.1f s", a);
+            else
+                std::snprintf(t, sizeof t, "%.1f-%.1f s", a, b);
+            return std::string(t);
+        };
+        std::snprintf(line, sizeof line, "  %-15s %s wall%s; %g x the reference, at least %g s%s (%s)",
+                      p.m_Name, range(lo, hi).c_str(),
+                      cpuHi > 0 ? (", " + range(cpuLo, cpuHi) + " CPU").c_str() : "", p.m_Factor, p.m_MinWall,
+                      count > 1 ? (" [" + std::to_string(count) + " jobs]").c_str() : "", p.m_Job);
+        text << line;
+        if (count == 1)
+            text << " - " << basis;
+        if (cut)
+            text << say("; " + std::to_string(cut) + " cut short by the deadline",
+                        "; うち " + std::to_string(cut) + " 件は持ち時間のため短縮");
+        if (notRun)
+            text << say("; " + std::to_string(notRun) + " not run (time budget)",
+                        "; うち " + std::to_string(notRun) + " 件は持ち時間のため未実行");
+        text << "\n";
+    }
+    if (m_Schedule->hasDeadline()) {
+        char line[160];
+        std::snprintf(line, sizeof line, "  deadline        %.1f s for the whole grading (%.1f s used)\n",
+                      m_Schedule->deadline(), m_Schedule->elapsed());
+        text << line;
+    }
+    return text.str();
+}
+
+json resultsJson(const std::vector<TestResult> &tests, double score, double seconds, const std::string &output,
+                 const json &extra)
 {
     json j;
     j["score"] = score;
@@ -244,6 +542,7 @@ json resultsJson(const std::vector<TestResult> &tests, double score, double seco
     j["output"] = output;
     j["visibility"] = "visible";
     j["stdout_visibility"] = "hidden";
+    j["extra_data"] = extra;
     j["tests"] = json::array();
     for (const TestResult &t : tests) {
         j["tests"].push_back({{"name", t.m_Name},
@@ -276,25 +575,28 @@ void printSummary(const std::string &name, const std::vector<TestResult> &tests,
                     failed[g] ? (std::to_string(failed[g]) + " failed").c_str() : "ok");
 }
 
-} // namespace
-
-double gradeSubmission(const GradeOptions &o)
+double Grading::run()
 {
-    const auto start = std::chrono::steady_clock::now();
-    const fs::path outDir = fs::absolute(o.m_OutDir);
-    fs::create_directories(outDir);
+    m_OutDir = fs::absolute(m_O.m_OutDir);
+    fs::create_directories(m_OutDir);
     const PrivateWorkDir workDir;
-    const fs::path &work = workDir.path();
+    m_Work = workDir.path();
     const fs::path src = config::kSourceDir;
     const Rubric rubric = loadRubric((src / "grader" / "rubric.json").string());
+    m_Threads = renderThreads(m_O);
+    if (m_Record)
+        m_Record->m_RenderThreads = m_Threads;
+    const auto hidden = listHiddenTests();
+    for (const RubricSuite &suite : rubric.m_Suites)
+        if (std::none_of(hidden.begin(), hidden.end(), [&](const auto &t) { return t.first == suite.m_Name; }))
+            throw std::runtime_error("the rubric names suite " + suite.m_Name + ", which has no tests");
+    m_Schedule = std::make_unique<Schedule>(m_Limits, plan(rubric, hidden), m_O.m_DeadlineSeconds, m_Start);
 
     std::vector<TestResult> tests;
-    std::string summary;
 
     // 1. The files, and the build.
-    const Submission sub = collectSubmission(o.m_Submission, (work / "submission").string(),
-                                             (work / "src").string(),
-                                             (src / "student" / "assignment").string());
+    const Submission sub = collectSubmission(m_O.m_Submission, (m_Work / "submission").string(),
+                                             (m_Work / "src").string(), (src / "student" / "assignment").string());
     TestResult build;
     build.m_Name = "build";
     for (const SubmittedFile &f : sub.m_Files)
@@ -302,36 +604,37 @@ double gradeSubmission(const GradeOptions &o)
                           (f.m_Note.empty() ? "" : " (" + f.m_Note + ")")) + "\n";
     for (const std::string &n : sub.m_Notes)
         build.m_Output += n + "\n";
-    stageBuildInputs((work / "inputs").string());
-    fs::copy(src / "models", work / "inputs" / "models", fs::copy_options::recursive);
-    const BuildResult b = buildSubmission((work / "src").string(), (work / "build").string(),
-                                          (work / "inputs").string());
+    stageBuildInputs((m_Work / "inputs").string());
+    fs::copy(src / "models", m_Work / "inputs" / "models", fs::copy_options::recursive);
+    const BuildResult b = buildSubmission(
+        (m_Work / "src").string(), (m_Work / "build").string(), (m_Work / "inputs").string(),
+        [this](const std::string &job, SandboxSpec spec) { return runJob(job, std::move(spec)); });
     build.m_Passed = b.m_Ok;
-    build.m_Output += b.m_Ok ? say(o, "Built.\n", "ビルドできました。\n")
-                             : say(o, "The submission did not build:\n", "ビルドできませんでした:\n");
+    build.m_Output += b.m_Ok ? say("Built.\n", "ビルドできました。\n")
+                             : b.m_OutOfTime ? notRunBudget() + "\n"
+                                             : say("The submission did not build:\n", "ビルドできませんでした:\n");
     build.m_Output += b.m_Log;
     tests.push_back(build);
 
-    // 2. Hidden tests, each in its own process.
-    const auto hidden = listHiddenTests();
+    // 2. Hidden tests, each in its own process, once the probe is seen to start.
+    const std::string startFailure = b.m_Ok ? probeStartFailure(b.m_ProbePath) : "";
     for (const RubricSuite &suite : rubric.m_Suites) {
-        int count = 0;
-        for (const auto &t : hidden)
-            count += t.first == suite.m_Name;
-        if (count == 0)
-            throw std::runtime_error("the rubric names suite " + suite.m_Name + ", which has no tests");
+        const auto count = std::count_if(hidden.begin(), hidden.end(),
+                                         [&](const auto &t) { return t.first == suite.m_Name; });
         for (const auto &t : hidden) {
             if (t.first != suite.m_Name)
                 continue;
             TestResult r;
-            if (b.m_Ok) {
-                r = runHiddenTest(t.first, t.second, b.m_ProbePath, work, o);
+            if (b.m_Ok && startFailure.empty()) {
+                r = runHiddenTest(t.first, t.second, b.m_ProbePath);
             } else {
                 r.m_Name = t.first + "/" + t.second;
-                r.m_Output = say(o, "Not run: the submission did not build (see 'build').",
-                                 "ビルドできなかったので実行していません ('build' を参照)。");
+                r.m_Output = b.m_Ok ? startFailure
+                             : b.m_OutOfTime ? notRunBudget()
+                                             : say("Not run: the submission did not build (see 'build').",
+                                                   "ビルドできなかったので実行していません ('build' を参照)。");
             }
-            r.m_MaxScore = suite.m_Points / count;
+            r.m_MaxScore = suite.m_Points / double(count);
             r.m_Score = r.m_Passed ? r.m_MaxScore : 0;
             r.m_Visibility = suite.m_Visibility;
             tests.push_back(r);
@@ -341,7 +644,7 @@ double gradeSubmission(const GradeOptions &o)
     // 3. Grading renders and their comparison.
     ReportData report;
     for (const RubricImage &img : rubric.m_Images) {
-        ImageOutcome io = gradeImage(img, rubric, b.m_RaytracerPath, outDir, work, o, b.m_Ok);
+        ImageOutcome io = gradeImage(img, rubric, b);
         tests.push_back(io.m_Test);
         report.m_Images.push_back(io.m_Row);
     }
@@ -350,13 +653,15 @@ double gradeSubmission(const GradeOptions &o)
     for (const TestResult &t : tests)
         score += t.m_Score;
     score = std::round(score * 1e4) / 1e4; // an even split of points need not add up exactly
-    const double seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    const std::string sandbox = sandboxDescription();
-    summary = say(o, "Graded ", "採点: ") + sub.m_Name + "\n" + sandbox + "\n";
+    const double seconds = m_Schedule->elapsed();
+    const std::string sandbox = isolationDescription();
+    const std::string limits = limitsSummary();
+    const std::string summary = say("Graded ", "採点: ") + sub.m_Name + "\n" + sandbox + "\n" + limits;
 
     // 4. Results, report, summary.
-    writeAtomically(outDir / "results.json", resultsJson(tests, score, seconds, summary).dump(2) + "\n");
+    writeAtomically(m_OutDir / "results.json",
+                    resultsJson(tests, score, seconds, summary, {{"limits", limitsJson()}, {"isolation", sandbox}})
+                            .dump(2) + "\n");
     report.m_Submission = sub.m_Name;
     report.m_Score = score;
     report.m_MaxScore = 100;
@@ -364,8 +669,23 @@ double gradeSubmission(const GradeOptions &o)
     for (const TestResult &t : tests)
         report.m_Tests.push_back({t.m_Name, t.m_Score, t.m_MaxScore, t.m_Passed ? "passed" : "failed",
                                   t.m_Output});
-    writeHtmlReport((outDir / "report.html").string(), report);
-    if (!o.m_Quiet)
+    report.m_Tests.push_back({"limits", 0, 0, "info", limits});
+    writeHtmlReport((m_OutDir / "report.html").string(), report);
+    if (!m_O.m_Quiet)
         printSummary(sub.m_Name, tests, score);
     return score;
+}
+
+} // namespace
+
+double gradeSubmission(const GradeOptions &options)
+{
+    const Limits limits(referenceTimes(options), renderThreads(options));
+    return gradeSubmissionWith(options, limits, nullptr);
+}
+
+double gradeSubmissionWith(const GradeOptions &options, const Limits &limits, ReferenceTimes *record)
+{
+    Grading grading(options, limits, record);
+    return grading.run();
 }

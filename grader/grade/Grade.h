@@ -4,6 +4,8 @@
 
 #include <string>
 
+#include "Limits.h"
+
 struct GradeOptions
 {
     std::string m_Submission; // a folder or an archive
@@ -11,9 +13,16 @@ struct GradeOptions
     std::string m_Lang = "en"; // "en" or "ja": the language of the feedback
     int m_RenderThreads = 0;  // threads per render; 0: all cores
     bool m_Quiet = false;     // no terminal summary
+    double m_DeadlineSeconds = 0; // the whole grading's time budget (see Schedule); 0: none
 };
 
-// Grades one submission and writes its results. Returns the score. Throws
-// std::runtime_error only when the grader itself cannot work (missing rubric,
-// unwritable output folder); anything the submission does is a graded result.
+// Grades one submission and writes its results, with the limits derived from the
+// reference solution's times on this machine (referenceTimes(), Calibration.h).
+// Returns the score. Throws std::runtime_error only when the grader itself cannot work
+// (missing rubric, unwritable output folder); anything the submission does is a graded
+// result.
 double gradeSubmission(const GradeOptions &options);
+
+// The same with these limits. When record is given, the time of every job that ended
+// well goes into it: how the reference solution's times are measured.
+double gradeSubmissionWith(const GradeOptions &options, const Limits &limits, ReferenceTimes *record);

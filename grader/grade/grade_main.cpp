@@ -1,27 +1,36 @@
 // raylab_grade: grades one submission, or a whole class.
 //
-//   raylab_grade --submission DIR|ARCHIVE --out DIR [--lang en|ja] [--threads N] [--quiet]
-//   raylab_grade --class DIR --out DIR [--jobs N] [--lang en|ja]
+//   raylab_grade --submission DIR|ARCHIVE --out DIR [--lang en|ja] [--threads N] [--deadline S] [--quiet]
+//   raylab_grade --class DIR --out DIR [--jobs N] [--lang en|ja] [--deadline S]
+//   raylab_grade --calibrate
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <exception>
 #include <string>
 
+#include "Calibration.h"
 #include "Class.h"
 #include "Grade.h"
 
 namespace {
 
 const char *kUsage =
-    "usage: raylab_grade --submission DIR|ARCHIVE --out DIR [--lang en|ja] [--threads N] [--quiet]\n"
-    "       raylab_grade --class DIR --out DIR [--jobs N] [--lang en|ja]\n"
+    "usage: raylab_grade --submission DIR|ARCHIVE --out DIR [--lang en|ja] [--threads N]\n"
+    "                    [--deadline SECONDS] [--quiet]\n"
+    "       raylab_grade --class DIR --out DIR [--jobs N] [--lang en|ja] [--deadline SECONDS]\n"
+    "       raylab_grade --calibrate\n"
     "\n"
     "Grades a submission (a folder or a .zip/.tar.gz holding any of TriangleMesh.cpp,\n"
     "MeshLoader.cpp, Triangle.cpp) against the pristine framework: hidden tests, grading\n"
     "renders compared with the references. Writes OUT/results.json (Gradescope's schema)\n"
     "and OUT/report.html. With --class, grades every folder and archive in DIR into\n"
     "OUT/<name>/ and writes OUT/gradebook.csv.\n"
+    "\n"
+    "Every job's time limit is a multiple of the reference solution's time for it on this\n"
+    "machine, measured once and cached in the build folder (--calibrate measures again).\n"
+    "--deadline: the whole grading of one submission ends within SECONDS; what there was\n"
+    "no time for scores 0 with \"not run: the time budget was used up\".\n"
     "\n"
     "Exit status: 0 when grading completed (whatever the score), 1 when the grader failed,\n"
     "2 for bad arguments. The feedback language is --lang, else 'ja' when LANG starts with ja.\n";
@@ -39,6 +48,7 @@ int main(int argc, char **argv)
     GradeOptions o;
     std::string classDir;
     int jobs = 1;
+    bool calibrate = false;
     const char *lang = std::getenv("LANG");
     if (lang && std::strncmp(lang, "ja", 2) == 0)
         o.m_Lang = "ja";
@@ -61,6 +71,14 @@ int main(int argc, char **argv)
             jobs = std::atoi(next().c_str());
         else if (a == "--threads")
             o.m_RenderThreads = std::atoi(next().c_str());
+        else if (a == "--deadline") {
+            char *end = nullptr;
+            const std::string text = next();
+            o.m_DeadlineSeconds = std::strtod(text.c_str(), &end);
+            if (text.empty() || *end != '\0' || !(o.m_DeadlineSeconds > 0))
+                usage("--deadline needs a number of seconds greater than 0");
+        } else if (a == "--calibrate")
+            calibrate = true;
         else if (a == "--quiet" || a == "-q")
             o.m_Quiet = true;
         else if (a == "--help" || a == "-h") {
@@ -71,6 +89,20 @@ int main(int argc, char **argv)
     }
     if (o.m_Lang != "en" && o.m_Lang != "ja")
         usage("--lang must be en or ja");
+    if (calibrate) {
+        try {
+            const ReferenceTimes t = referenceTimes(o, true);
+            if (t.m_Jobs.empty()) {
+                std::fprintf(stderr, "raylab_grade: nothing measured (no reference solution here?)\n");
+                return 1;
+            }
+            std::printf("%s: %zu jobs, %s\n", referenceTimesPath().c_str(), t.m_Jobs.size(), t.m_Source.c_str());
+            return 0;
+        } catch (const std::exception &e) {
+            std::fprintf(stderr, "raylab_grade: %s\n", e.what());
+            return 1;
+        }
+    }
     if (o.m_OutDir.empty() || (o.m_Submission.empty() == classDir.empty()))
         usage("give --out and exactly one of --submission and --class");
     if (jobs < 1)
