@@ -112,7 +112,7 @@ void benchObj(const std::string &path, int trials)
     }, trials);
     report(path, "tinyobjloader", tiny, tinyTris);
     std::printf("%-28s readObj is x%.2f tinyobjloader's MB/s\n", "", tiny / ours);
-    std::printf("bench: loader file=%s impl=readObj vs_tinyobjloader=%.2f\n", fs::path(path).filename().c_str(),
+    std::printf("bench: loader file=%s impl=readObj vs_tinyobjloader=%.2f\n", fs::path(path).filename().string().c_str(),
                 tiny / ours);
 #endif
 }

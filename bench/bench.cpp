@@ -552,7 +552,7 @@ void benchRenderScaling(const std::string &meshPath, const Settings &s)
     std::printf("\nrender %dx%d, %s (BVH, Phong, shadows): 1 thread %.1f ms, 2 threads %.1f ms: "
                 "x%.2f, images %s (hardware threads: %u)\n",
                 scene.m_Image.m_Width, scene.m_Image.m_Height,
-                std::filesystem::path(meshPath).filename().c_str(), 1e3 * secs[0], 1e3 * secs[1], speedup,
+                std::filesystem::path(meshPath).filename().string().c_str(), 1e3 * secs[0], 1e3 * secs[1], speedup,
                 identical ? "identical" : "DIFFER", std::thread::hardware_concurrency());
     std::printf("controls, in the same turns: arithmetic 1 thread %.1f ms, 2 threads %.1f ms: x%.2f; "
                 "random reads over 16 MB 1 thread %.1f ms, 2 threads %.1f ms: x%.2f\n",

@@ -28,7 +28,7 @@ set(FUZZ_SANITIZERS -fsanitize=address,undefined -fno-sanitize-recover=undefined
 
 # fuzz_scene builds scenes, and a scene names mesh and texture files. Scenes are read as
 # if they lay in this empty folder, which is also the models folder, so that no file
-# is found and none is read (fuzz_scene skips scenes whose strings hold a '/').
+# is found and none is read (fuzz_scene skips scenes whose strings hold a '/' or a '\').
 set(FUZZ_EMPTY_DIR ${CMAKE_BINARY_DIR}/empty)
 file(MAKE_DIRECTORY ${FUZZ_EMPTY_DIR})
 

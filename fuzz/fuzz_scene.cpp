@@ -22,7 +22,7 @@ bool anyPathLike(const std::vector<SceneStatement> &statements)
 {
     for (const SceneStatement &s : statements) {
         if (s.m_Kind == SceneStatement::Kind::Assignment && s.m_Value.m_Kind == SceneValue::Kind::String &&
-            s.m_Value.m_Text.find('/') != std::string::npos)
+            s.m_Value.m_Text.find_first_of("/\\") != std::string::npos) // a backslash separates folders too
             return true;
         if (anyPathLike(s.m_Children))
             return true;

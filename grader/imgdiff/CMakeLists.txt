@@ -26,5 +26,6 @@ endif()
 
 # raylab_check: the students' self-check (`make check`).
 add_executable(raylab_check check_main.cpp)
-target_link_libraries(raylab_check PRIVATE raylab_imgdiff)
+# raylab_framework for core/Platform (starting the raytracer, UTF-8 arguments).
+target_link_libraries(raylab_check PRIVATE raylab_imgdiff raylab_framework)
 target_compile_options(raylab_check PRIVATE ${RAYLAB_WARNINGS})

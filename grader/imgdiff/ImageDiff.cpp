@@ -2,14 +2,21 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <climits>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <stb_image.h>
 #include <stb_image_write.h>
+#include <system_error>
 
 #include "AtomicWrite.h"
+
+namespace fs = std::filesystem;
 
 namespace {
 
@@ -345,16 +352,62 @@ Rgb8 heatMapColour(double difference)
     return mix(yellow, red, t * 3 - 2);
 }
 
+namespace {
+
+// The bytes of the file at path (UTF-8), read through std::filesystem and a file
+// stream (wide names on Windows), never through stb_image's fopen of a narrow name.
+// Missing files and folders get the same words on every system.
+bool readFileBytes(const std::string &path, std::string &bytes, std::string &error)
+{
+    const fs::path file = fs::u8path(path);
+    std::error_code ignored;
+    const fs::file_status status = fs::status(file, ignored);
+    if (status.type() == fs::file_type::not_found) {
+        error = "cannot read " + path + ": No such file or directory";
+        return false;
+    }
+    if (status.type() == fs::file_type::directory) {
+        error = "cannot read " + path + ": it is a folder, not a file";
+        return false;
+    }
+    errno = 0;
+    std::ifstream in(file, std::ios::binary);
+    if (!in) {
+        error = "cannot read " + path + ": " + (errno != 0 ? std::strerror(errno) : "cannot open the file");
+        return false;
+    }
+    std::ostringstream content;
+    content << in.rdbuf();
+    if (in.bad()) {
+        error = "cannot read " + path + ": read error";
+        return false;
+    }
+    bytes = content.str();
+    return true;
+}
+
+// stb_image_write hands the encoded PNG over in pieces; they are collected here.
+void appendBytes(void *context, void *data, int size)
+{
+    auto *bytes = static_cast<std::vector<unsigned char> *>(context);
+    const auto *first = static_cast<const unsigned char *>(data);
+    bytes->insert(bytes->end(), first, first + size);
+}
+
+} // namespace
+
 bool loadImage(const std::string &path, RgbImage &image, std::string &error)
 {
-    FILE *file = std::fopen(path.c_str(), "rb");
-    if (!file) {
-        error = "cannot read " + path + ": " + std::strerror(errno);
+    std::string bytes;
+    if (!readFileBytes(path, bytes, error))
+        return false;
+    if (bytes.size() > static_cast<std::size_t>(INT_MAX)) {
+        error = "cannot read " + path + ": the file is too large";
         return false;
     }
     int w = 0, h = 0, channels = 0;
-    unsigned char *data = stbi_load_from_file(file, &w, &h, &channels, 3);
-    std::fclose(file);
+    unsigned char *data = stbi_load_from_memory(reinterpret_cast<const stbi_uc *>(bytes.data()),
+                                                static_cast<int>(bytes.size()), &w, &h, &channels, 3);
     if (!data) {
         const char *reason = stbi_failure_reason();
         error = "cannot read " + path + ": " + (reason ? reason : "unknown error");
@@ -373,10 +426,16 @@ bool writePngAtomically(const std::string &path, const RgbImage &image, std::str
         error = "cannot write " + path + ": the image is empty or malformed";
         return false;
     }
+    // Encoded in memory and written by writeBytesToFile, which opens any file name.
+    std::vector<unsigned char> png;
+    if (!stbi_write_png_to_func(appendBytes, &png, image.w, image.h, 3, image.rgb.data(), image.w * 3)) {
+        error = "cannot write " + path + ": the image cannot be encoded as PNG";
+        return false;
+    }
     return writeFileAtomically(
         path,
-        [&image](const std::string &tmp, std::string &) {
-            return stbi_write_png(tmp.c_str(), image.w, image.h, 3, image.rgb.data(), image.w * 3) != 0;
+        [&png](const std::string &tmp, std::string &reason) {
+            return writeBytesToFile(tmp, png.data(), png.size(), reason);
         },
         error);
 }

@@ -112,6 +112,7 @@ Rgb8 heatMapColour(double difference);
 constexpr Rgb8 kForgivenColour = {96, 96, 96};
 
 // Loads an image file as 8-bit RGB (grey is expanded, alpha dropped, 16 bits reduced).
+// Paths here are UTF-8, on every platform.
 bool loadImage(const std::string &path, RgbImage &image, std::string &error);
 
 // Writes image as PNG, atomically (temporary file beside path, then renamed over it).

@@ -3,48 +3,36 @@
 // an HTML report.
 //
 //   raylab_check --raytracer PATH --out DIR SCENE.cfg...
+//
+// Paths are UTF-8 throughout (core/Platform.h), so folders named in Japanese work on
+// Windows too.
 #include <cstdio>
+#include <exception>
 #include <filesystem>
-#include <spawn.h>
 #include <string>
-#include <sys/wait.h>
 #include <vector>
 
 #include "ImageDiff.h"
 #include "RenderThresholds.h"
 #include "Report.h"
+#include "core/Platform.h"
 
-extern char **environ;
 namespace fs = std::filesystem;
+using platform::pathFromUtf8;
+using platform::pathToUtf8;
 
 namespace {
 
-int run(const std::vector<std::string> &argv)
-{
-    std::vector<char *> args;
-    for (const std::string &a : argv)
-        args.push_back(const_cast<char *>(a.c_str()));
-    args.push_back(nullptr);
-    pid_t pid;
-    if (posix_spawn(&pid, args[0], nullptr, nullptr, args.data(), environ) != 0)
-        return -1;
-    int status = 0;
-    waitpid(pid, &status, 0);
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-} // namespace
-
-int main(int argc, char **argv)
+int check(const std::vector<std::string> &args)
 {
     std::string raytracer, outDir;
     std::vector<std::string> scenes;
-    for (int i = 1; i < argc; i++) {
-        const std::string a = argv[i];
-        if (a == "--raytracer" && i + 1 < argc)
-            raytracer = argv[++i];
-        else if (a == "--out" && i + 1 < argc)
-            outDir = argv[++i];
+    for (std::size_t i = 1; i < args.size(); i++) {
+        const std::string &a = args[i];
+        if (a == "--raytracer" && i + 1 < args.size())
+            raytracer = args[++i];
+        else if (a == "--out" && i + 1 < args.size())
+            outDir = args[++i];
         else
             scenes.push_back(a);
     }
@@ -52,37 +40,40 @@ int main(int argc, char **argv)
         std::fprintf(stderr, "usage: raylab_check --raytracer PATH --out DIR SCENE.cfg...\n");
         return 2;
     }
-    const fs::path out = fs::absolute(outDir);
+    const fs::path out = fs::absolute(pathFromUtf8(outDir));
     fs::create_directories(out / "images");
     const DiffOptions options = renderThresholds();
     ReportData report;
     report.m_Submission = "self-check / 自己チェック";
     int passed = 0, compared = 0;
     for (const std::string &scene : scenes) {
-        const fs::path s(scene);
-        const fs::path reference = s.parent_path() / "references" / (s.stem().string() + ".png");
+        const fs::path s = pathFromUtf8(scene);
+        const std::string name = pathToUtf8(s.stem());
+        const fs::path reference = s.parent_path() / "references" / pathFromUtf8(name + ".png");
         if (!fs::exists(reference))
             continue;
-        const std::string name = s.stem().string();
-        const fs::path ref = out / "images" / (name + ".reference.png");
-        const fs::path img = out / "images" / (name + ".png");
-        const fs::path diff = out / "images" / (name + ".diff.png");
-        fs::copy_file(reference, ref, fs::copy_options::overwrite_existing);
+        const fs::path ref = out / "images" / pathFromUtf8(name + ".reference.png");
+        const fs::path img = out / "images" / pathFromUtf8(name + ".png");
+        const fs::path diff = out / "images" / pathFromUtf8(name + ".diff.png");
+        // Removed first rather than copied with overwrite_existing, which libstdc++ on
+        // Windows (mingw-w64) refuses with "File exists".
+        fs::remove(ref);
+        fs::copy_file(reference, ref);
         fs::remove(img);
         std::printf("rendering %s ...\n", scene.c_str());
         std::fflush(stdout);
         ReportImageRow row;
         row.m_Scene = name;
         row.m_MaxScore = 1;
-        row.m_RefPng = "images/" + ref.filename().string();
-        if (run({raytracer, scene, "-o", img.string(), "-q"}) != 0 || !fs::exists(img)) {
+        row.m_RefPng = "images/" + pathToUtf8(ref.filename());
+        if (platform::runProgram({raytracer, scene, "-o", pathToUtf8(img), "-q"}) != 0 || !fs::exists(img)) {
             row.m_Verdict = "NO IMAGE";
             row.m_Message = "the raytracer failed on this scene / このシーンでレイトレーサが失敗しました";
         } else {
-            const DiffResult d = compareFiles(ref.string(), img.string(), options, diff.string());
-            row.m_TestPng = "images/" + img.filename().string();
+            const DiffResult d = compareFiles(pathToUtf8(ref), pathToUtf8(img), options, pathToUtf8(diff));
+            row.m_TestPng = "images/" + pathToUtf8(img.filename());
             if (fs::exists(diff))
-                row.m_DiffPng = "images/" + diff.filename().string();
+                row.m_DiffPng = "images/" + pathToUtf8(diff.filename());
             row.m_FailingPercent = d.m_FailingPercent;
             row.m_ForgivenPixels = d.m_ForgivenPixels;
             row.m_MaxError = d.m_MaxError;
@@ -99,8 +90,21 @@ int main(int argc, char **argv)
         report.m_MaxScore += 1;
         report.m_Images.push_back(row);
     }
-    writeHtmlReport((out / "report.html").string(), report);
-    std::printf("%d of %d images match their references; report: %s\n", passed, compared,
-                (out / "report.html").c_str());
+    const std::string reportPath = pathToUtf8(out / "report.html");
+    writeHtmlReport(reportPath, report);
+    std::printf("%d of %d images match their references; report: %s\n", passed, compared, reportPath.c_str());
     return passed == compared ? 0 : 1;
+}
+
+} // namespace
+
+int main(int argc, char **argv)
+{
+    platform::useUtf8Console();
+    try {
+        return check(platform::utf8Arguments(argc, argv));
+    } catch (const std::exception &e) { // a folder or file that cannot be made or copied
+        std::fprintf(stderr, "raylab_check: error: %s\n", e.what());
+        return 2;
+    }
 }

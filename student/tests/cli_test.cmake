@@ -1,7 +1,9 @@
 # Tests of the raytracer program's command line (student/framework/app/main.cpp).
 #
 #   cmake -DRAYTRACER=<raytracer executable> -DWORK_DIR=<scratch folder>
-#         -DSOURCE_DIR=<repository root> -P cli_test.cmake
+#         -DSOURCE_DIR=<repository root> [-DEMULATOR=<program>] -P cli_test.cmake
+#
+# EMULATOR, when given, runs the program (wine for a Windows build made on Linux).
 #
 # Each check runs the program once and stops with a FATAL_ERROR saying what was
 # expected and what happened. WORK_DIR is emptied first; the scenes the checks need
@@ -23,7 +25,7 @@ file(MAKE_DIRECTORY "${WORK_DIR}")
 # run(<name> <args>...): runs the program in WORK_DIR, with a time limit; sets
 # <name>_rc, <name>_out (stdout) and <name>_err (stderr) in the caller.
 function(run name)
-  execute_process(COMMAND "${RAYTRACER}" ${ARGN}
+  execute_process(COMMAND ${EMULATOR} "${RAYTRACER}" ${ARGN}
                   WORKING_DIRECTORY "${WORK_DIR}"
                   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err
                   TIMEOUT 60)
@@ -155,6 +157,38 @@ expect_rc(resized 0 "rendering with --width 8 --height 4")
 file(READ "${WORK_DIR}/resized.png" size LIMIT 8 OFFSET 16 HEX)
 if(NOT size STREQUAL "0000000800000004")
   message(FATAL_ERROR "resized.png should be 8x4, IHDR says ${size}")
+endif()
+
+# Rendering to the same file again replaces it (on Windows too, where a plain rename
+# does not replace an existing file): exit 0, one PNG, no temporary file beside it.
+run(again good.cfg -o good_out.png -q)
+expect_rc(again 0 "rendering a second time to the same file")
+file(GLOB leftovers "${WORK_DIR}/good_out.png?*")
+if(leftovers)
+  message(FATAL_ERROR "rendering a second time to the same file left temporary files: ${leftovers}")
+endif()
+
+# A folder given as the scene: exit 2, and the same words on every system.
+file(MAKE_DIRECTORY "${WORK_DIR}/a_folder.cfg")
+run(folder a_folder.cfg -o folder.png -q)
+expect_rc(folder 2 "a folder as the scene file")
+expect_contains(folder err "a_folder\\.cfg: error: cannot open scene file: it is a folder, not a file"
+                "a folder as the scene file")
+expect_no_image("${WORK_DIR}" "folder.png" "a folder as the scene file")
+
+# A scene, its mesh and the image in folders with Japanese names, the mesh named with a
+# backslash (as on Windows; a folder separator on every system) and the image written
+# beside the scene.
+file(MAKE_DIRECTORY "${WORK_DIR}/日本語/モデル")
+file(WRITE "${WORK_DIR}/日本語/モデル/箱.obj" "v -1 -1 0\nv 1 -1 0\nv 0 1 0\nf 1 2 3\n")
+file(WRITE "${WORK_DIR}/日本語/シーン.cfg" [=[
+image { width = 16; height = 16; }
+triangle_mesh { filename = "モデル\箱.obj"; }
+]=])
+run(japanese "日本語/シーン.cfg" -o "日本語/絵.png" -q)
+expect_rc(japanese 0 "a scene and mesh in folders with Japanese names")
+if(NOT EXISTS "${WORK_DIR}/日本語/絵.png")
+  fail("a scene in a folder with a Japanese name: expected ${WORK_DIR}/日本語/絵.png" japanese)
 endif()
 
 # ---------------------------------------------------------------------------

@@ -28,6 +28,7 @@
 #include "accel/Bvh.h"
 #include "accel/Grid.h"
 #include "accel/TriangleBounds.h"
+#include "core/Platform.h"
 #include "geometry/MeshLoader.h"
 #include "geometry/TriangleIntersection.h"
 #include "geometry/TriangleMesh.h"
@@ -391,7 +392,7 @@ void expectSameAsBruteForce(const std::string &name, std::vector<Triangle> tris,
     expectSameAsBruteForce(mesh, allKindsOfRays(mesh.m_Triangles, raysPerKind, seed));
 }
 
-std::filesystem::path sharedModel(const char *file) { return std::filesystem::path(RAYLAB_SHARED_MODELS_DIR) / file; }
+std::filesystem::path sharedModel(const char *file) { return platform::pathFromUtf8(RAYLAB_SHARED_MODELS_DIR) / file; }
 
 // ---- agreement with brute force ---------------------------------------------------------------
 
@@ -424,10 +425,10 @@ TEST(framework_AcceleratorAgreement, FarFromTheOrigin)
 TEST(framework_AcceleratorAgreement, LabModels)
 {
     for (const char *file : {"bunny.obj", "teapot.obj", "torus.obj"}) {
-        const std::filesystem::path path = std::filesystem::path(RAYLAB_MODELS_DIR) / file;
+        const std::filesystem::path path = platform::pathFromUtf8(RAYLAB_MODELS_DIR) / file;
         if (!std::filesystem::exists(path))
             continue;
-        expectSameAsBruteForce(file, fromMeshData(MeshLoader().read(path.string())), 4000, 3);
+        expectSameAsBruteForce(file, fromMeshData(MeshLoader().read(platform::pathToUtf8(path))), 4000, 3);
     }
 }
 
@@ -440,11 +441,11 @@ TEST(framework_AcceleratorAgreement, ScannedMeshes)
     if (!std::filesystem::exists(bunny) || !std::filesystem::exists(dragon))
         GTEST_SKIP() << "no " << bunny << " or " << dragon << " (RAYLAB_SHARED_MODELS_DIR): "
                      << "the scanned meshes are not checked";
-    expectSameAsBruteForce("stanford bunny", fromMeshData(MeshLoader().read(bunny.string())), 300, 11);
-    expectSameAsBruteForce("dragon", fromMeshData(MeshLoader().read(dragon.string())), 300, 12);
+    expectSameAsBruteForce("stanford bunny", fromMeshData(MeshLoader().read(platform::pathToUtf8(bunny))), 300, 11);
+    expectSameAsBruteForce("dragon", fromMeshData(MeshLoader().read(platform::pathToUtf8(dragon))), 300, 12);
 
     // The bunny's triangles within a sphere around a point of its surface.
-    std::vector<Triangle> all = fromMeshData(MeshLoader().read(bunny.string()));
+    std::vector<Triangle> all = fromMeshData(MeshLoader().read(platform::pathToUtf8(bunny)));
     const vec3 centre = all[all.size() / 3].m_Vertices[0];
     std::vector<Triangle> patch;
     for (const Triangle &t : all)
@@ -462,7 +463,8 @@ class framework_Accelerator : public ::testing::Test
 {
 };
 using Accelerators = ::testing::Types<BvhMesh, GridMesh>;
-TYPED_TEST_SUITE(framework_Accelerator, Accelerators);
+// The empty last argument (the default name generator) keeps clang's -Wpedantic quiet.
+TYPED_TEST_SUITE(framework_Accelerator, Accelerators, );
 
 TYPED_TEST(framework_Accelerator, EmptyMeshIsNeverHit)
 {

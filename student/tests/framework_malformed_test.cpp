@@ -3,18 +3,16 @@
 // keep hostile input from crashing the lab, hanging it or taking its memory.
 #include <gtest/gtest.h>
 
-#include <fcntl.h>
-#include <sys/resource.h>
-#include <unistd.h>
-
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <set>
 #include <string>
+#include <system_error>
 
 #include "core/InputError.h"
+#include "core/Platform.h"
 #include "mesh/MeshData.h"
 #include "mesh/ObjReader.h"
 #include "mesh/PlyReader.h"
@@ -42,7 +40,7 @@ bool isCorpusFile(const std::string &name)
 std::map<std::string, std::string> readExpected()
 {
     std::map<std::string, std::string> expected;
-    std::ifstream in(kCorpusDir + "/expected.txt", std::ios::binary);
+    std::ifstream in(platform::pathFromUtf8(kCorpusDir + "/expected.txt"), std::ios::binary);
     std::string line;
     while (std::getline(in, line)) {
         if (line.empty() || line[0] == '#')
@@ -100,14 +98,14 @@ std::string errorFrom(F f)
 
 TEST(framework_malformed, corpus_lists_every_file_and_has_at_least_40)
 {
-    ASSERT_TRUE(fs::is_directory(kCorpusDir)) << kCorpusDir << " (RAYLAB_SOURCE_DIR is " << RAYLAB_SOURCE_DIR << ")";
+    ASSERT_TRUE(fs::is_directory(platform::pathFromUtf8(kCorpusDir))) << kCorpusDir << " (RAYLAB_SOURCE_DIR is " << RAYLAB_SOURCE_DIR << ")";
     const std::map<std::string, std::string> expected = readExpected();
     EXPECT_GE(expected.size(), 40u);
 
     std::set<std::string> files;
-    for (const fs::directory_entry &entry : fs::directory_iterator(kCorpusDir))
-        if (isCorpusFile(entry.path().filename().string()))
-            files.insert(entry.path().filename().string());
+    for (const fs::directory_entry &entry : fs::directory_iterator(platform::pathFromUtf8(kCorpusDir)))
+        if (isCorpusFile(platform::pathToUtf8(entry.path().filename())))
+            files.insert(platform::pathToUtf8(entry.path().filename()));
     for (const std::string &file : files)
         EXPECT_EQ(expected.count(file), 1u) << file << " is not listed in expected.txt";
     for (const auto &entry : expected)
@@ -161,22 +159,31 @@ TEST(framework_malformed, ply_face_with_more_than_65536_corners_is_refused)
 TEST(framework_malformed, file_of_5_gib_is_refused_from_its_size_before_reading)
 {
     const uint64_t size = uint64_t(5) << 30;
-    rlimit limit{};
-    if (getrlimit(RLIMIT_FSIZE, &limit) == 0 && limit.rlim_cur != RLIM_INFINITY && limit.rlim_cur < size)
+    // Growing a file past the limit would end the process (SIGXFSZ).
+    if (!platform::fileSizeLimitAllows(size))
         GTEST_SKIP() << "the file size limit (ulimit -f) is below 5 GiB";
-    const fs::path dir = fs::temp_directory_path() / ("raylab-huge-" + std::to_string(getpid()));
+    const fs::path dir = fs::temp_directory_path() / ("raylab-huge-" + std::to_string(platform::processId()));
     fs::create_directories(dir);
+    // One file 5 GiB long without data, renamed for each reader: sparse where the file
+    // system allows it (Linux, macOS); NTFS reserves the space, once, without writing it.
+    fs::path file = dir / "huge.obj";
+    std::error_code error;
+    { std::ofstream create(file, std::ios::binary); }
+    fs::resize_file(file, size, error);
+    if (error) {
+        std::error_code ignored;
+        fs::remove_all(dir, ignored);
+        GTEST_SKIP() << "cannot make a 5 GiB file in " << platform::pathToUtf8(dir) << " ("
+                     << platform::errorText(error) << ")";
+    }
     for (const char *name : {"huge.obj", "huge.ply", "huge.cfg"}) {
-        // A sparse file: 5 GiB long, no data on disk.
-        const std::string path = (dir / name).string();
-        const int fd = open(path.c_str(), O_CREAT | O_WRONLY | O_TRUNC, 0644);
-        ASSERT_GE(fd, 0) << path;
-        const bool sized = ftruncate(fd, static_cast<off_t>(size)) == 0;
-        close(fd);
-        if (!sized) {
-            fs::remove_all(dir);
-            GTEST_SKIP() << "cannot make a 5 GiB sparse file in " << dir;
+        const fs::path renamed = dir / name;
+        if (renamed != file) {
+            fs::rename(file, renamed, error);
+            ASSERT_FALSE(error) << platform::errorText(error);
+            file = renamed;
         }
+        const std::string path = platform::pathToUtf8(file);
         const std::string expected = path + ": error: the file is too large: 5368709120 bytes, more than the 2 GiB "
                                             "(2147483648 bytes) an input file may have";
         const std::string ext = fs::path(name).extension().string();
@@ -187,7 +194,7 @@ TEST(framework_malformed, file_of_5_gib_is_refused_from_its_size_before_reading)
         else
             EXPECT_EQ(errorFrom([&] { parseSceneFile(path); }), expected);
     }
-    fs::remove_all(dir);
+    fs::remove_all(dir, error);
 }
 
 TEST(framework_malformed, scene_nested_100000_deep_is_refused_at_depth_65)

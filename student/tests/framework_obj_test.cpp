@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/InputError.h"
+#include "core/Platform.h"
 #include "mesh/ObjReader.h"
 
 #ifndef RAYLAB_SHARED_MODELS_DIR
@@ -370,10 +371,10 @@ TEST(framework_obj, read_obj_from_a_file_names_the_path_in_errors)
         out << kTriangle << "f 1 2 3\nf 1 2\n";
     }
     try {
-        readObj(path.string());
+        readObj(platform::pathToUtf8(path));
         ADD_FAILURE() << "no error";
     } catch (const InputError &e) {
-        EXPECT_EQ(std::string(e.what()).rfind(path.string() + ":5:1: error:", 0), 0u) << e.what();
+        EXPECT_EQ(std::string(e.what()).rfind(platform::pathToUtf8(path) + ":5:1: error:", 0), 0u) << e.what();
     }
     std::filesystem::remove(path);
 }
@@ -383,7 +384,7 @@ TEST(framework_obj, read_obj_from_a_file_names_the_path_in_errors)
 
 TEST(framework_obj_real, every_shared_obj_loads_or_fails_with_a_position)
 {
-    const std::filesystem::path dir = RAYLAB_SHARED_MODELS_DIR;
+    const std::filesystem::path dir = platform::pathFromUtf8(RAYLAB_SHARED_MODELS_DIR);
     if (!std::filesystem::is_directory(dir))
         GTEST_SKIP() << "no shared models folder at " << dir << " (RAYLAB_SHARED_MODELS_DIR); nothing to check";
     int files = 0;
@@ -391,7 +392,7 @@ TEST(framework_obj_real, every_shared_obj_loads_or_fails_with_a_position)
         if (!entry.is_regular_file() || entry.path().extension() != ".obj")
             continue;
         ++files;
-        const std::string path = entry.path().string();
+        const std::string path = platform::pathToUtf8(entry.path());
         try {
             const MeshData m = readObj(path);
             for (unsigned int i : m.m_Indices)

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "core/InputError.h"
+#include "core/Platform.h"
 #include "mesh/ObjReader.h"
 #include "mesh/PlyReader.h"
 
@@ -785,7 +786,7 @@ bool allFinite(const MeshData &m)
 
 TEST(framework_ply_real, every_shared_ply_loads_or_fails_with_a_position)
 {
-    const std::filesystem::path dir = RAYLAB_SHARED_MODELS_DIR;
+    const std::filesystem::path dir = platform::pathFromUtf8(RAYLAB_SHARED_MODELS_DIR);
     if (skipWithoutModels(dir))
         GTEST_SKIP() << "no shared models folder at " << dir << " (RAYLAB_SHARED_MODELS_DIR); nothing to check";
     int files = 0;
@@ -793,7 +794,7 @@ TEST(framework_ply_real, every_shared_ply_loads_or_fails_with_a_position)
         if (!entry.is_regular_file() || entry.path().extension() != ".ply")
             continue;
         ++files;
-        const std::string path = entry.path().string();
+        const std::string path = platform::pathToUtf8(entry.path());
         try {
             const MeshData m = readPly(path);
             EXPECT_TRUE(allFinite(m)) << path;
@@ -811,17 +812,17 @@ TEST(framework_ply_real, every_shared_ply_loads_or_fails_with_a_position)
 
 TEST(framework_ply_real, stanford_bunny_loads)
 {
-    const std::filesystem::path dir = RAYLAB_SHARED_MODELS_DIR;
+    const std::filesystem::path dir = platform::pathFromUtf8(RAYLAB_SHARED_MODELS_DIR);
     if (skipWithoutModels(dir))
         GTEST_SKIP() << "no shared models folder at " << dir << " (RAYLAB_SHARED_MODELS_DIR); no bunny to load";
     int bunnies = 0;
     for (const auto &entry : std::filesystem::recursive_directory_iterator(dir)) {
-        const std::string name = entry.path().filename().string();
-        const std::string ext = entry.path().extension().string();
+        const std::string name = platform::pathToUtf8(entry.path().filename());
+        const std::string ext = platform::pathToUtf8(entry.path().extension());
         if (!entry.is_regular_file() || name.find("bunny") == std::string::npos || (ext != ".ply" && ext != ".obj"))
             continue;
         ++bunnies;
-        const MeshData m = ext == ".ply" ? readPly(entry.path().string()) : readObj(entry.path().string());
+        const MeshData m = ext == ".ply" ? readPly(platform::pathToUtf8(entry.path())) : readObj(platform::pathToUtf8(entry.path()));
         EXPECT_GT(m.numTriangles(), 0u) << name;
         EXPECT_TRUE(allFinite(m)) << name;
     }

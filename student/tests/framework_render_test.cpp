@@ -20,9 +20,8 @@
 #include <string>
 #include <vector>
 
-#include <unistd.h>
-
 #include "core/InputError.h"
+#include "core/Platform.h"
 #include "geometry/Sphere.h"
 #include "geometry/Triangle.h"
 #include "material/DebugMaterials.h"
@@ -80,7 +79,7 @@ public:
         const ::testing::TestInfo *info = ::testing::UnitTest::GetInstance()->current_test_info();
         m_Path = fs::temp_directory_path() /
                  ("raylab_render_test_" + std::string(info ? info->name() : "x") + "_" +
-                  std::to_string(::getpid()) + "_" + std::to_string(stamp));
+                  std::to_string(platform::processId()) + "_" + std::to_string(stamp));
         fs::create_directories(m_Path);
     }
     ~TempDir()
@@ -95,7 +94,7 @@ public:
     {
         std::set<std::string> names;
         for (const auto &e : fs::directory_iterator(m_Path))
-            names.insert(e.path().filename().string());
+            names.insert(platform::pathToUtf8(e.path().filename()));
         return names;
     }
 
@@ -533,7 +532,7 @@ TEST(framework_Texture, LoadsAPngWrittenByWritePng)
     Image img(2, 1);
     img.at(0, 0) = vec3(1, 0, 0.2);
     img.at(1, 0) = vec3(0, 1, 1);
-    const std::string path = (dir.path() / "tex.png").string();
+    const std::string path = platform::pathToUtf8(dir.path() / "tex.png");
     writePng(path, img);
     const Texture t = Texture::load(path);
     ASSERT_EQ(t.width(), 2);
@@ -545,7 +544,7 @@ TEST(framework_Texture, LoadsAPngWrittenByWritePng)
 TEST(framework_Texture, LoadingAMissingFileThrowsInputError)
 {
     TempDir dir;
-    const std::string path = (dir.path() / "missing.png").string();
+    const std::string path = platform::pathToUtf8(dir.path() / "missing.png");
     try {
         Texture::load(path);
         FAIL() << "expected an InputError";
@@ -717,7 +716,7 @@ TEST(framework_Image, WritePngIntoAMissingFolderThrowsAndLeavesNothing)
     const fs::path missing = dir.path() / "no_such_folder";
     const fs::path path = missing / "out.png";
     Image img(4, 4);
-    EXPECT_THROW(writePng(path.string(), img), std::runtime_error);
+    EXPECT_THROW(writePng(platform::pathToUtf8(path), img), std::runtime_error);
     EXPECT_FALSE(fs::exists(path));
     EXPECT_FALSE(fs::exists(missing)); // not created on the way
     EXPECT_TRUE(dir.entries().empty());
@@ -730,7 +729,7 @@ TEST(framework_Image, WritePngOverAFolderThrowsAndLeavesNoTemporaryFile)
     TempDir dir;
     fs::create_directory(dir.path() / "out.png");
     Image img(4, 4);
-    EXPECT_THROW(writePng((dir.path() / "out.png").string(), img), std::runtime_error);
+    EXPECT_THROW(writePng(platform::pathToUtf8(dir.path() / "out.png"), img), std::runtime_error);
     EXPECT_EQ(dir.entries(), std::set<std::string>{"out.png"});
     EXPECT_TRUE(fs::is_directory(dir.path() / "out.png"));
 }
@@ -741,12 +740,12 @@ TEST(framework_Image, WritePngLeavesOnlyTheFile)
     Image img(3, 2);
     img.at(2, 1) = vec3(1, 0.5, 0);
     const fs::path path = dir.path() / "picture.png";
-    writePng(path.string(), img);
+    writePng(platform::pathToUtf8(path), img);
     // Exactly the PNG, no temporary file beside it.
     EXPECT_EQ(dir.entries(), std::set<std::string>{"picture.png"});
     // It is a PNG of the right size and content (read back through Texture::load:
     // 0.5 -> byte 128 -> 128/255).
-    const Texture back = Texture::load(path.string());
+    const Texture back = Texture::load(platform::pathToUtf8(path));
     EXPECT_EQ(back.width(), 3);
     EXPECT_EQ(back.height(), 2);
     // The bottom-right texel's centre: u = 2.5/3, v = 1 - 1.5/2 = 0.25.
@@ -754,9 +753,9 @@ TEST(framework_Image, WritePngLeavesOnlyTheFile)
 
     // Writing again replaces the file, still without leftovers.
     Image black(5, 1);
-    writePng(path.string(), black);
+    writePng(platform::pathToUtf8(path), black);
     EXPECT_EQ(dir.entries(), std::set<std::string>{"picture.png"});
-    EXPECT_EQ(Texture::load(path.string()).width(), 5);
+    EXPECT_EQ(Texture::load(platform::pathToUtf8(path)).width(), 5);
 }
 
 } // namespace

@@ -14,15 +14,15 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <initializer_list>
+#include <optional>
 #include <string>
-
-#include <unistd.h>
+#include <utility>
 
 #include "core/InputError.h"
+#include "core/Platform.h"
 #include "geometry/Sphere.h"
 #include "geometry/Triangle.h"
 #include "geometry/TriangleMesh.h"
@@ -127,6 +127,24 @@ vec2 halfExtents(const Camera &cam)
 
 const Real kPi = 3.14159265358979323846;
 
+// Sets an environment variable for as long as it lives, then puts back what was there.
+class EnvironmentVariable
+{
+public:
+    EnvironmentVariable(std::string name, const std::string &value)
+        : m_Name(std::move(name)), m_Saved(platform::environmentVariable(m_Name))
+    {
+        EXPECT_TRUE(platform::setEnvironment(m_Name, &value)) << m_Name;
+    }
+    ~EnvironmentVariable() { platform::setEnvironment(m_Name, m_Saved ? &*m_Saved : nullptr); }
+    EnvironmentVariable(const EnvironmentVariable &) = delete;
+    EnvironmentVariable &operator=(const EnvironmentVariable &) = delete;
+
+private:
+    std::string m_Name;
+    std::optional<std::string> m_Saved;
+};
+
 // Each test gets a fresh folder holding bunny_409.obj; it is removed afterwards.
 class framework_scene_builder : public ::testing::Test
 {
@@ -137,7 +155,7 @@ protected:
         m_Dir = fs::temp_directory_path() /
                 ("raylab_scene_builder_test_" +
                  std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "_" +
-                 std::to_string(::getpid()) + "_" + std::to_string(stamp));
+                 std::to_string(platform::processId()) + "_" + std::to_string(stamp));
         ASSERT_TRUE(fs::create_directories(m_Dir));
         write("bunny_409.obj", kTinyObj);
     }
@@ -151,11 +169,11 @@ protected:
     // Writes text (as bytes) to name inside the folder; returns the full path.
     std::string write(const std::string &name, const std::string &text)
     {
-        const fs::path path = m_Dir / name;
+        const fs::path path = m_Dir / platform::pathFromUtf8(name);
         fs::create_directories(path.parent_path());
         std::ofstream out(path, std::ios::binary);
         out << text;
-        return path.string();
+        return platform::pathToUtf8(path);
     }
 
     Scene load(const std::string &name, const std::string &text)
@@ -356,7 +374,7 @@ TEST_F(framework_scene_builder, NormaliseComesBeforeTheTransformAndNormalsFollow
 TEST_F(framework_scene_builder, AllBlocksFillTheSceneFields)
 {
     // A 2x2 PNG for the textured material, beside the scene.
-    writePng((m_Dir / "checker.png").string(), Image(2, 2));
+    writePng(platform::pathToUtf8(m_Dir / "checker.png"), Image(2, 2));
     const std::string text = R"cfg(// every kind of block
 camera {
     position = (1, 2, 10);
@@ -498,7 +516,7 @@ TEST_F(framework_scene_builder, MeshPathsResolveRelativeToTheSceneFile)
     ASSERT_NE(mesh, nullptr);
     EXPECT_EQ(mesh->m_Triangles.size(), 4u);
     // An absolute path works as it is.
-    const std::string absolute = (m_Dir / "meshes" / "tiny.obj").string();
+    const std::string absolute = platform::pathToUtf8(m_Dir / "meshes" / "tiny.obj");
     const Scene scene2 = load("elsewhere/scene.cfg",
                               replaceOnce(kHandoutBlock, "\"bunny_409.obj\"", "\"" + absolute + "\""));
     ASSERT_NE(onlyMesh(scene2), nullptr);
@@ -508,9 +526,7 @@ TEST_F(framework_scene_builder, MeshPathsFallBackToTheModelsFolder)
 {
     // Not beside the scene, but in the folder named by RAYLAB_MODELS_DIR.
     write("models_here/only_in_models.obj", kTinyObj);
-    const char *old = std::getenv("RAYLAB_MODELS_DIR");
-    const std::string saved = old ? old : "";
-    setenv("RAYLAB_MODELS_DIR", (m_Dir / "models_here").string().c_str(), 1);
+    const EnvironmentVariable models("RAYLAB_MODELS_DIR", platform::pathToUtf8(m_Dir / "models_here"));
     try {
         const Scene scene = load("scenes/scene.cfg", replaceOnce(kHandoutBlock, "bunny_409.obj",
                                                                  "only_in_models.obj"));
@@ -520,10 +536,53 @@ TEST_F(framework_scene_builder, MeshPathsFallBackToTheModelsFolder)
     } catch (const std::exception &e) {
         ADD_FAILURE() << e.what();
     }
-    if (old)
-        setenv("RAYLAB_MODELS_DIR", saved.c_str(), 1);
-    else
-        unsetenv("RAYLAB_MODELS_DIR");
+}
+
+// A scene written on Windows names folders with backslashes; they separate folders on
+// every platform. A single backslash is an ordinary character in a string, and "\\" is
+// an escaped one: both name the same file.
+TEST_F(framework_scene_builder, BackslashesInAMeshPathSeparateFolders)
+{
+    write("sub/box.obj", kTinyObj);
+    for (const std::string written : {R"(sub\box.obj)", R"(sub\\box.obj)", "sub/box.obj"}) {
+        try {
+            const Scene scene = load("scene.cfg", replaceOnce(kHandoutBlock, "bunny_409.obj", written));
+            const TriangleMesh *mesh = onlyMesh(scene);
+            ASSERT_NE(mesh, nullptr) << written;
+            EXPECT_EQ(mesh->m_Triangles.size(), 4u) << written;
+        } catch (const std::exception &e) {
+            ADD_FAILURE() << written << ": " << e.what();
+        }
+    }
+    // Also relative to the scene's own folder, and up from it.
+    write("scenes/deeper/scene.cfg", replaceOnce(kHandoutBlock, "bunny_409.obj", R"(..\..\sub\box.obj)"));
+    EXPECT_NE(onlyMesh(loadScene(platform::pathToUtf8(m_Dir / "scenes" / "deeper" / "scene.cfg"))), nullptr);
+}
+
+TEST_F(framework_scene_builder, BackslashesInTheOutputPathSeparateFolders)
+{
+    const Scene scene = load("scene.cfg", R"(image { output = "renders\picture.png"; })");
+    EXPECT_EQ(scene.m_Image.m_Output, "renders/picture.png");
+}
+
+// Folder and file names in any script (UTF-8 in the scene and in the API), also where
+// the system's own file names are UTF-16 (Windows).
+TEST_F(framework_scene_builder, NonAsciiFolderAndFileNames)
+{
+    write("日本語/うさぎ.obj", kTinyObj);
+    const std::string path = write("日本語/シーン.cfg", replaceOnce(kHandoutBlock, "bunny_409.obj", "うさぎ.obj"));
+    const Scene scene = loadScene(path);
+    const TriangleMesh *mesh = onlyMesh(scene);
+    ASSERT_NE(mesh, nullptr);
+    EXPECT_EQ(mesh->m_Triangles.size(), 4u);
+    EXPECT_EQ(scene.m_Image.m_Output, "シーン.png"); // the scene file's name
+    // A missing one is named as written.
+    try {
+        loadScene(write("日本語/b.cfg", replaceOnce(kHandoutBlock, "bunny_409.obj", "かめ.obj")));
+        ADD_FAILURE() << "expected an InputError";
+    } catch (const InputError &e) {
+        EXPECT_TRUE(contains(e.what(), "file 'かめ.obj' not found")) << e.what();
+    }
 }
 
 // ---- errors -------------------------------------------------------------------------------
@@ -667,13 +726,13 @@ TEST_F(framework_scene_builder, MeshPathThatIsAFolderIsAnError)
     // A folder named like a mesh, given by absolute path: an InputError, not a crash.
     fs::create_directory(m_Dir / "d.obj");
     const std::string path = write("scene.cfg", replaceOnce(kHandoutBlock, "bunny_409.obj",
-                                                            (m_Dir / "d.obj").string()));
+                                                            platform::pathToUtf8(m_Dir / "d.obj")));
     EXPECT_THROW(loadScene(path), InputError);
 }
 
 TEST_F(framework_scene_builder, MissingSceneFile)
 {
-    const std::string path = (m_Dir / "no_such_scene.cfg").string();
+    const std::string path = platform::pathToUtf8(m_Dir / "no_such_scene.cfg");
     try {
         loadScene(path);
         ADD_FAILURE() << "expected an InputError";

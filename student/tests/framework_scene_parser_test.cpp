@@ -5,12 +5,14 @@
 
 #include <gtest/gtest.h>
 
-#include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <string>
+#include <system_error>
 #include <vector>
 
+#include "core/Platform.h"
 #include "scene/SceneSyntax.h"
 #include "scene/Suggest.h"
 
@@ -65,6 +67,9 @@ std::string errorOf(const std::string &text)
     }
     return "no error";
 }
+
+// The system's folder for temporary files, in UTF-8 and with a '/' at the end.
+std::string tempFolder() { return platform::pathToUtf8(std::filesystem::temp_directory_path()) + "/"; }
 
 std::string replaceAll(std::string text, const std::string &from, const std::string &to)
 {
@@ -177,13 +182,14 @@ TEST(framework_scene_parser, handout_block_with_bom)
 
 TEST(framework_scene_parser, parse_scene_file_reads_binary_and_names_the_file)
 {
-    const std::string path = testing::TempDir() + "framework_scene_parser_test.cfg";
+    const std::string path = tempFolder() + "framework_scene_parser_test.cfg";
     {
-        std::ofstream out(path, std::ios::binary);
+        std::ofstream out(platform::pathFromUtf8(path), std::ios::binary);
         out << replaceAll(kHandoutBlock, "\n", "\r\n"); // binary: the CRs reach the parser
     }
     const SceneSyntax syntax = parseSceneFile(path);
-    std::remove(path.c_str());
+    std::error_code ignored;
+    std::filesystem::remove(platform::pathFromUtf8(path), ignored);
     EXPECT_EQ(syntax.m_File, path);
     ASSERT_EQ(syntax.m_Statements.size(), 1u);
     EXPECT_EQ(syntax.m_Statements[0].m_Pos.file, path);
@@ -194,7 +200,7 @@ TEST(framework_scene_parser, parse_scene_file_reads_binary_and_names_the_file)
 // A missing file: the error names only the file (no line) and says why.
 TEST(framework_scene_parser, parse_scene_file_missing)
 {
-    const std::string path = testing::TempDir() + "no_such_dir/missing.cfg";
+    const std::string path = tempFolder() + "no_such_dir/missing.cfg";
     try {
         parseSceneFile(path);
         FAIL() << "expected an InputError";
@@ -206,16 +212,18 @@ TEST(framework_scene_parser, parse_scene_file_missing)
     }
 }
 
-// A directory opens on Linux but cannot be read.
+// A folder: its own message, the same on every system (Linux would open it and fail to
+// read it, "Is a directory"; Windows would refuse to open it, "Permission denied").
 TEST(framework_scene_parser, parse_scene_file_directory)
 {
-    const std::string path = testing::TempDir();
-    try {
-        parseSceneFile(path);
-        FAIL() << "expected an InputError";
-    } catch (const InputError &e) {
-        EXPECT_EQ(e.pos().file, path);
-        EXPECT_EQ(e.message(), "cannot open scene file: Is a directory");
+    for (const std::string &path : {tempFolder(), tempFolder() + "."}) {
+        try {
+            parseSceneFile(path);
+            ADD_FAILURE() << "expected an InputError for " << path;
+        } catch (const InputError &e) {
+            EXPECT_EQ(e.pos().file, path);
+            EXPECT_EQ(e.message(), "cannot open scene file: it is a folder, not a file");
+        }
     }
 }
 
@@ -312,7 +320,7 @@ TEST(framework_scene_parser, number_values)
 {
     const SceneSyntax syntax = parse("a = 42; b = -1; c = .5; d = 1e-3; e = +2;\n"
                                      "f = 2.5E+2; g = -.25; h = 0.125; i = 7.; j = 1e3;");
-    // from_chars rounds correctly, so each value equals the C++ literal exactly.
+    // The conversion (fast_float) rounds correctly, so each value equals the C++ literal exactly.
     const double expected[] = {42, -1, 0.5, 1e-3, 2, 250, -0.25, 0.125, 7, 1000};
     ASSERT_EQ(syntax.m_Statements.size(), 10u);
     for (std::size_t i = 0; i < 10; ++i) {
@@ -325,6 +333,7 @@ TEST(framework_scene_parser, number_values)
     expectPos(syntax.m_Statements[5].m_Value.m_Pos, 2, 5);
 }
 
+// Only \" and \\ are escapes; any other backslash is itself (\n is a backslash and an n).
 TEST(framework_scene_parser, string_values_and_escapes)
 {
     const SceneSyntax syntax = parse(R"(a = "bunny_409.obj";)"
@@ -340,7 +349,7 @@ TEST(framework_scene_parser, string_values_and_escapes)
     for (const SceneStatement &s : syntax.m_Statements)
         EXPECT_EQ(s.m_Value.m_Kind, ValueKind::String) << s.m_Name;
     EXPECT_EQ(syntax.m_Statements[0].m_Value.m_Text, "bunny_409.obj");
-    EXPECT_EQ(syntax.m_Statements[1].m_Value.m_Text, "q\"b\\s\nn\tt");
+    EXPECT_EQ(syntax.m_Statements[1].m_Value.m_Text, R"(q"b\s\nn\tt)");
     EXPECT_EQ(syntax.m_Statements[2].m_Value.m_Text, "");
     EXPECT_EQ(syntax.m_Statements[3].m_Value.m_Text, "モデル/ウサギ.obj"); // UTF-8 kept as is
     EXPECT_EQ(syntax.m_Statements[4].m_Value.m_Text, "// not a comment /* nor this */");
@@ -522,12 +531,38 @@ TEST(framework_scene_parser, error_unterminated_string)
     EXPECT_EQ(errorOf("filename = \"bunny.obj\\"), "test.cfg:1:12: error: " + message);
 }
 
-// "f = \"C:" is 7 characters: the backslash is column 8.
-TEST(framework_scene_parser, error_unknown_escape)
+// Windows paths as students paste them: a backslash before anything but '"' and '\'
+// is an ordinary character, and "\\" is one backslash.
+TEST(framework_scene_parser, backslashes_in_windows_paths)
 {
-    EXPECT_EQ(errorOf("f = \"C:\\models\";"),
-              "test.cfg:1:8: error: unknown escape '\\m' in string; the escapes are \\\" \\\\ \\n \\t "
-              "(write a backslash as \\\\, or use '/' in paths)");
+    const SceneSyntax syntax = parse(R"(a = "C:\models\bunny.obj";)"
+                                     "\n"
+                                     R"(b = "C:\\models\\bunny.obj";)"
+                                     "\n"
+                                     R"(c = "\\\\server\share\new\table.obj";)"
+                                     "\n"
+                                     R"(d = "say \"C:\\\" \\ then \\n";)"
+                                     "\n"
+                                     R"(e = "\x\0\u3042\日本";)");
+    ASSERT_EQ(syntax.m_Statements.size(), 5u);
+    EXPECT_EQ(syntax.m_Statements[0].m_Value.m_Text, R"(C:\models\bunny.obj)");
+    EXPECT_EQ(syntax.m_Statements[1].m_Value.m_Text, R"(C:\models\bunny.obj)");
+    EXPECT_EQ(syntax.m_Statements[2].m_Value.m_Text, R"(\\server\share\new\table.obj)");
+    EXPECT_EQ(syntax.m_Statements[3].m_Value.m_Text, R"(say "C:\" \ then \n)");
+    EXPECT_EQ(syntax.m_Statements[4].m_Value.m_Text, R"(\x\0\u3042\日本)");
+    // Columns after such a string count every character: the string with its quotes is
+    // columns 5 to 25 (19 characters inside), so the missing ';' belongs at column 26.
+    EXPECT_EQ(errorOf(R"(a = "C:\models\bunny.obj" b;)"),
+              "test.cfg:1:26: error: expected ';' after the value of 'a', found 'b'");
+}
+
+// "C:\models\" ends in \", which is an escaped quote: the string runs on to the end of
+// the line, and the message says how to write the backslash. Column 5: the opening quote.
+TEST(framework_scene_parser, error_backslash_before_the_closing_quote)
+{
+    EXPECT_EQ(errorOf(R"(f = "C:\models\";)"),
+              "test.cfg:1:5: error: unterminated string: missing closing '\"' before the end of the line "
+              "(\\\" is a quote inside the string; write a backslash just before the closing quote as \\\\)");
 }
 
 // The error points at the "/*" that is never closed: line 2, after two spaces.

@@ -18,6 +18,8 @@
 #include <string>
 #include <vector>
 
+#include "core/Platform.h"
+
 #ifndef RAYLAB_SOURCE_DIR
 #define RAYLAB_SOURCE_DIR "."
 #endif
@@ -124,7 +126,7 @@ Stripped stripRegions(const std::string &text)
 
 bool readFile(const std::string &path, std::string &text)
 {
-    std::ifstream in(path, std::ios::binary);
+    std::ifstream in(platform::pathFromUtf8(path), std::ios::binary);
     if (!in)
         return false;
     std::ostringstream s;
@@ -152,7 +154,7 @@ void expectSameOutsideRegions(const std::string &file)
     ASSERT_TRUE(readFile(skeletonPath, skeletonText))
         << "cannot read " << skeletonPath << " (RAYLAB_SOURCE_DIR is \"" << root << "\")";
     if (!readFile(solutionPath, solutionText)) {
-        if (!std::filesystem::is_directory(root + "/solution"))
+        if (!std::filesystem::is_directory(platform::pathFromUtf8(root + "/solution")))
             GTEST_SKIP() << "no " << root << "/solution folder (a student handout): nothing to "
                          << "compare " << skeletonPath << " with";
         FAIL() << "cannot read " << solutionPath;

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <limits>
 
+#include "accel/Bits.h"
+
 #if defined(__SSE2__) || defined(_M_X64)
 #include <emmintrin.h>
 #define RAYLAB_BOX_SSE2 1 // two doubles per instruction; every x86-64 processor has it
@@ -175,7 +177,7 @@ bool BvhMesh::traverse(const Ray &r, Real tmin, Real tmax, Real &bestT, std::uin
         int order[BvhNode::kWidth];
         int count = 0;
         for (int mask = ray.enter(n, tmin, bestT, entry); mask != 0; mask &= mask - 1) {
-            const int c = __builtin_ctz(static_cast<unsigned>(mask));
+            const int c = lowestSetBit(static_cast<unsigned>(mask));
             int k = count++;
             for (; k > 0 && entry[order[k - 1]] > entry[c]; k--)
                 order[k] = order[k - 1];

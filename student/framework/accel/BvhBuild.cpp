@@ -17,6 +17,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "accel/Bits.h"
 #include "accel/Bvh.h"
 #include "accel/Float4.h"
 #include "accel/TriangleBounds.h"
@@ -457,7 +458,7 @@ private:
             // one a few steps ahead, so that it is on its way from memory.
             constexpr std::size_t kAhead = 8;
             if (k + kAhead < m_Index.size())
-                __builtin_prefetch(m_Mesh.m_Triangles[m_Index[k + kAhead]].m_Vertices);
+                prefetchForRead(m_Mesh.m_Triangles[m_Index[k + kAhead]].m_Vertices);
             const Triangle &t = m_Mesh.m_Triangles[m_Index[k]];
             for (int c = 0; c < 3; c++) {
                 const vec3 &v = t.m_Vertices[c];

@@ -1,11 +1,12 @@
 // raytracer: renders a scene file to a PNG image.
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
 #include <exception>
 #include <string>
+#include <vector>
 
 #include "core/InputError.h"
+#include "core/Platform.h"
 #include "render/Renderer.h"
 #include "scene/SceneBuilder.h"
 
@@ -42,23 +43,24 @@ struct Args
     std::exit(2);
 }
 
-int positiveInt(const char *option, const char *text, int max)
+int positiveInt(const char *option, const std::string &text, int max)
 {
     char *end = nullptr;
-    const long v = std::strtol(text, &end, 10);
-    if (end == text || *end != '\0' || v < 1 || v > max)
+    const long v = std::strtol(text.c_str(), &end, 10);
+    if (end == text.c_str() || *end != '\0' || v < 1 || v > max)
         usageError(std::string(option) + " expects a whole number from 1 to " + std::to_string(max) +
                    ", got '" + text + "'");
     return static_cast<int>(v);
 }
 
-Args parseArgs(int argc, char **argv)
+// argv: the arguments in UTF-8, argv[0] the program.
+Args parseArgs(const std::vector<std::string> &argv)
 {
     Args a;
-    for (int i = 1; i < argc; i++) {
-        const std::string arg = argv[i];
-        auto next = [&]() -> const char * {
-            if (i + 1 >= argc)
+    for (std::size_t i = 1; i < argv.size(); i++) {
+        const std::string &arg = argv[i];
+        auto next = [&]() -> const std::string & {
+            if (i + 1 >= argv.size())
                 usageError("option " + arg + " needs a value");
             return argv[++i];
         };
@@ -94,7 +96,10 @@ Args parseArgs(int argc, char **argv)
 
 int main(int argc, char **argv)
 {
-    const Args args = parseArgs(argc, argv);
+    // File names in UTF-8 whatever the system (日本語/scene.cfg on Windows too), and
+    // messages that show them as such.
+    platform::useUtf8Console();
+    const Args args = parseArgs(platform::utf8Arguments(argc, argv));
     Scene scene;
     try {
         scene = loadScene(args.scene);

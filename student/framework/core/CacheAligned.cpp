@@ -1,8 +1,6 @@
 #include "core/CacheAligned.h"
 
-#if defined(__linux__)
-#include <sys/mman.h>
-#endif
+#include "core/Platform.h"
 
 namespace {
 
@@ -20,9 +18,7 @@ void *allocateCacheAligned(std::size_t bytes)
     // Whole huge pages, so that the hint covers the block.
     const std::size_t rounded = (bytes + kHugePage - 1) / kHugePage * kHugePage;
     void *p = ::operator new(rounded, std::align_val_t(kHugePage));
-#if defined(__linux__) && defined(MADV_HUGEPAGE)
-    madvise(p, rounded, MADV_HUGEPAGE); // only a hint: ignoring a refusal is fine
-#endif
+    platform::adviseHugePages(p, rounded); // only a hint (Linux)
     return p;
 }
 

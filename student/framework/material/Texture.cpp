@@ -1,14 +1,22 @@
 #include "material/Texture.h"
 
+#include <climits>
 #include <cmath>
 #include <stb_image.h>
 
 #include "core/InputError.h"
+#include "mesh/ReadFile.h"
 
 Texture Texture::load(const std::string &path)
 {
+    // The bytes are read by readWholeFile (any file name, on every platform), not by
+    // stb_image's fopen, which would take a UTF-8 name as ANSI on Windows.
+    const std::string bytes = readWholeFile(path, "texture image");
+    if (bytes.size() > static_cast<std::size_t>(INT_MAX))
+        throw InputError(SourcePos{path}, "cannot read texture image: the file is too large");
     int w = 0, h = 0, channels = 0;
-    unsigned char *data = stbi_load(path.c_str(), &w, &h, &channels, 3);
+    unsigned char *data = stbi_load_from_memory(reinterpret_cast<const stbi_uc *>(bytes.data()),
+                                                static_cast<int>(bytes.size()), &w, &h, &channels, 3);
     if (!data)
         throw InputError(SourcePos{path}, std::string("cannot read texture image: ") +
                                               stbi_failure_reason());

@@ -9,7 +9,7 @@
 class Texture
 {
 public:
-    // Loads a PNG or JPEG file. Throws InputError when it cannot be read.
+    // Loads a PNG or JPEG file (path in UTF-8). Throws InputError when it cannot be read.
     static Texture load(const std::string &path);
 
     // A texture from linear RGB texels, row 0 at the top (v = 1).

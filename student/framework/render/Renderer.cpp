@@ -6,8 +6,8 @@
 #include <cmath>
 #include <cstdio>
 #include <thread>
-#include <unistd.h>
 
+#include "core/Platform.h"
 #include "render/RecursiveRayTracer.h"
 
 namespace {
@@ -85,7 +85,7 @@ Image render(const Scene &scene, const RenderOptions &options)
 
     // The calling thread works too; progress is reported between tiles once the
     // render has taken more than a second.
-    const bool showProgress = options.m_ShowProgress && ::isatty(STDERR_FILENO);
+    const bool showProgress = options.m_ShowProgress && platform::stderrIsTerminal();
     const auto start = std::chrono::steady_clock::now();
     bool printed = false;
     if (!showProgress) {

@@ -1,14 +1,17 @@
 #include "scene/SceneBuilder.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <functional>
 #include <map>
+#include <optional>
+#include <system_error>
 
 #include "accel/Bvh.h"
 #include "accel/Grid.h"
+#include "core/Platform.h"
 #include "geometry/MeshLoader.h"
 #include "geometry/Sphere.h"
 #include "geometry/TriangleMesh.h"
@@ -24,6 +27,15 @@
 namespace fs = std::filesystem;
 
 namespace {
+
+// A path written in a scene file, with '/' for every backslash: a backslash separates
+// folders on every platform, so that a scene written on Windows ("sub\box.obj") works
+// elsewhere too.
+std::string withForwardSlashes(std::string path)
+{
+    std::replace(path.begin(), path.end(), '\\', '/');
+    return path;
+}
 
 [[noreturn]] void fail(const SourcePos &pos, const std::string &message)
 {
@@ -160,7 +172,7 @@ class Builder
 public:
     explicit Builder(const SceneSyntax &syntax) : m_Syntax(syntax)
     {
-        m_SceneDir = fs::path(syntax.m_File).parent_path();
+        m_SceneDir = platform::pathFromUtf8(syntax.m_File).parent_path();
     }
 
     Scene build()
@@ -190,7 +202,7 @@ public:
                 {"width", [&](const SceneStatement &c) { img.m_Width = integer(c, 1, 16384); }},
                 {"height", [&](const SceneStatement &c) { img.m_Height = integer(c, 1, 16384); }},
                 {"samples_per_pixel", [&](const SceneStatement &c) { img.m_SamplesPerPixel = integer(c, 1, 4096); }},
-                {"output", [&](const SceneStatement &c) { img.m_Output = string(c); }},
+                {"output", [&](const SceneStatement &c) { img.m_Output = withForwardSlashes(string(c)); }},
             });
         };
         top["background"] = [&](const SceneStatement &s) { m_Scene.m_Background = tuple3(s); };
@@ -214,7 +226,7 @@ public:
         if (!anyLight)
             m_Scene.m_Lights.push_back(PointLight{}); // above, right and in front
         if (m_Scene.m_Image.m_Output.empty())
-            m_Scene.m_Image.m_Output = fs::path(m_Syntax.m_File).stem().string() + ".png";
+            m_Scene.m_Image.m_Output = platform::pathToUtf8(platform::pathFromUtf8(m_Syntax.m_File).stem()) + ".png";
         m_Scene.m_Camera.setup(camPos, camTarget, camUp, fov,
                                Real(m_Scene.m_Image.m_Width) / m_Scene.m_Image.m_Height);
         return std::move(m_Scene);
@@ -352,7 +364,7 @@ private:
         if (!filenameStatement)
             fail(s.m_Pos, "triangle_mesh needs a mesh file: filename = \"bunny_409.obj\";");
 
-        const std::string ext = fs::path(filename).extension().string();
+        const std::string ext = platform::pathToUtf8(platform::pathFromUtf8(withForwardSlashes(filename)).extension());
         if (ext != ".obj" && ext != ".ply" && ext != ".OBJ" && ext != ".PLY")
             fail(filenameStatement->m_Value.m_Pos, "unsupported mesh format of '" + filename +
                                                        "'; expected a .obj or .ply file");
@@ -400,25 +412,27 @@ private:
         }
     }
 
-    // A path from the scene file: relative to the scene's folder, then to models/.
+    // A path from the scene file (UTF-8; a backslash separates folders as '/' does):
+    // relative to the scene's folder, then to models/. The result is UTF-8 with '/'.
     std::string resolve(const SceneStatement &s, const std::string &name) const
     {
-        const fs::path p(name);
+        const fs::path p = platform::pathFromUtf8(withForwardSlashes(name));
+        std::error_code error; // a path that cannot be looked at is one that is not there
         if (p.is_absolute()) {
-            if (fs::is_regular_file(p))
-                return p.string();
+            if (fs::is_regular_file(p, error))
+                return platform::pathToUtf8(p);
             fail(s.m_Value.m_Pos, "file '" + name + "' not found");
         }
         std::vector<fs::path> dirs = {m_SceneDir};
-        if (const char *env = std::getenv("RAYLAB_MODELS_DIR"))
-            dirs.emplace_back(env);
-        dirs.emplace_back(RAYLAB_MODELS_DIR);
+        if (const std::optional<std::string> env = platform::environmentVariable("RAYLAB_MODELS_DIR"))
+            dirs.push_back(platform::pathFromUtf8(*env));
+        dirs.push_back(platform::pathFromUtf8(RAYLAB_MODELS_DIR));
         std::string tried;
         for (const fs::path &dir : dirs) {
             const fs::path candidate = dir / p;
-            if (fs::is_regular_file(candidate))
-                return candidate.string();
-            tried += (tried.empty() ? "" : ", ") + (dir.empty() ? fs::path(".") : dir).string();
+            if (fs::is_regular_file(candidate, error))
+                return platform::pathToUtf8(candidate);
+            tried += (tried.empty() ? "" : ", ") + platform::pathToUtf8(dir.empty() ? fs::path(".") : dir);
         }
         fail(s.m_Value.m_Pos, "file '" + name + "' not found (looked in " + tried + ")");
     }

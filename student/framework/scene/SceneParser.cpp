@@ -11,16 +11,14 @@
 
 #include "scene/SceneSyntax.h"
 
-#include <cerrno>
-#include <charconv>
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
-#include <cstring>
 #include <optional>
 #include <system_error>
 #include <utility>
 
-#include <sys/stat.h>
+#include <fast_float/fast_float.h>
 
 #include "mesh/ReadFile.h"
 
@@ -387,60 +385,60 @@ private:
 
     double convertNumber(const std::string &text, const SourcePos &pos) const
     {
-        // std::from_chars does not accept a leading '+' (and ignores the locale, which we want).
+        // The lexer has checked the form ([sign] digits [. digits] [e [sign] digits]), so
+        // no "inf", "nan" or hexadecimal gets here. fast_float (as std::from_chars) does
+        // not take a leading '+', and ignores the locale, which we want. It rounds
+        // correctly, like std::from_chars, but gives infinity for a number too large and
+        // 0 for one too small instead of an error (newer versions do report it): both are
+        // out of range here, on every platform alike.
         const char *first = text.data() + (text[0] == '+' ? 1 : 0);
         const char *last = text.data() + text.size();
         double value = 0;
-        const auto result = std::from_chars(first, last, value);
-        if (result.ec == std::errc::result_out_of_range)
-            fail(pos, "number '" + text + "' is out of range");
-        if (result.ec != std::errc() || result.ptr != last)
+        const fast_float::from_chars_result result = fast_float::from_chars(first, last, value);
+        const bool outOfRange = result.ec == std::errc::result_out_of_range;
+        if ((result.ec != std::errc() && !outOfRange) || result.ptr != last)
             fail(pos, "malformed number '" + text + "'");
+        if (outOfRange || std::isinf(value) || (value == 0 && hasNonZeroDigit(first, last)))
+            fail(pos, "number '" + text + "' is out of range");
         return value;
     }
 
+    // Whether the digits before the exponent of a number include one other than 0
+    // (so that the number is not 0, whatever it was rounded to).
+    static bool hasNonZeroDigit(const char *first, const char *last)
+    {
+        for (; first != last && *first != 'e' && *first != 'E'; ++first)
+            if (*first >= '1' && *first <= '9')
+                return true;
+        return false;
+    }
+
+    // A string: '"' ... '"' on one line. Only \" (a quote) and \\ (a backslash) are
+    // escapes; any other backslash is an ordinary character, so that a Windows path
+    // such as "C:\models\bunny.obj" reads as written.
     Token lexString()
     {
         Token token;
         token.kind = Token::Kind::String;
         token.pos = here();
         advance(); // opening quote
+        bool escapedQuote = false; // a \" was read: perhaps meant as a path's last backslash
         while (peek() != '"') {
             if (atEnd() || peek() == '\n' || peek() == '\r')
-                fail(token.pos, "unterminated string: missing closing '\"' before the end of the line");
-            if (peek() == '\\')
-                token.text += lexEscape(token.pos);
-            else {
-                token.text += peek();
-                advance();
+                fail(token.pos, std::string("unterminated string: missing closing '\"' before the end of the line") +
+                                    (escapedQuote ? " (\\\" is a quote inside the string; write a backslash "
+                                                    "just before the closing quote as \\\\)"
+                                                  : ""));
+            if (peek() == '\\' && (peek(1) == '"' || peek(1) == '\\')) {
+                escapedQuote = escapedQuote || peek(1) == '"';
+                advance(); // the backslash; the character it escapes follows
             }
+            token.text += peek();
+            advance();
         }
         advance(); // closing quote
         token.end = here();
         return token;
-    }
-
-    // Reads a backslash escape inside a string; returns the character it stands for.
-    char lexEscape(const SourcePos &stringStart)
-    {
-        const SourcePos pos = here();
-        advance(); // backslash
-        const char c = peek();
-        if (atEnd() || c == '\n' || c == '\r')
-            fail(stringStart, "unterminated string: missing closing '\"' before the end of the line");
-        advance();
-        switch (c) {
-        case '"': return '"';
-        case '\\': return '\\';
-        case 'n': return '\n';
-        case 't': return '\t';
-        default: break;
-        }
-        std::string shown(1, c);
-        if (static_cast<unsigned char>(c) >= 0x80 || static_cast<unsigned char>(c) < 0x20)
-            shown = "0x" + hex(static_cast<unsigned char>(c), 2);
-        fail(pos, "unknown escape '\\" + shown + "' in string; the escapes are \\\" \\\\ \\n \\t "
-                  "(write a backslash as \\\\, or use '/' in paths)");
     }
 };
 
@@ -615,34 +613,5 @@ SceneSyntax parseSceneText(std::string_view text, const std::string &fileName)
 
 SceneSyntax parseSceneFile(const std::string &path)
 {
-    // C stdio rather than iostreams: it reports why a file cannot be read through
-    // errno, including reading a directory (EISDIR), without throwing.
-    const auto failure = [&path](int error) {
-        const std::string reason = error != 0 ? std::strerror(error) : "unknown error";
-        return InputError(SourcePos{path}, "cannot open scene file: " + reason);
-    };
-    errno = 0;
-    std::FILE *file = std::fopen(path.c_str(), "rb");
-    if (file == nullptr)
-        throw failure(errno);
-    struct Closer // also when the size check throws
-    {
-        std::FILE *f;
-        ~Closer() { std::fclose(f); }
-    } closer{file};
-    struct stat st;
-    if (fstat(fileno(file), &st) == 0 && S_ISREG(st.st_mode))
-        checkInputFileSize(path, static_cast<std::uint64_t>(st.st_size));
-    std::string text;
-    char buffer[65536];
-    std::size_t count = 0;
-    while ((count = std::fread(buffer, 1, sizeof buffer, file)) > 0) {
-        text.append(buffer, count);
-        checkInputFileSize(path, text.size());
-    }
-    const bool failed = std::ferror(file) != 0;
-    const int readError = errno;
-    if (failed)
-        throw failure(readError);
-    return parseSceneText(text, path);
+    return parseSceneText(readWholeFile(path, "scene file"), path);
 }

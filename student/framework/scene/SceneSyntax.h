@@ -9,7 +9,8 @@
 //
 //   name       := [A-Za-z_][A-Za-z0-9_]*            (identifier values look the same)
 //   number     := [+-] (digits ['.' [digits]] | '.' digits) [(e|E) [+-] digits]   e.g. -1 .5 1e-3 +2
-//   "string"   := no line break inside; escapes \" \\ \n \t
+//   "string"   := no line break inside; the only escapes are \" and \\, any other
+//                 backslash is itself ("C:\models\bunny.obj"); UTF-8 allowed inside
 //
 // Block comments do not nest. Blocks nest at most 64 deep. Outside comments and
 // strings only ASCII is allowed; a UTF-8 byte order mark at the start is skipped.
@@ -54,6 +55,6 @@ struct SceneSyntax
 // error, saying what was expected ("expected ';' after value", ...).
 SceneSyntax parseSceneText(std::string_view text, const std::string &fileName);
 
-// Reads and parses a scene file. Throws InputError (also when it cannot be read, or
-// is larger than 2 GiB).
+// Reads and parses a scene file (path in UTF-8). Throws InputError (also when it
+// cannot be read, "cannot open scene file: ...", or is larger than 2 GiB).
 SceneSyntax parseSceneFile(const std::string &path);

@@ -1,0 +1,289 @@
+// The operating-system side of the lab (see Platform.h): Windows (MSVC or mingw-w64)
+// under _WIN32, POSIX (Linux, macOS) otherwise. The only file that includes system
+// headers.
+
+#ifdef _WIN32
+#ifndef _CRT_SECURE_NO_WARNINGS
+#define _CRT_SECURE_NO_WARNINGS // _wgetenv: MSVC calls it unsafe; it is fine as used here
+#endif
+#ifndef WIN32_LEAN_AND_MEAN
+#define WIN32_LEAN_AND_MEAN
+#endif
+#ifndef NOMINMAX
+#define NOMINMAX // no min/max macros in the way of std::min and std::max
+#endif
+#endif
+
+#include "core/Platform.h"
+
+#include <cerrno>
+#include <climits>
+#include <cstdlib>
+#include <cstring>
+
+#ifdef _WIN32
+#include <windows.h>
+#include <shellapi.h> // CommandLineToArgvW (shell32)
+#include <io.h>       // _isatty, _fileno
+#include <process.h>  // _wspawnv, _getpid
+#else
+#include <spawn.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
+extern char **environ; // the environment, handed on to programs that runProgram starts
+#endif
+
+namespace fs = std::filesystem;
+
+namespace platform {
+
+#ifdef _WIN32
+
+namespace {
+
+// UTF-8 to UTF-16; invalid bytes become U+FFFD.
+std::wstring widen(const std::string &text)
+{
+    if (text.empty() || text.size() > static_cast<std::size_t>(INT_MAX))
+        return std::wstring();
+    const int length = static_cast<int>(text.size());
+    const int wideLength = MultiByteToWideChar(CP_UTF8, 0, text.data(), length, nullptr, 0);
+    if (wideLength <= 0)
+        return std::wstring();
+    std::wstring wide(static_cast<std::size_t>(wideLength), L'\0');
+    MultiByteToWideChar(CP_UTF8, 0, text.data(), length, &wide[0], wideLength);
+    return wide;
+}
+
+// UTF-16 to UTF-8; unpaired surrogates become U+FFFD.
+std::string narrow(const std::wstring &wide)
+{
+    if (wide.empty() || wide.size() > static_cast<std::size_t>(INT_MAX))
+        return std::string();
+    const int length = static_cast<int>(wide.size());
+    const int utf8Length = WideCharToMultiByte(CP_UTF8, 0, wide.data(), length, nullptr, 0, nullptr, nullptr);
+    if (utf8Length <= 0)
+        return std::string();
+    std::string utf8(static_cast<std::size_t>(utf8Length), '\0');
+    WideCharToMultiByte(CP_UTF8, 0, wide.data(), length, &utf8[0], utf8Length, nullptr, nullptr);
+    return utf8;
+}
+
+// One argument as the C runtime's parser splits the command line again (the rules of
+// CommandLineToArgvW): quoted when it holds a space, a tab or a quote, with the
+// backslashes in front of a quote (or of the closing quote) doubled.
+std::wstring quoteArgument(const std::wstring &argument)
+{
+    if (!argument.empty() && argument.find_first_of(L" \t\n\v\"") == std::wstring::npos)
+        return argument;
+    std::wstring quoted = L"\"";
+    std::size_t backslashes = 0;
+    for (const wchar_t c : argument) {
+        if (c == L'\\') {
+            ++backslashes;
+            continue;
+        }
+        if (c == L'"')
+            quoted.append(2 * backslashes + 1, L'\\');
+        else
+            quoted.append(backslashes, L'\\');
+        backslashes = 0;
+        quoted += c;
+    }
+    quoted.append(2 * backslashes, L'\\');
+    quoted += L'"';
+    return quoted;
+}
+
+} // namespace
+
+bool stderrIsTerminal() { return _isatty(_fileno(stderr)) != 0; }
+
+long processId() { return static_cast<long>(GetCurrentProcessId()); }
+
+std::vector<std::string> utf8Arguments(int argc, char **argv)
+{
+    int count = 0;
+    wchar_t **wide = CommandLineToArgvW(GetCommandLineW(), &count);
+    if (wide == nullptr || count != argc) { // not what main was given: keep argv
+        if (wide != nullptr)
+            LocalFree(wide);
+        return std::vector<std::string>(argv, argv + argc);
+    }
+    std::vector<std::string> arguments;
+    arguments.reserve(static_cast<std::size_t>(count));
+    for (int i = 0; i < count; ++i)
+        arguments.push_back(narrow(wide[i]));
+    LocalFree(wide);
+    return arguments;
+}
+
+namespace {
+
+UINT g_ConsoleOutputCodePage = 0; // the console's own, put back at exit
+
+void restoreConsoleOutputCodePage() { SetConsoleOutputCP(g_ConsoleOutputCodePage); }
+
+} // namespace
+
+void useUtf8Console()
+{
+    // The code page belongs to the console window, not to this program: the one it had
+    // (932 on a Japanese Windows) is put back at exit, for the programs run after us.
+    const UINT codePage = GetConsoleOutputCP(); // 0 without a console
+    if (codePage == 0 || codePage == CP_UTF8 || g_ConsoleOutputCodePage != 0)
+        return;
+    if (SetConsoleOutputCP(CP_UTF8)) {
+        g_ConsoleOutputCodePage = codePage;
+        std::atexit(restoreConsoleOutputCodePage);
+    }
+}
+
+std::optional<std::string> environmentVariable(const std::string &name)
+{
+    const wchar_t *value = _wgetenv(widen(name).c_str());
+    if (value == nullptr)
+        return std::nullopt;
+    return narrow(value);
+}
+
+bool setEnvironment(const std::string &name, const std::string *value)
+{
+    // An empty value removes the variable (so an empty one cannot be set on Windows).
+    return _wputenv_s(widen(name).c_str(), value ? widen(*value).c_str() : L"") == 0;
+}
+
+int runProgram(const std::vector<std::string> &argv)
+{
+    if (argv.empty())
+        return -1;
+    std::vector<std::wstring> quoted;
+    for (const std::string &argument : argv)
+        quoted.push_back(quoteArgument(widen(argument)));
+    std::vector<const wchar_t *> pointers;
+    for (const std::wstring &argument : quoted)
+        pointers.push_back(argument.c_str());
+    pointers.push_back(nullptr);
+    std::fflush(nullptr); // what we printed comes before what the program prints
+    const intptr_t status = _wspawnv(_P_WAIT, widen(argv[0]).c_str(), pointers.data());
+    // A crash ends the program with an exception code (0xC0000005, ...), not an exit status.
+    if (status == -1 || (static_cast<std::uint32_t>(status) & 0xC0000000u) == 0xC0000000u)
+        return -1;
+    return static_cast<int>(status);
+}
+
+// The path's own UTF-16 name: no code page in between, and no exception for bytes
+// that are not UTF-8 (std::filesystem::u8path would throw there).
+fs::path pathFromUtf8(const std::string &utf8) { return fs::path(widen(utf8)); }
+
+std::string pathToUtf8(const fs::path &path) { return narrow(path.generic_wstring()); }
+
+std::FILE *openFile(const fs::path &path, const char *mode)
+{
+    return _wfopen(path.c_str(), widen(mode).c_str());
+}
+
+std::string errorText(int errnoValue)
+{
+    char buffer[256];
+    if (strerror_s(buffer, sizeof buffer, errnoValue) != 0)
+        return "error " + std::to_string(errnoValue);
+    return buffer;
+}
+
+bool fileSizeLimitAllows(std::uint64_t) { return true; }
+
+void adviseHugePages(void *, std::size_t) {}
+
+#else // POSIX
+
+bool stderrIsTerminal() { return ::isatty(STDERR_FILENO) != 0; }
+
+long processId() { return static_cast<long>(::getpid()); }
+
+std::vector<std::string> utf8Arguments(int argc, char **argv)
+{
+    return std::vector<std::string>(argv, argv + argc);
+}
+
+void useUtf8Console() {}
+
+std::optional<std::string> environmentVariable(const std::string &name)
+{
+    const char *value = std::getenv(name.c_str());
+    if (value == nullptr)
+        return std::nullopt;
+    return std::string(value);
+}
+
+bool setEnvironment(const std::string &name, const std::string *value)
+{
+    return (value ? ::setenv(name.c_str(), value->c_str(), 1) : ::unsetenv(name.c_str())) == 0;
+}
+
+int runProgram(const std::vector<std::string> &argv)
+{
+    if (argv.empty())
+        return -1;
+    std::vector<char *> pointers;
+    for (const std::string &argument : argv)
+        pointers.push_back(const_cast<char *>(argument.c_str()));
+    pointers.push_back(nullptr);
+    std::fflush(nullptr); // what we printed comes before what the program prints
+    pid_t pid = 0;
+    if (posix_spawn(&pid, pointers[0], nullptr, nullptr, pointers.data(), environ) != 0)
+        return -1;
+    int status = 0;
+    while (waitpid(pid, &status, 0) < 0) {
+        if (errno != EINTR)
+            return -1;
+    }
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+// File names are bytes here (UTF-8 by convention, as on macOS and Linux): taken as they are.
+fs::path pathFromUtf8(const std::string &utf8) { return fs::path(utf8); }
+
+std::string pathToUtf8(const fs::path &path) { return path.generic_string(); }
+
+std::FILE *openFile(const fs::path &path, const char *mode) { return std::fopen(path.c_str(), mode); }
+
+std::string errorText(int errnoValue) { return std::strerror(errnoValue); }
+
+bool fileSizeLimitAllows(std::uint64_t bytes)
+{
+    rlimit limit{};
+    if (getrlimit(RLIMIT_FSIZE, &limit) != 0 || limit.rlim_cur == RLIM_INFINITY)
+        return true;
+    return static_cast<std::uint64_t>(limit.rlim_cur) >= bytes;
+}
+
+void adviseHugePages(void *p, std::size_t bytes)
+{
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+    madvise(p, bytes, MADV_HUGEPAGE); // only a hint: ignoring a refusal is fine
+#else
+    (void)p;
+    (void)bytes;
+#endif
+}
+
+#endif
+
+// --- The same everywhere ----------------------------------------------------------------
+
+std::string errorText(const std::error_code &error)
+{
+    // On Windows std::filesystem reports system error codes (ERROR_ACCESS_DENIED, ...),
+    // worded by the system in its own language; most have an errno equivalent.
+    const std::error_condition condition = error.default_error_condition();
+    if (condition.category() == std::generic_category())
+        return errorText(condition.value());
+    return error.message();
+}
+
+} // namespace platform
