@@ -46,6 +46,9 @@ target_compile_options(raylab_framework PRIVATE ${RAYLAB_WARNINGS})
 target_compile_definitions(raylab_framework PUBLIC
   RAYLAB_MODELS_DIR="${CMAKE_SOURCE_DIR}/models")
 target_link_libraries(raylab_framework PUBLIC raylab::glm raylab_stb Threads::Threads PRIVATE raylab::fast_float)
+if(WIN32)
+  target_link_libraries(raylab_framework PUBLIC shell32) # CommandLineToArgvW (core/Platform.cpp)
+endif()
 
 # The files a student edits, as the handout names them.
 set(RAYLAB_ASSIGNMENT_FILES TriangleMesh.cpp MeshLoader.cpp Triangle.cpp)
@@ -155,4 +158,8 @@ if("solution" IN_LIST RAYLAB_IMPLEMENTATIONS AND TARGET raylab_grade AND NOT RAY
   add_test(NAME lab.gradescope COMMAND sh tools/test_gradescope.sh ${CMAKE_BINARY_DIR}/gradescope-test
            WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
   set_tests_properties(lab.handout lab.gradescope PROPERTIES TIMEOUT 1800)
+  # `make check` runs the public tests on the student's code, wherever it is run.
+  add_test(NAME lab.make_check
+           COMMAND sh tools/test_make_check.sh ${CMAKE_BINARY_DIR} ${CMAKE_BINARY_DIR}/make-check-test
+           WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 endif()

@@ -46,7 +46,7 @@ test: build
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
 
 check: build
-	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS) -R '^(student|cli)\.' || true
+	-$(BIN)/public_tests_student --gtest_brief=1
 	$(BIN)/raylab_check --raytracer $(BIN)/raytracer_student --out $(or $(OUT),out/check) scenes/*.cfg
 
 grade: build
