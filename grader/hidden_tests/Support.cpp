@@ -273,7 +273,28 @@ std::string whyNotCounted(const TriInfo &t, const RayQuery &q, bool shadow = fal
 
 bool contains(const std::vector<int> &ids, int id) { return std::find(ids.begin(), ids.end(), id) != ids.end(); }
 
+// When t lies just inside one end of (tmin, tmax) (within 1 % of |t|, beyond rounding):
+// a hint that an epsilon of the submission's own shrinks the interval; else "".
+std::string boundEpsilonHint(Real t, const RayQuery &q)
+{
+    const Real near = 1e-2 * std::max(Real(1e-300), std::fabs(t));
+    const bool afterTmin = t - q.m_Tmin > oracle::tolT(t) && t - q.m_Tmin < near;
+    const bool beforeTmax = q.m_Tmax - t > oracle::tolT(t) && q.m_Tmax - t < near;
+    if (!afterTmin && !beforeTmax)
+        return "";
+    const std::string gap = num(afterTmin ? t - q.m_Tmin : q.m_Tmax - t);
+    return afterTmin ? say(" That hit lies only " + gap + " after tmin, but inside the interval: does the code "
+                               "add an epsilon of its own to tmin? Pass tmin on as it is.",
+                           " その交点は tmin のわずか " + gap + " 後ですが、範囲の内側です。tmin に自分で epsilon "
+                               "を足していませんか? tmin はそのまま渡しましょう。")
+                     : say(" That hit lies only " + gap + " before tmax, but inside the interval: does the code "
+                               "subtract an epsilon of its own from tmax? Pass tmax on as it is.",
+                           " その交点は tmax のわずか " + gap + " 手前ですが、範囲の内側です。tmax から自分で "
+                               "epsilon を引いていませんか? tmax はそのまま渡しましょう。");
+}
+
 } // namespace
+
 
 // ---------------------------------------------------------------------------
 
@@ -442,7 +463,8 @@ std::string judgeMeshHit(const std::vector<TriangleSpec> &mesh, const RayQuery &
                        "with its hit function and return true when one of them was hit.",
                    triName(*wanted[0]) + " と t = " + num(wanted[0]->m_Plane.m_T) +
                        " (tmin と tmax の間) で交差するのに、TriangleMesh::hit が false を返しました。"
-                       "m_Triangles のすべての三角形を hit 関数で調べ、どれかと交差したら true を返しましょう。");
+                       "m_Triangles のすべての三角形を hit 関数で調べ、どれかと交差したら true を返しましょう。") +
+               boundEpsilonHint(wanted[0]->m_Plane.m_T, q);
     }
 
     // A hit: whose record is it?
@@ -509,7 +531,14 @@ std::string judgeMeshHit(const std::vector<TriangleSpec> &mesh, const RayQuery &
         nearest ? say(triName(*nearest) + " at t = " + num(nearest->m_Plane.m_T),
                       "t = " + num(nearest->m_Plane.m_T) + " の " + triName(*nearest))
                 : std::string();
-    if (nearest && std::fabs(got.m_ParamT - nearest->m_Plane.m_T) <= oracle::tolT(nearest->m_Plane.m_T))
+    const std::string nearBound = nearest ? boundEpsilonHint(nearest->m_Plane.m_T, q) : std::string();
+    if (nearest && !nearBound.empty() && got.m_ParamT > nearest->m_Plane.m_T)
+        hint = say("The record comes from " + triName(*g) + " at t = " + num(g->m_Plane.m_T) +
+                       ", farther than " + nearestText + ".",
+                   "record が " + triName(*g) + " (t = " + num(g->m_Plane.m_T) + ") のものですが、" +
+                       nearestText + " の方が手前です。") +
+               nearBound;
+    else if (nearest && std::fabs(got.m_ParamT - nearest->m_Plane.m_T) <= oracle::tolT(nearest->m_Plane.m_T))
         hint = say("t is that of the nearest triangle, " + nearestText + ", but the other fields come from " +
                        triName(*g) + ": when a nearer hit is found, copy its whole record.",
                    "t は一番手前の " + nearestText + " のものですが、ほかの値は " + triName(*g) +

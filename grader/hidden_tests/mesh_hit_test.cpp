@@ -323,6 +323,44 @@ TEST(hidden_mesh_hit, tmin_and_tmax_exactly_at_a_hit_are_excluded)
                   4);
 }
 
+// Hits just inside either end of the interval count. The same three triangles, met at
+// t0 = 1, 2, 3 (and, with directions of length 100 and 0.01, at t0 = 0.01, 0.02, 0.03
+// and 100, 200, 300); tmin or tmax lies 1e-4 t0 before or after a hit. Float rounding
+// moves t by about 1e-7 t0, so every correct computation agrees, while a hit that
+// shrinks the interval by an epsilon of its own (tmin + 1e-3, "against acne") skips the
+// hit just after tmin and returns a farther one.
+TEST(hidden_mesh_hit, hits_just_inside_tmin_or_tmax_count)
+{
+    const std::vector<TriangleSpec> mesh{exactSquare(-3, 3), exactSquare(-1, 1), exactSquare(-2, 2, true)};
+    const vec3 o(0.25, 0.25, 0);
+    const Real d = 1e-4;
+    std::vector<RayQuery> queries;
+    std::vector<Acceptable> wants;
+    for (const Real length : {1.0, 100.0, 0.01}) {
+        const vec3 dir(0, 0, -length);
+        const Real t1 = 1 / length, t2 = 2 / length; // the hits on ids 1 and 2
+        const auto add = [&](Real tmin, Real tmax, const Acceptable &want) {
+            queries.push_back(query(o, dir, tmin, tmax));
+            wants.push_back(want);
+        };
+        add(t1 * (1 - d), kInf, hitOf({1}));           // just after tmin
+        add(t2 * (1 - d), kInf, hitOf({2}));
+        add(0, t1 * (1 + d), hitOf({1}));              // just before tmax
+        add(t2 * (1 - d), t2 * (1 + d), hitOf({2}));   // both at once
+        add(t1 * (1 + d), kInf, hitOf({2}));           // just before tmin: the next one
+        add(0, t1 * (1 - d), noHit());                 // just after tmax: none
+    }
+    checkMeshHits(mesh, queries, wants,
+                  say("three horizontal triangles at z = -3, -1, -2 (ids 3, 1, 2, in this list order), the ray from "
+                      "(0.25, 0.25, 0) going down with directions of length 1, 100 and 0.01; tmin or tmax 1e-4 t "
+                      "before or after a hit. Do not shrink (tmin, tmax) by an epsilon of your own: the caller's "
+                      "tmin already keeps a surface from hitting itself",
+                      "z = -3, -1, -2 の 3 枚の水平な三角形 (この並び順で id 3, 1, 2)。(0.25, 0.25, 0) から下向きで"
+                      "長さ 1、100、0.01 の方向のレイ。tmin や tmax を交点の 1e-4 t 手前や後ろに置く。(tmin, tmax) を"
+                      "自分の epsilon で狭めないこと: 面が自分自身に当たらないようにするのは、呼び出し側の tmin の役目です"),
+                  4);
+}
+
 // Back faces count: a triangle is hit from either side (no culling). id 0 at z = -1 faces down, id 1
 // at z = -2 faces up, id 2 at z = -3 (tilted) faces up. From above, the nearest (id 0)
 // is seen from its back; from below, the nearest (id 2) too.

@@ -150,6 +150,45 @@ TEST(hidden_mesh_shadowHit, blockers_exactly_at_tmin_or_tmax_do_not_count)
                         "(tmin < t < tmax だけが有効)"));
 }
 
+// Blockers just inside either end of the interval count. A blocker at t0 is met by
+// queries whose tmin or tmax lies 1e-4 t0 before or after it: float rounding moves t by
+// about 1e-7 t0, so every correct computation (double or float, any intersection test)
+// agrees, while a shadowHit that shrinks the interval by an epsilon of its own
+// (tmin + 1e-3, tmax - 1e-3, "against shadow acne") misses them. The same queries just
+// outside the ends do not block. Blockers at z = -0.04, -2, -400: t0 = 0.01, 0.5, 100
+// for the standard shadow ray (direction (0, 0, -4)).
+TEST(hidden_mesh_shadowHit, blockers_just_inside_tmin_or_tmax_count)
+{
+    const Real d = 1e-4;
+    for (const Real z : {-0.04, -2.0, -400.0}) {
+        const Real t0 = -z / 4;
+        const Real before = t0 * (1 - d), after = t0 * (1 + d);
+        const std::vector<RayQuery> queries{
+            query(kP, kToLight, before, 2 * t0), // just after tmin
+            query(kP, kToLight, kEps, after),    // just before tmax
+            query(kP, kToLight, before, after),  // both at once
+            query(kP, kToLight, after, 2 * t0),  // just before tmin: outside
+            query(kP, kToLight, kEps, before),   // just after tmax: outside
+        };
+        const std::vector<std::string> why{
+            say("the blocker is at t = " + num(t0) + ", just after tmin = " + num(before),
+                "遮蔽物は t = " + num(t0) + " にあり、tmin = " + num(before) + " のすぐ後です"),
+            say("the blocker is at t = " + num(t0) + ", just before tmax = " + num(after),
+                "遮蔽物は t = " + num(t0) + " にあり、tmax = " + num(after) + " のすぐ手前です"),
+            say("the blocker is at t = " + num(t0) + ", inside (" + num(before) + ", " + num(after) + ")",
+                "遮蔽物は t = " + num(t0) + " にあり、(" + num(before) + ", " + num(after) + ") の内側です"),
+        };
+        checkShadowHits({exactSquare(z, 0)}, queries, {1, 1, 1, 0, 0}, why,
+                        say("one blocker at z = " + num(z) + " (t = " + num(t0) + "), with tmin or tmax 1e-4 t = " +
+                                num(d * t0) + " before or after it. Do not shrink (tmin, tmax) by an epsilon of your "
+                                "own: the caller's tmin already keeps a surface from shadowing itself",
+                            "z = " + num(z) + " (t = " + num(t0) + ") に遮蔽物 1 枚。tmin や tmax をその 1e-4 t = " +
+                                num(d * t0) + " 手前や後ろに置く。(tmin, tmax) を自分の epsilon で狭めないこと: "
+                                "面が自分を影にしないようにするのは、呼び出し側の tmin の役目です"),
+                        5);
+    }
+}
+
 // Before tmin or behind the point: no shadow. z = -0.2 is at t = 0.05 (before tmin =
 // 0.1), z = 1 at t = -0.25 (behind); the blocker at z = -3 (t = 0.75) does block.
 TEST(hidden_mesh_shadowHit, triangles_before_tmin_or_behind_the_point_cast_no_shadow)
