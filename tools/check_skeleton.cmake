@@ -8,7 +8,10 @@
 file(MAKE_DIRECTORY ${WORK_DIR})
 set(report ${WORK_DIR}/skeleton-results.json)
 file(REMOVE ${report})
-execute_process(COMMAND ${TEST_EMULATOR} ${TEST_BINARY} --gtest_output=json:${report}
+# The report's name is relative to the working folder: a Windows program under wine
+# takes a Unix absolute path for a relative one.
+execute_process(COMMAND ${TEST_EMULATOR} ${TEST_BINARY} --gtest_output=json:skeleton-results.json
+                WORKING_DIRECTORY ${WORK_DIR}
                 OUTPUT_VARIABLE out ERROR_VARIABLE out RESULT_VARIABLE rc)
 if(NOT EXISTS ${report})
   message(FATAL_ERROR "the skeleton's test binary wrote no report (exit ${rc}):\n${out}")

@@ -5,8 +5,8 @@
 #   - its public tests run: every framework_* test passes, exactly the assignment_* fail;
 #   - the same scene renders twice to the same file;
 #   - a scene and its model in a folder with a Japanese name render;
-#   - with the solution's three files copied in, every public scene renders to an image
-#     equal, pixel for pixel, to the reference image (which the Linux build made).
+#   - with the solution's three files copied in, every public scene renders to a PNG
+#     equal, byte for byte, to its reference image (which the Linux build made).
 #
 #   sh tools/test_platforms.sh WORK [mingw] [libcxx] [gcc11]    (default: all three)
 #
@@ -21,9 +21,6 @@ shift
 platforms=${*:-mingw libcxx gcc11}
 lab=$(pwd)
 jobs=$(nproc 2>/dev/null || echo 2)
-# Scenes whose images must equal the references exactly (the three); the other
-# public scenes are compared too and reported.
-required="mesh_test mesh_test_smooth textured"
 
 fail() { echo "platforms: $*" >&2; exit 1; }
 say() { echo "platforms: $*"; }
@@ -42,7 +39,7 @@ for platform in $platforms; do
                 summary="$summary\n  $platform: skipped"
                 continue
             fi
-            configure="-DCMAKE_TOOLCHAIN_FILE=$lab/tools/platforms/mingw-w64.cmake -DCMAKE_CROSSCOMPILING_EMULATOR=$wine"
+            configure="-DCMAKE_TOOLCHAIN_FILE=$lab/tools/platforms/mingw-w64.cmake -DRAYLAB_WINE=$wine"
             run=$wine
             exe=.exe
             export WINEPREFIX="$work/wineprefix" WINEDEBUG=-all
@@ -123,22 +120,16 @@ for platform in $platforms; do
     say "$platform: rendered $jp/うさぎ.cfg (model $jp/うさぎ.obj), equal to the mesh_test reference"
 
     same=0
-    differ=""
     for scene in scenes/*.cfg; do
         name=$(basename "$scene" .cfg)
         $run "build/bin/raytracer_student$exe" "$scene" -o "out/$name.png" -q ||
             fail "$platform: $scene did not render"
-        if cmp -s "out/$name.png" "scenes/references/$name.png"; then
-            same=$((same + 1))
-        else
-            differ="$differ $name"
-            case " $required " in
-                *" $name "*) fail "$platform: out/$name.png differs from the Linux reference scenes/references/$name.png" ;;
-            esac
-        fi
+        cmp -s "out/$name.png" "scenes/references/$name.png" ||
+            fail "$platform: out/$name.png differs from the Linux reference scenes/references/$name.png"
+        same=$((same + 1))
     done
     cd "$lab"
-    say "$platform: $same public scenes render equal to the Linux references${differ:+ (differ:$differ)}"
-    summary="$summary\n  $platform: built in ${built} s; $tests; $same scenes pixel-identical${differ:+, differ:$differ}"
+    say "$platform: all $same public scenes render equal to the Linux references, byte for byte"
+    summary="$summary\n  $platform: built in ${built} s; $tests; $same of $same scenes identical to the references"
 done
 printf "platforms:%b\n" "$summary"

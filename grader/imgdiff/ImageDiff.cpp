@@ -200,8 +200,8 @@ DiffResult compareImages(const RgbImage &ref, const RgbImage &test, const DiffOp
         }
     }
     if (pixels > 0) {
-        result.m_MeanError = sum / (3.0 * pixels);
-        result.m_RmsError = std::sqrt(sumOfSquares / (3.0 * pixels));
+        result.m_MeanError = sum / (3.0 * static_cast<double>(pixels));
+        result.m_RmsError = std::sqrt(sumOfSquares / (3.0 * static_cast<double>(pixels)));
         result.m_MaxError = toUnit(maxLevel);
     }
 

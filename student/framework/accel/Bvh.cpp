@@ -190,7 +190,7 @@ bool BvhMesh::traverse(const Ray &r, Real tmin, Real tmax, Real &bestT, std::uin
             if (n.isNode(c) || entry[c] > bestT)
                 continue;
             const std::uint32_t first = n.m_First[c], end = first + n.m_Count[c];
-            if (kAnyHit) {
+            if constexpr (kAnyHit) {
                 if (blocks(first, end, r, tmin, tmax))
                     return true;
             } else {

@@ -45,6 +45,8 @@ struct alignas(64) BvhNode
     // slot: m_Count[c] == 0).
     std::uint32_t m_First[kWidth];
     std::uint8_t m_Count[kWidth];
+    // Fills the node to 256 bytes itself (MSVC warns when alignas has to pad).
+    std::uint8_t m_Unused[256 - 2 * 3 * kWidth * sizeof(float) - kWidth * (sizeof(std::uint32_t) + 1)];
 
     bool isNode(int c) const { return m_Count[c] == kNode; }
 };
