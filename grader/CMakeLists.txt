@@ -79,6 +79,15 @@ add_dependencies(grader_self_tests probe_solution probe_student ${RAYLAB_EVIL_TA
 # machine does not make them miss.
 gtest_discover_tests(grader_self_tests TEST_PREFIX "grader." DISCOVERY_TIMEOUT 60
                      PROPERTIES RUN_SERIAL TRUE)
+
+# The same self-tests, and the hidden tests, once more from copies of the probes and the
+# misbehaving programs in a folder closed to other users (tests/private_folder_test.cmake).
+add_test(NAME grader.self_tests_from_a_private_folder
+         COMMAND ${CMAKE_COMMAND} -DSELF_TESTS=$<TARGET_FILE:grader_self_tests> -DHIDDEN_TESTS=$<TARGET_FILE:hidden_tests>
+                 -DPROBE_SOLUTION=$<TARGET_FILE:probe_solution> -DPROBE_STUDENT=$<TARGET_FILE:probe_student>
+                 -DEVIL_DIR=${RAYLAB_EVIL_DIR} -DWORK=${CMAKE_BINARY_DIR}/grader-private-folder-test
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/private_folder_test.cmake)
+set_tests_properties(grader.self_tests_from_a_private_folder PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
 endif()
 
 # Image comparison and the HTML report; the hidden tests; the grading program.

@@ -35,6 +35,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <map>
 #include <mutex>
 #include <sstream>
 
@@ -47,6 +48,8 @@ using Clock = std::chrono::steady_clock;
 // 0x70000000..0x7fffffff is left unused by the usual allocations (systemd's container
 // ranges end below it), and thread ids stay below 2^22.
 constexpr uid_t kSandboxUidBase = 0x70000000;
+// Group ids likewise: kSandboxGidBase + the grading process's id (see sandboxGroup()).
+constexpr gid_t kSandboxGidBase = 0x70000000;
 
 // ---------------------------------------------------------------------------
 // Small helpers used by the caller.
@@ -205,30 +208,82 @@ SandboxSpec withAbsolutePaths(const SandboxSpec &spec)
     return copy;
 }
 
-// When the program runs as the sandbox user, it can only reach what "others" may:
-// every directory above a path needs o+x. A message naming the first path it cannot
-// reach, or "" when all are fine.
-std::string pathHiddenFromSandboxUser(const SandboxSpec &spec, const std::string &program)
+// When the program runs as the sandbox user, it can only reach what "others" or the
+// sandbox group may. A message naming the first read-only path it cannot reach, or ""
+// when all are fine (the program itself is staged instead, see stagedForSandbox).
+std::string pathHiddenFromSandboxUser(const SandboxSpec &spec)
 {
-    if (!runningAsRoot())
-        return "";
-    std::vector<std::string> paths = spec.m_ReadOnlyPaths;
-    paths.push_back(program);
-    for (const std::string &path : paths) {
-        struct stat st {};
-        for (size_t slash = path.find('/', 1); slash != std::string::npos; slash = path.find('/', slash + 1)) {
-            const std::string dir = path.substr(0, slash);
-            if (stat(dir.c_str(), &st) == 0 && !(st.st_mode & S_IXOTH))
-                return "the sandbox's user cannot reach " + path + ": " + dir +
-                       " is not open to other users (chmod o+x)";
-        }
-        const mode_t needed = &path == &paths.back() ? S_IXOTH : S_IROTH;
-        if (stat(path.c_str(), &st) == 0 && !S_ISDIR(st.st_mode) && !(st.st_mode & needed))
-            return "the sandbox's user may not " + std::string(needed == S_IXOTH ? "run " : "read ") + path +
-                   " (chmod o+" + (needed == S_IXOTH ? "x" : "r") + ")";
+    for (const std::string &path : spec.m_ReadOnlyPaths) {
+        const std::string why = sandboxCannotReach(path, false);
+        if (!why.empty())
+            return why;
     }
     return "";
 }
+
+// The copies of programs that stagedForSandbox made, removed when the process ends.
+class StagingArea
+{
+public:
+    ~StagingArea()
+    {
+        for (const auto &entry : m_Copies)
+            unlink(entry.second.c_str());
+        if (!m_Dir.empty())
+            rmdir(m_Dir.c_str());
+    }
+
+    std::string copyOf(const std::string &program)
+    {
+        struct stat st {};
+        if (stat(program.c_str(), &st) != 0)
+            return "";
+        const std::string key = program + ":" + std::to_string(st.st_size) + ":" + std::to_string(st.st_mtime);
+        std::lock_guard<std::mutex> lock(m_Mutex);
+        const auto found = m_Copies.find(key);
+        if (found != m_Copies.end())
+            return found->second;
+        if (m_Dir.empty()) {
+            const char *tmp = std::getenv("TMPDIR");
+            std::string pattern = std::string(tmp && *tmp == '/' ? tmp : "/tmp") + "/raylab-stage-XXXXXX";
+            if (!mkdtemp(pattern.data()) || !openToSandboxGroup(pattern))
+                return "";
+            m_Dir = pattern;
+        }
+        const std::string name = program.substr(program.rfind('/') + 1);
+        const std::string copy = m_Dir + "/" + std::to_string(m_Copies.size()) + "-" + name;
+        if (!copyFile(program, copy))
+            return "";
+        m_Copies[key] = copy;
+        return copy;
+    }
+
+private:
+    static bool copyFile(const std::string &from, const std::string &to)
+    {
+        const int in = open(from.c_str(), O_RDONLY | O_CLOEXEC);
+        const int out = open(to.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0755);
+        bool ok = in >= 0 && out >= 0;
+        char buffer[65536];
+        for (ssize_t n; ok && (n = read(in, buffer, sizeof buffer)) != 0;) {
+            if (n < 0 && errno == EINTR)
+                continue;
+            ok = n > 0 && write(out, buffer, size_t(n)) == n;
+        }
+        if (in >= 0)
+            close(in);
+        if (out >= 0 && close(out) != 0)
+            ok = false;
+        ok = ok && chmod(to.c_str(), 0755) == 0;
+        if (!ok)
+            unlink(to.c_str());
+        return ok;
+    }
+
+    std::mutex m_Mutex;
+    std::string m_Dir;
+    std::map<std::string, std::string> m_Copies;
+};
 
 int removeOne(const char *path, const struct stat *, int, FTW *)
 {
@@ -347,6 +402,7 @@ void fillPlan(ChildPlan &plan, PlanStorage &storage, const SandboxSpec &spec, bo
     plan.m_FileSize = toRlimit(limits.m_MaxFileBytes);
     plan.m_ChangeUser = runningAsRoot();
     plan.m_Uid = kSandboxUidBase + static_cast<uid_t>(gettid());
+    plan.m_Gid = static_cast<gid_t>(sandboxGroup());
     // RLIMIT_NPROC counts all threads of the real user: the sandbox user has none yet;
     // the grader's own user already has some.
     const int existing = plan.m_ChangeUser ? 0 : countThreadsOfUser(getuid());
@@ -359,14 +415,14 @@ void fillPlan(ChildPlan &plan, PlanStorage &storage, const SandboxSpec &spec, bo
 class WritableDirOwner
 {
 public:
-    WritableDirOwner(const std::string &dir, bool changeUser, uid_t uid) : m_Dir(dir), m_SandboxUid(uid)
+    WritableDirOwner(const std::string &dir, bool changeUser, uid_t uid, gid_t gid) : m_Dir(dir), m_SandboxUid(uid)
     {
         struct stat st {};
         if (dir.empty() || !changeUser || stat(dir.c_str(), &st) != 0)
             return;
         m_OldUid = st.st_uid;
         m_OldGid = st.st_gid;
-        m_Changed = chown(dir.c_str(), uid, static_cast<gid_t>(uid)) == 0;
+        m_Changed = chown(dir.c_str(), uid, gid) == 0;
     }
     WritableDirOwner(const WritableDirOwner &) = delete;
     WritableDirOwner &operator=(const WritableDirOwner &) = delete;
@@ -747,11 +803,15 @@ SandboxResult runWith(const SandboxSpec &given, bool useBwrap)
     const SandboxLimits &limits = given.m_Limits;
     if (given.m_Argv.empty())
         return startFailed(limits, useBwrap, "no program given");
-    const std::string program = resolveProgram(given.m_Argv[0]);
-    if (program.empty())
+    const std::string found = resolveProgram(given.m_Argv[0]);
+    if (found.empty())
         return startFailed(limits, useBwrap, "no executable program '" + given.m_Argv[0] + "'");
+    const std::string program = stagedForSandbox(found);
+    if (program.empty())
+        return startFailed(limits, useBwrap, sandboxCannotReach(found, true) + "; and it could not be copied where "
+                                                                               "the sandbox's user can run it");
     const SandboxSpec spec = withAbsolutePaths(given);
-    const std::string hidden = pathHiddenFromSandboxUser(spec, program);
+    const std::string hidden = pathHiddenFromSandboxUser(spec);
     if (!hidden.empty())
         return startFailed(limits, useBwrap, hidden);
 
@@ -765,7 +825,7 @@ SandboxResult runWith(const SandboxSpec &given, bool useBwrap)
 
     Run run;
     {
-        WritableDirOwner owner(spec.m_WritableDir, plan.m_ChangeUser, plan.m_Uid);
+        WritableDirOwner owner(spec.m_WritableDir, plan.m_ChangeUser, plan.m_Uid, plan.m_Gid);
         if (!launch(run, pipes, plan, spec, given.m_Stdin))
             return startFailed(limits, useBwrap, errnoText("fork", errno));
     }
@@ -873,6 +933,62 @@ std::string SandboxResult::describe() const
         return "could not be started: " + m_Error;
     }
     return "ended in an unknown way";
+}
+
+bool sandboxChangesUser() { return runningAsRoot(); }
+
+unsigned sandboxGroup()
+{
+    static const gid_t group = [] {
+        const char *given = std::getenv("RAYLAB_SANDBOX_GID");
+        if (given && *given) {
+            char *end = nullptr;
+            const unsigned long value = std::strtoul(given, &end, 10);
+            if (*end == '\0' && value >= kSandboxGidBase && value < kSandboxGidBase + (1u << 24))
+                return static_cast<gid_t>(value);
+        }
+        return kSandboxGidBase + static_cast<gid_t>(getpid());
+    }();
+    return group;
+}
+
+std::string sandboxGroupEnvironment() { return "RAYLAB_SANDBOX_GID=" + std::to_string(sandboxGroup()); }
+
+bool openToSandboxGroup(const std::string &dir)
+{
+    if (!runningAsRoot())
+        return true;
+    return chown(dir.c_str(), 0, static_cast<gid_t>(sandboxGroup())) == 0 && chmod(dir.c_str(), 0750) == 0;
+}
+
+std::string sandboxCannotReach(const std::string &path, bool exec)
+{
+    if (!runningAsRoot())
+        return "";
+    // What the sandbox's user may do with a file: the group's bits when it is the
+    // sandbox group's, else the others' (the user itself owns nothing).
+    const auto allowed = [](const struct stat &st, mode_t groupBit, mode_t otherBit) {
+        return (st.st_mode & (st.st_gid == static_cast<gid_t>(sandboxGroup()) ? groupBit : otherBit)) != 0;
+    };
+    struct stat st {};
+    for (size_t slash = path.find('/', 1); slash != std::string::npos; slash = path.find('/', slash + 1)) {
+        const std::string dir = path.substr(0, slash);
+        if (stat(dir.c_str(), &st) == 0 && !allowed(st, S_IXGRP, S_IXOTH))
+            return "the sandbox's user cannot reach " + path + ": " + dir + " is not open to other users (chmod o+x)";
+    }
+    if (stat(path.c_str(), &st) == 0 && !S_ISDIR(st.st_mode) &&
+        !(exec ? allowed(st, S_IXGRP, S_IXOTH) : allowed(st, S_IRGRP, S_IROTH)))
+        return "the sandbox's user may not " + std::string(exec ? "run " : "read ") + path + " (chmod o+" +
+               (exec ? "x" : "r") + ")";
+    return "";
+}
+
+std::string stagedForSandbox(const std::string &program)
+{
+    if (sandboxCannotReach(program, true).empty())
+        return program;
+    static StagingArea area;
+    return area.copyOf(program);
 }
 
 SandboxResult runSandboxed(const SandboxSpec &spec)

@@ -9,7 +9,9 @@
 // In both, the program gets resource limits (setrlimit), a clean environment, no file
 // descriptors but stdin/stdout/stderr (and fd 3 for an answer), and, when the grader
 // runs as root, a throwaway user id of its own (so that the process limit applies,
-// files only root may read stay unreadable, and it cannot signal anyone else).
+// files only root may read stay unreadable, and it cannot signal anyone else) and the
+// sandbox group of the process that started it (sandboxGroup()): what a grading stages
+// for its runs is open to that group only, not to the runs of other gradings.
 #pragma once
 
 #include <cstddef>
@@ -35,7 +37,9 @@ struct SandboxSpec
 {
     std::vector<std::string> m_Argv;          // m_Argv[0]: the program (a path, or a name looked up in /usr/bin, /bin)
     std::vector<std::string> m_ReadOnlyPaths; // host paths visible read-only at the same path inside
-                                              // (as root: they, and m_Argv[0], must be open to other users)
+                                              // (as root: they must be open to other users or to the
+                                              // sandbox group; m_Argv[0] is copied where it can be run
+                                              // when it is not, see stagedForSandbox)
     std::string m_WritableDir;                // visible read-write and the working directory; may be empty
     std::string m_Stdin;                      // everything the program reads on stdin
     bool m_AnswerPipe = false;                // fd 3: a pipe for the program's answer, kept apart from its output
@@ -96,3 +100,32 @@ std::string sandboxDescription(const SandboxLimits &limits = SandboxLimits());
 
 // The same without the limits (a grader describes its limits job by job).
 std::string isolationDescription();
+
+// Whether the programs run here get a throwaway user id (the grader is root).
+bool sandboxChangesUser();
+
+// The group id sandboxed runs get when the grader is root: RAYLAB_SANDBOX_GID when the
+// environment sets it (a grader passes its own to the processes it starts, such as the
+// hidden tests), else one of this process's own.
+unsigned sandboxGroup();
+
+// "RAYLAB_SANDBOX_GID=<sandboxGroup()>", for the environment of a process whose runs
+// must see what this one staged.
+std::string sandboxGroupEnvironment();
+
+// As root: makes dir (a folder of the caller's) root-owned with group sandboxGroup()
+// and mode 0750, so that this process's runs may enter it and no one else's may.
+// Does nothing otherwise. False when it could not.
+bool openToSandboxGroup(const std::string &dir);
+
+// "" when the sandbox's user may reach path (every folder above it open to it: to the
+// sandbox group or to other users) and read it (or run it: exec); else why not.
+// Always "" when the grader is not root (the program runs as the grader's user).
+std::string sandboxCannotReach(const std::string &path, bool exec);
+
+// program itself when the sandbox's user can run it; else a copy of it in a folder of
+// this process's own under the temporary folder, open to the sandbox group, made once
+// per program and removed when the process ends. "" when no copy could be made.
+// runSandboxed stages m_Argv[0] this way, so that a program lying in a private folder
+// (mode 0700, a home folder) runs all the same.
+std::string stagedForSandbox(const std::string &program);

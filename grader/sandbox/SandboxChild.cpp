@@ -134,7 +134,7 @@ void resetSignals()
     if (!applyLimits(plan))
         failStart(kStepLimits);
     if (plan.m_ChangeUser) {
-        const gid_t gid = static_cast<gid_t>(plan.m_Uid);
+        const gid_t gid = plan.m_Gid;
         if (setgroups(0, nullptr) != 0 || setresgid(gid, gid, gid) != 0 ||
             setresuid(plan.m_Uid, plan.m_Uid, plan.m_Uid) != 0)
             failStart(kStepUser);

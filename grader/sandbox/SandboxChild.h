@@ -32,9 +32,10 @@ struct ChildPlan
     rlim_t m_Processes = RLIM_INFINITY;
     rlim_t m_FileSize = RLIM_INFINITY;
 
-    // The user the program runs as (only when the grader is root).
+    // The user and group the program runs as (only when the grader is root).
     bool m_ChangeUser = false;
     uid_t m_Uid = 0;
+    gid_t m_Gid = 0;
 
     // The target's ends of the pipes.
     int m_StdinFd = -1;

@@ -11,10 +11,11 @@
 #include "probe/ProbeClient.h"
 #include "probe/ProbeProtocol.h"
 #include "sandbox/Sandbox.h"
+#include "TestPaths.h"
 
 namespace {
 
-const std::string kEvil = RAYLAB_EVIL_DIR;
+const std::string kEvil = evilDir();
 
 RayQuery query(const vec3 &origin, const vec3 &direction, Real tmin = 0, Real tmax = 1e30)
 {
@@ -36,7 +37,7 @@ std::vector<TriangleSpec> twoTriangles()
             TriangleSpec::flat(vec3(-1, -1, -1), vec3(1, -1, -1), vec3(0, 1, -1), 3)};
 }
 
-ProbeClient solution() { return ProbeClient(RAYLAB_PROBE_SOLUTION); }
+ProbeClient solution() { return ProbeClient(solutionProbe()); }
 
 void expectHit(const HitAnswer &hit, Real t, const vec3 &position, const vec3 &normal, const vec2 &texcoord,
                int material)
@@ -136,7 +137,7 @@ TEST(ProbeClientSolution, DoublesTravelBitExact)
 
 TEST(ProbeClientSkeleton, MeshHitFindsNothing)
 {
-    const ProbeClient skeleton(RAYLAB_PROBE_STUDENT);
+    const ProbeClient skeleton(studentProbe());
     const std::vector<HitAnswer> hits = skeleton.meshHit(twoTriangles(), {query(vec3(0), vec3(0, 0, -1))});
     ASSERT_EQ(hits.size(), 1u);
     EXPECT_FALSE(hits[0].m_Hit);
@@ -185,10 +186,10 @@ TEST(ProbeClientFailures, AMissingProbeWasNotBuilt)
 
 TEST(ProbeClientFailures, TheProbeMayComeFromTheEnvironment)
 {
-    setenv("RAYLAB_PROBE", RAYLAB_PROBE_SOLUTION, 1);
+    setenv("RAYLAB_PROBE", solutionProbe().c_str(), 1);
     const ProbeClient client;
     unsetenv("RAYLAB_PROBE");
-    EXPECT_EQ(client.probePath(), RAYLAB_PROBE_SOLUTION);
+    EXPECT_EQ(client.probePath(), solutionProbe());
     EXPECT_TRUE(client.meshHit(twoTriangles(), {query(vec3(0), vec3(0, 0, -1))}).at(0).m_Hit);
 }
 

@@ -17,12 +17,13 @@
 #include <thread>
 
 #include "sandbox/Sandbox.h"
+#include "TestPaths.h"
 
 namespace {
 
 using Status = SandboxResult::Status;
 
-const std::string kMisbehave = std::string(RAYLAB_EVIL_DIR) + "/misbehave";
+const std::string kMisbehave = evilDir() + "/misbehave";
 
 std::string statusName(Status status)
 {
@@ -288,8 +289,10 @@ TEST_P(SandboxTest, KillsEverythingAtTheWallClockLimit)
     SandboxLimits limits;
     limits.m_WallSeconds = 1;
     SandboxSpec spec;
-    spec.m_Argv = {"/bin/sh", "-c", kMisbehave + " orphan " + token + " hold; exec " + kMisbehave + " sleep 100"};
-    spec.m_ReadOnlyPaths = {kMisbehave};
+    // A program named in the arguments is staged by hand, as the grader stages its inputs.
+    const std::string misbehave = stagedForSandbox(kMisbehave);
+    spec.m_Argv = {"/bin/sh", "-c", misbehave + " orphan " + token + " hold; exec " + misbehave + " sleep 100"};
+    spec.m_ReadOnlyPaths = {misbehave};
     spec.m_Limits = limits;
     const SandboxResult result = run(spec);
     EXPECT_EQ(result.m_Status, Status::TimedOut) << explain(result);
@@ -331,10 +334,11 @@ TEST_P(SandboxTest, LeavesNothingInTmp)
     unlink(file.c_str());
 }
 
-TEST_P(SandboxTest, SaysWhenTheSandboxUserCannotReachTheProgram)
+// A program in a folder closed to the sandbox's user (mode 0700, as a home folder or
+// a private checkout) is copied where that user can run it; a read-only path there
+// cannot be copied and is refused with the reason.
+TEST_P(SandboxTest, RunsAProgramFromAFolderClosedToTheSandboxUser)
 {
-    if (geteuid() != 0)
-        GTEST_SKIP() << "not root: the program runs as the grader's user";
     TempDir dir;
     const std::string closed = dir.path() + "/closed";
     mkdir(closed.c_str(), 0700);
@@ -343,9 +347,15 @@ TEST_P(SandboxTest, SaysWhenTheSandboxUserCannotReachTheProgram)
     ASSERT_EQ(std::system(command.c_str()), 0);
     SandboxSpec spec;
     spec.m_Argv = {copy, "exit", "0"};
-    const SandboxResult result = run(spec);
-    EXPECT_EQ(result.m_Status, Status::StartFailed) << explain(result);
-    EXPECT_NE(result.m_Error.find("is not open to other users"), std::string::npos) << result.m_Error;
+    const SandboxResult ran = run(spec);
+    EXPECT_TRUE(ran.exitedCleanly()) << explain(ran);
+    if (geteuid() != 0)
+        return; // not root: the program runs as the grader's user, who sees everything
+    EXPECT_NE(stagedForSandbox(copy), copy);
+    spec.m_ReadOnlyPaths = {copy};
+    const SandboxResult refused = run(spec);
+    EXPECT_EQ(refused.m_Status, Status::StartFailed) << explain(refused);
+    EXPECT_NE(refused.m_Error.find("is not open to other users"), std::string::npos) << refused.m_Error;
 }
 
 TEST_P(SandboxTest, GetsACleanEnvironment)
