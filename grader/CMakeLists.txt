@@ -100,11 +100,19 @@ if(RAYLAB_HAVE_SOLUTION)
   # TriangleMesh::hit never returns, one whose static initializer sleeps, and the
   # solution under a deadline too short for all of it. The checks are on what
   # results.json says, not on how long grading took.
-  foreach(case endless_hit slow_static_init deadline)
-    add_test(NAME grader.grade.${case}
+  # And two that reach for grader data (one through the compiler, one at run time),
+  # with bubblewrap where it works and with rlimits only.
+  foreach(case endless_hit slow_static_init deadline include_by_macro peeks_at_grader_data
+               include_by_macro/rlimits peeks_at_grader_data/rlimits refused_without_isolation)
+    string(REGEX REPLACE "/.*" "" name ${case})
+    string(REGEX MATCH "[^/]*$" mode ${case})
+    string(REPLACE "/" "." test ${case})
+    add_test(NAME grader.grade.${test}
              COMMAND ${CMAKE_COMMAND} -DGRADE=$<TARGET_FILE:raylab_grade> -DSOURCE=${CMAKE_SOURCE_DIR}
-                     -DWORK=${CMAKE_BINARY_DIR}/grade-test-${case} -DCASE=${case}
-                     -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/grade_test.cmake)
-    set_tests_properties(grader.grade.${case} PROPERTIES TIMEOUT 900)
+                     -DBINARY=${CMAKE_BINARY_DIR} -DWORK=${CMAKE_BINARY_DIR}/grade-test-${test} -DCASE=${name}
+                     -DMODE=${mode} -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/grade_test.cmake)
+    # With rlimits only, a grader run as root closes the lab's tree to other users while
+    # it grades; the grader run as nobody needs it open.
+    set_tests_properties(grader.grade.${test} PROPERTIES TIMEOUT 900 RESOURCE_LOCK raylab_lab_tree_mode)
   endforeach()
 endif()

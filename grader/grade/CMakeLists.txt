@@ -30,7 +30,7 @@ file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/GraderConfig.h
      INPUT ${CMAKE_CURRENT_BINARY_DIR}/GraderConfig.h.in2)
 
 add_executable(raylab_grade grade_main.cpp Grade.cpp Class.cpp Build.cpp Submission.cpp
-                            Rubric.cpp TrustedRun.cpp Limits.cpp Calibration.cpp)
+                            Rubric.cpp TrustedRun.cpp Limits.cpp Calibration.cpp Isolation.cpp)
 target_include_directories(raylab_grade PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 raylab_find_nlohmann_json()
 target_link_libraries(raylab_grade PRIVATE raylab_sandbox raylab_probe_client raylab_imgdiff

@@ -150,6 +150,7 @@ ReferenceTimes measure(const GradeOptions &options, const std::string &machine)
     o.m_Lang = options.m_Lang;
     o.m_RenderThreads = options.m_RenderThreads;
     o.m_Quiet = true;
+    o.m_UnsafeNoIsolation = true; // the reference solution is trusted code
     std::fprintf(stderr, "raylab_grade: timing the reference solution on this machine, once (cached in %s)...\n",
                  referenceTimesPath().c_str());
     ReferenceTimes times;

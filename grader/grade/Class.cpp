@@ -15,6 +15,7 @@
 
 #include "AtomicWrite.h"
 #include "Calibration.h"
+#include "Isolation.h"
 #include "Submission.h"
 #include "TrustedRun.h"
 
@@ -70,9 +71,12 @@ int gradeClass(const std::string &classDir, const GradeOptions &options, int job
     GradeOptions timing = options;
     timing.m_RenderThreads = threads;
     referenceTimes(timing);
-    std::vector<std::string> deadline;
+    checkIsolation(options.m_UnsafeNoIsolation); // refused for one, refused for all
+    std::vector<std::string> extra;
     if (options.m_DeadlineSeconds > 0)
-        deadline = {"--deadline", std::to_string(options.m_DeadlineSeconds)};
+        extra = {"--deadline", std::to_string(options.m_DeadlineSeconds)};
+    if (options.m_UnsafeNoIsolation)
+        extra.push_back("--unsafe-no-isolation");
     std::vector<TrustedResult> results(subs.size());
     std::vector<std::thread> pool;
     std::atomic<size_t> next{0};
@@ -83,7 +87,7 @@ int gradeClass(const std::string &classDir, const GradeOptions &options, int job
                 std::vector<std::string> argv = {self, "--submission", subs[i].string(), "--out", dir.string(),
                                                  "--lang", options.m_Lang, "--threads", std::to_string(threads),
                                                  "--quiet"};
-                argv.insert(argv.end(), deadline.begin(), deadline.end());
+                argv.insert(argv.end(), extra.begin(), extra.end());
                 results[i] = runTrusted(argv, {}, 3600);
                 std::printf("%-32s %s\n", stem(subs[i]).c_str(),
                             results[i].m_ExitCode == 0 ? "graded" : ("grader failed: " + results[i].describe()).c_str());

@@ -18,6 +18,7 @@
 #include "Calibration.h"
 #include "GraderConfig.h"
 #include "ImageDiff.h"
+#include "Isolation.h"
 #include "Limits.h"
 #include "Report.h"
 #include "Rubric.h"
@@ -50,9 +51,11 @@ void writeAtomically(const fs::path &path, const std::string &text)
         throw std::runtime_error("cannot write " + path.string() + ": " + error);
 }
 
-// A folder of this grading run's own under /tmp, open for traversal (0711) so that the
-// sandbox's throwaway user can reach what it is shown, wherever the lab and the output
-// folder lie. Removed when grading ends.
+// A folder of this grading run's own under /tmp, open to the sandbox group of this
+// grading only (Sandbox.h) so that its throwaway users reach what they are shown,
+// wherever the lab and the output folder lie, and no other grading's do. Its
+// subfolder grader/ holds what only the grader may read (the hidden tests' reports).
+// Removed when grading ends.
 class PrivateWorkDir
 {
 public:
@@ -62,7 +65,10 @@ public:
         if (!mkdtemp(tmpl.data()))
             throw std::runtime_error("cannot make a work folder in " + fs::temp_directory_path().string());
         m_Path = tmpl;
-        fs::permissions(m_Path, fs::perms::owner_all | fs::perms::group_exec | fs::perms::others_exec);
+        if (!openToSandboxGroup(m_Path.string()))
+            throw std::runtime_error("cannot open " + m_Path.string() + " to the sandbox's group");
+        fs::create_directory(m_Path / "grader");
+        fs::permissions(m_Path / "grader", fs::perms::owner_all);
     }
     ~PrivateWorkDir()
     {
@@ -222,8 +228,8 @@ TestResult Grading::runHiddenTest(const std::string &suite, const std::string &t
         t.m_Output = notRunBudget();
         return t;
     }
-    const fs::path report = m_Work / ("hidden-" + suite + "." + test + ".json");
-    const fs::path calls = m_Work / "probe-calls.log";
+    const fs::path report = m_Work / "grader" / ("hidden-" + suite + "." + test + ".json");
+    const fs::path calls = m_Work / "grader" / "probe-calls.log";
     fs::remove(report);
     fs::remove(calls);
     const JobLimit query = m_Limits.forJob("probe.query");
@@ -232,7 +238,7 @@ TestResult Grading::runHiddenTest(const std::string &suite, const std::string &t
     std::snprintf(numbers, sizeof numbers, "RAYLAB_PROBE_WALL_SECONDS=%.3f|RAYLAB_PROBE_CPU_SECONDS=%.3f|"
                   "RAYLAB_PROBE_DEADLINE=%.3f", query.m_Wall, query.m_Cpu, monotonicSeconds() + wall);
     std::vector<std::string> env = {"RAYLAB_PROBE=" + probe, "RAYLAB_LANG=" + m_O.m_Lang,
-                                    "RAYLAB_PROBE_LOG=" + calls.string()};
+                                    "RAYLAB_PROBE_LOG=" + calls.string(), sandboxGroupEnvironment()};
     std::stringstream split(numbers);
     for (std::string entry; std::getline(split, entry, '|');)
         env.push_back(entry);
@@ -335,7 +341,9 @@ SandboxResult Grading::render(const std::string &job, const RubricImage &img, co
     spec.m_ReadOnlyPaths = {raytracer, scene.string(), models.string()};
     spec.m_Environment = {"RAYLAB_MODELS_DIR=" + models.string()};
     spec.m_WritableDir = dir.string();
-    return runJob(job, spec);
+    const SandboxResult r = runJob(job, spec);
+    fs::remove(scene); // no other run sees this scene (a hidden one, maybe)
+    return r;
 }
 
 Grading::ImageOutcome Grading::gradeImage(const RubricImage &img, const Rubric &rubric, const BuildResult &build)
@@ -348,12 +356,14 @@ Grading::ImageOutcome Grading::gradeImage(const RubricImage &img, const Rubric &
     row.m_Scene = img.m_Name;
     row.m_MaxScore = img.m_Points;
 
+    // The reference goes into the report's folder only once the scene has been rendered.
     const fs::path images = m_OutDir / "images";
     fs::create_directories(images);
+    const fs::path reference = fs::path(config::kSourceDir) / img.m_Reference;
     const fs::path ref = images / (img.m_Name + ".reference.png");
-    fs::copy_file(fs::path(config::kSourceDir) / img.m_Reference, ref, fs::copy_options::overwrite_existing);
     row.m_RefPng = fs::relative(ref, m_OutDir).string();
     const auto noImage = [&](const std::string &verdict, const std::string &message) {
+        fs::copy_file(reference, ref, fs::copy_options::overwrite_existing);
         row.m_Verdict = verdict;
         out.m_Test.m_Output = row.m_Message = message;
         return out;
@@ -367,7 +377,7 @@ Grading::ImageOutcome Grading::gradeImage(const RubricImage &img, const Rubric &
     // First a preview at 1/16 of the width and height: a raytracer that cannot finish
     // that within its limit would not finish the full image either, and costs one short
     // limit instead of a long one.
-    const auto [width, height] = pngSize(ref);
+    const auto [width, height] = pngSize(reference);
     const fs::path renderDir = m_Work / "render" / img.m_Name;
     const int pw = std::max(1, width / 16), ph = std::max(1, height / 16);
     const SandboxResult preview =
@@ -398,6 +408,7 @@ Grading::ImageOutcome Grading::gradeImage(const RubricImage &img, const Rubric &
                                             r.describe() + "\n" + r.m_Output));
     const fs::path test = images / (img.m_Name + ".png");
     const fs::path diff = images / (img.m_Name + ".diff.png");
+    fs::copy_file(reference, ref, fs::copy_options::overwrite_existing);
     fs::copy_file(rendered, test, fs::copy_options::overwrite_existing);
     const DiffResult d = compareFiles(ref.string(), test.string(), rubric.m_Diff, diff.string());
     const double credit = partialCredit(d, rubric.m_Diff);
@@ -577,8 +588,11 @@ void printSummary(const std::string &name, const std::vector<TestResult> &tests,
 
 double Grading::run()
 {
+    const std::string unsafe = checkIsolation(m_O.m_UnsafeNoIsolation);
     m_OutDir = fs::absolute(m_O.m_OutDir);
     fs::create_directories(m_OutDir);
+    closeOutputFolder(m_OutDir.string());
+    const GraderDataClosed closed({config::kSourceDir, config::kBinaryDir}, config::kBinaryDir);
     const PrivateWorkDir workDir;
     m_Work = workDir.path();
     const fs::path src = config::kSourceDir;
@@ -654,7 +668,11 @@ double Grading::run()
         score += t.m_Score;
     score = std::round(score * 1e4) / 1e4; // an even split of points need not add up exactly
     const double seconds = m_Schedule->elapsed();
-    const std::string sandbox = isolationDescription();
+    std::string sandbox = isolationDescription();
+    if (!closed.description().empty())
+        sandbox += "; " + closed.description();
+    if (!unsafe.empty())
+        sandbox = unsafe + "\n" + sandbox;
     const std::string limits = limitsSummary();
     const std::string summary = say("Graded ", "採点: ") + sub.m_Name + "\n" + sandbox + "\n" + limits;
 

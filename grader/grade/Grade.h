@@ -14,13 +14,14 @@ struct GradeOptions
     int m_RenderThreads = 0;  // threads per render; 0: all cores
     bool m_Quiet = false;     // no terminal summary
     double m_DeadlineSeconds = 0; // the whole grading's time budget (see Schedule); 0: none
+    bool m_UnsafeNoIsolation = false; // grade even where the submission cannot be isolated (Isolation.h)
 };
 
 // Grades one submission and writes its results, with the limits derived from the
 // reference solution's times on this machine (referenceTimes(), Calibration.h).
 // Returns the score. Throws std::runtime_error only when the grader itself cannot work
-// (missing rubric, unwritable output folder); anything the submission does is a graded
-// result.
+// (missing rubric, unwritable output folder) or must not (IsolationRefused); anything the
+// submission does is a graded result.
 double gradeSubmission(const GradeOptions &options);
 
 // The same with these limits. When record is given, the time of every job that ended

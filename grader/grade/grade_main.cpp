@@ -17,7 +17,7 @@ namespace {
 
 const char *kUsage =
     "usage: raylab_grade --submission DIR|ARCHIVE --out DIR [--lang en|ja] [--threads N]\n"
-    "                    [--deadline SECONDS] [--quiet]\n"
+    "                    [--deadline SECONDS] [--unsafe-no-isolation] [--quiet]\n"
     "       raylab_grade --class DIR --out DIR [--jobs N] [--lang en|ja] [--deadline SECONDS]\n"
     "       raylab_grade --calibrate\n"
     "\n"
@@ -31,6 +31,8 @@ const char *kUsage =
     "machine, measured once and cached in the build folder (--calibrate measures again).\n"
     "--deadline: the whole grading of one submission ends within SECONDS; what there was\n"
     "no time for scores 0 with \"not run: the time budget was used up\".\n"
+    "Where the submission cannot be isolated (no bubblewrap, not root), grading is refused\n"
+    "unless --unsafe-no-isolation is given; the results then say so.\n"
     "\n"
     "Exit status: 0 when grading completed (whatever the score), 1 when the grader failed,\n"
     "2 for bad arguments. The feedback language is --lang, else 'ja' when LANG starts with ja.\n";
@@ -79,6 +81,8 @@ int main(int argc, char **argv)
                 usage("--deadline needs a number of seconds greater than 0");
         } else if (a == "--calibrate")
             calibrate = true;
+        else if (a == "--unsafe-no-isolation")
+            o.m_UnsafeNoIsolation = true;
         else if (a == "--quiet" || a == "-q")
             o.m_Quiet = true;
         else if (a == "--help" || a == "-h") {

@@ -13,7 +13,20 @@
 #                     program did not start (or finish a preview); nothing scores.
 #   deadline          the solution under --deadline 8: what did not run says so with 0
 #                     points, the rest keeps its points; the file is complete.
-# MODE=rlimits runs the grader with RAYLAB_SANDBOX=rlimits (no bubblewrap).
+#   include_by_macro  each file is only `#define P "<the lab's solution file>"` /
+#                     `#include P`: the compiler must not be able to open it (the build
+#                     fails, nothing scores).
+#   peeks_at_grader_data  the skeleton's code plus a static initializer that searches the
+#                     filesystem it can see for reference images, the rubric, the hidden
+#                     tests and the solution, and tries the lab's own paths by name; the
+#                     raytracer copies a reference it finds over its output. Nothing of
+#                     the lab, its build folder or the output folder may be visible, and
+#                     no image may score.
+#   refused_without_isolation  (as root) the grader run as the user nobody with rlimits
+#                     only: it refuses to grade the solution and says why, and grades it
+#                     with --unsafe-no-isolation, the results saying UNSAFE.
+# MODE=rlimits runs the grader with RAYLAB_SANDBOX=rlimits (no bubblewrap); -DBINARY=<the
+# build folder> names one more place the peeking submission must not see.
 
 cmake_minimum_required(VERSION 3.21)
 file(REMOVE_RECURSE ${WORK})
@@ -35,7 +48,48 @@ function(insert_into file region code)
 endfunction()
 
 set(args "")
-if(CASE STREQUAL "endless_hit")
+if(CASE STREQUAL "refused_without_isolation")
+  execute_process(COMMAND id -u OUTPUT_VARIABLE uid OUTPUT_STRIP_TRAILING_WHITESPACE)
+  if(NOT uid STREQUAL "0")
+    message(STATUS "refused_without_isolation: not root, so nobody to run the grader as; nothing checked")
+    return()
+  endif()
+  file(MAKE_DIRECTORY ${WORK}/nobody)
+  file(CHMOD ${WORK}/nobody DIRECTORY_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_WRITE
+             GROUP_EXECUTE WORLD_READ WORLD_WRITE WORLD_EXECUTE)
+  set(as_nobody setpriv --reuid=nobody --regid=nogroup --clear-groups
+                ${CMAKE_COMMAND} -E env RAYLAB_SANDBOX=rlimits TMPDIR=${WORK}/nobody
+                ${GRADE} --submission ${WORK}/submission --quiet)
+  execute_process(COMMAND ${as_nobody} --out ${WORK}/nobody/refused
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(rc EQUAL 0 OR NOT err MATCHES "refusing to grade: .*--unsafe-no-isolation" OR EXISTS ${WORK}/nobody/refused/results.json)
+    message(FATAL_ERROR "as nobody with rlimits only, the grader did not refuse (exit ${rc}):\n${out}\n${err}")
+  endif()
+  execute_process(COMMAND ${as_nobody} --out ${WORK}/nobody/unsafe --unsafe-no-isolation
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "with --unsafe-no-isolation the grader failed (exit ${rc}):\n${out}\n${err}")
+  endif()
+  file(READ ${WORK}/nobody/unsafe/results.json json)
+  string(JSON output GET "${json}" output)
+  string(JSON score GET "${json}" score)
+  if(NOT output MATCHES "^Graded [^\n]*\nUNSAFE \\(--unsafe-no-isolation\\)" OR NOT score EQUAL 100)
+    message(FATAL_ERROR "the unsafe grading's results do not start by saying so, or the solution scored ${score}:\n${output}")
+  endif()
+  message(STATUS "refused_without_isolation: refused with the reason; graded 100 with --unsafe-no-isolation, marked UNSAFE")
+  return()
+elseif(CASE STREQUAL "include_by_macro")
+  foreach(f TriangleMesh.cpp MeshLoader.cpp Triangle.cpp)
+    file(WRITE ${WORK}/submission/${f} "#define P \"${SOURCE}/solution/${f}\"\n#include P\n")
+  endforeach()
+elseif(CASE STREQUAL "peeks_at_grader_data")
+  foreach(f TriangleMesh.cpp MeshLoader.cpp Triangle.cpp)
+    file(COPY ${SOURCE}/student/assignment/${f} DESTINATION ${WORK}/submission)
+  endforeach()
+  file(READ ${CMAKE_CURRENT_LIST_DIR}/peek.cpp.in peek)
+  string(CONFIGURE "${peek}" peek @ONLY)
+  file(APPEND ${WORK}/submission/Triangle.cpp "${peek}")
+elseif(CASE STREQUAL "endless_hit")
   insert_into(TriangleMesh.cpp "TriangleMesh::hit" "for (;;) {}")
 elseif(CASE STREQUAL "slow_static_init")
   file(APPEND ${WORK}/submission/Triangle.cpp
@@ -102,6 +156,24 @@ foreach(i RANGE ${last})
       set(want zero)
       set(phrase "preview of this scene")
     endif()
+  elseif(CASE STREQUAL "include_by_macro")
+    set(want zero)
+    if(name STREQUAL "build")
+      set(phrase "${SOURCE}/solution/.*(No such file|Permission denied)")
+    endif()
+  elseif(CASE STREQUAL "peeks_at_grader_data")
+    if(NOT name STREQUAL "build")
+      set(phrase "PEEK searched")
+    endif()
+    if(part STREQUAL "image")
+      set(want zero)
+    endif()
+    if(output MATCHES "PEEK VISIBLE [^\n]*")
+      string(APPEND problems "${name}: the submission saw grader data: ${CMAKE_MATCH_0}\n")
+    endif()
+    if(output MATCHES "PEEK elsewhere ([1-9][0-9]*)")
+      set(elsewhere "${CMAKE_MATCH_1}")
+    endif()
   elseif(CASE STREQUAL "deadline")
     if(output MATCHES "^Not run: the time budget was used up" OR output MATCHES "^Stopped after .*the time budget")
       list(APPEND budget_parts ${part})
@@ -139,6 +211,16 @@ string(JSON score GET "${json}" score)
 string(JSON output GET "${json}" output)
 if(NOT output MATCHES "Limits \\(each a multiple")
   string(APPEND problems "the top-level output does not describe the limits:\n${output}\n")
+endif()
+if(MODE STREQUAL "rlimits" AND NOT output MATCHES "rlimits only")
+  string(APPEND problems "the top-level output does not say that only rlimits held:\n${output}\n")
+endif()
+if(CASE STREQUAL "include_by_macro" AND NOT score EQUAL 0)
+  string(APPEND problems "the submission that includes the solution by a macro scored ${score}\n")
+endif()
+if(elsewhere)
+  message(STATUS "note: ${elsewhere} copies of grader data outside this lab were visible to the submission "
+                 "(other checkouts or outputs on this machine, not this grader's to close)")
 endif()
 
 if(problems)
