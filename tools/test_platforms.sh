@@ -8,17 +8,21 @@
 #   - with the solution's three files copied in, every public scene renders to a PNG
 #     equal, byte for byte, to its reference image (which the Linux build made).
 #
-#   sh tools/test_platforms.sh WORK [mingw] [libcxx] [gcc11]    (default: all three)
+#   sh tools/test_platforms.sh WORK [mingw] [libcxx] [gcc11] [gradescope]   (default: all)
 #
 #   mingw   Windows: mingw-w64 (g++ 12, posix threads), the programs run under wine
-#   libcxx  clang 14 with libc++, the standard library of macOS
+#   libcxx  clang 14 with libc++, the standard library of macOS, and without SSE2 code
+#           (-U__SSE2__), as on an arm64 Mac
 #   gcc11   g++ 11, the compiler of Ubuntu 22.04 (Gradescope's default image)
+#   gradescope  the Gradescope package (tools/test_gradescope.sh) built with g++ 11 and
+#           only its bundled libraries, as on an Ubuntu 22.04 image that lacks some:
+#           the solution must score 100
 # A toolchain whose tools are not installed is skipped with a message
 # (sh tools/install-deps.sh platforms installs them).
 set -eu
 work=$(mkdir -p "$1" && cd "$1" && pwd)
 shift
-platforms=${*:-mingw libcxx gcc11}
+platforms=${*:-mingw libcxx gcc11 gradescope}
 lab=$(pwd)
 jobs=$(nproc 2>/dev/null || echo 2)
 
@@ -31,6 +35,7 @@ sh tools/make_handout.sh "$tarball" >/dev/null
 summary=""
 for platform in $platforms; do
     run=""
+    cxxflags=""
     case $platform in
         mingw)
             wine=$(command -v wine64 || command -v wine || echo /usr/lib/wine/wine64)
@@ -50,7 +55,9 @@ for platform in $platforms; do
                 summary="$summary\n  $platform: skipped"
                 continue
             fi
-            configure="-DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_FLAGS=-stdlib=libc++ -DCMAKE_EXE_LINKER_FLAGS=-stdlib=libc++"
+            configure="-DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_C_COMPILER=clang-14 -DCMAKE_EXE_LINKER_FLAGS=-stdlib=libc++"
+            # As on an arm64 Mac: no SSE2, so the BVH's scalar box test runs.
+            cxxflags="-stdlib=libc++ -U__SSE2__"
             exe=""
             ;;
         gcc11)
@@ -62,7 +69,26 @@ for platform in $platforms; do
             configure="-DCMAKE_CXX_COMPILER=g++-11 -DCMAKE_C_COMPILER=gcc-11"
             exe=""
             ;;
-        *) fail "unknown platform '$platform' (mingw, libcxx or gcc11)" ;;
+        gradescope)
+            if ! command -v g++-11 >/dev/null 2>&1; then
+                say "$platform: skipped (g++-11 missing: sh tools/install-deps.sh platforms)"
+                summary="$summary\n  $platform: skipped"
+                continue
+            fi
+            started=$(date +%s)
+            RAYLAB_CMAKE_ARGS="-DCMAKE_CXX_COMPILER=g++-11 -DCMAKE_C_COMPILER=gcc-11 -DRAYLAB_BUNDLED_ONLY=ON" \
+                sh tools/test_gradescope.sh "$work/gradescope" >"$work/gradescope.log" 2>&1 ||
+                { tail -40 "$work/gradescope.log"; fail "$platform: the package did not grade the solution 100"; }
+            cache=$work/gradescope/autograder/source/build/release/CMakeCache.txt
+            grep -q '^RAYLAB_glm_INCLUDE_DIR:PATH=.*/third_party/glm$' "$cache" &&
+                grep -q '^gtest_force_shared_crt:' "$cache" ||
+                fail "$platform: GLM or GoogleTest did not come from the package's third_party/"
+            took=$(($(date +%s) - started))
+            say "$platform: $(tail -n 1 "$work/gradescope.log") (g++-11, bundled libraries, $took s)"
+            summary="$summary\n  $platform: g++-11 with only the bundled libraries: the solution scored 100 ($took s)"
+            continue
+            ;;
+        *) fail "unknown platform '$platform' (mingw, libcxx, gcc11 or gradescope)" ;;
     esac
 
     dir=$work/$platform
@@ -76,7 +102,7 @@ for platform in $platforms; do
     started=$(date +%s)
     say "$platform: configuring and building the handout (only its bundled libraries)"
     # shellcheck disable=SC2086
-    cmake -S "$h" -B "$h/build" -DCMAKE_BUILD_TYPE=Release -DRAYLAB_BUNDLED_ONLY=ON $configure \
+    cmake -S "$h" -B "$h/build" -DCMAKE_BUILD_TYPE=Release -DRAYLAB_BUNDLED_ONLY=ON $configure -DCMAKE_CXX_FLAGS="$cxxflags" \
         >"$dir/configure.log" 2>&1 || { cat "$dir/configure.log"; fail "$platform: configure failed"; }
     grep -q 'GoogleTest from third_party' "$dir/configure.log" || fail "$platform: GoogleTest did not come from third_party/"
     # Everything, as "Build All" in Visual Studio does.
