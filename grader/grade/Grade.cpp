@@ -51,7 +51,7 @@ void writeAtomically(const fs::path &path, const std::string &text)
         throw std::runtime_error("cannot write " + path.string() + ": " + error);
 }
 
-// A folder of this grading run's own under /tmp, open to the sandbox group of this
+// A folder of this grading run's own under sandboxTempDir(), open to the sandbox group of this
 // grading only (Sandbox.h) so that its throwaway users reach what they are shown,
 // wherever the lab and the output folder lie, and no other grading's do. Its
 // subfolder grader/ holds what only the grader may read (the hidden tests' reports).
@@ -61,9 +61,9 @@ class PrivateWorkDir
 public:
     PrivateWorkDir()
     {
-        std::string tmpl = (fs::temp_directory_path() / "raylab-grade-XXXXXX").string();
+        std::string tmpl = sandboxTempDir() + "/raylab-grade-XXXXXX";
         if (!mkdtemp(tmpl.data()))
-            throw std::runtime_error("cannot make a work folder in " + fs::temp_directory_path().string());
+            throw std::runtime_error("cannot make a work folder in " + sandboxTempDir());
         m_Path = tmpl;
         if (!openToSandboxGroup(m_Path.string()))
             throw std::runtime_error("cannot open " + m_Path.string() + " to the sandbox's group");

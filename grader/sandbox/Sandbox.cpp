@@ -244,8 +244,7 @@ public:
         if (found != m_Copies.end())
             return found->second;
         if (m_Dir.empty()) {
-            const char *tmp = std::getenv("TMPDIR");
-            std::string pattern = std::string(tmp && *tmp == '/' ? tmp : "/tmp") + "/raylab-stage-XXXXXX";
+            std::string pattern = sandboxTempDir() + "/raylab-stage-XXXXXX";
             if (!mkdtemp(pattern.data()) || !openToSandboxGroup(pattern))
                 return "";
             m_Dir = pattern;
@@ -981,6 +980,20 @@ std::string sandboxCannotReach(const std::string &path, bool exec)
         return "the sandbox's user may not " + std::string(exec ? "run " : "read ") + path + " (chmod o+" +
                (exec ? "x" : "r") + ")";
     return "";
+}
+
+std::string sandboxTempDir()
+{
+    const char *tmp = std::getenv("TMPDIR");
+    std::vector<std::string> candidates = {"/tmp", "/var/tmp", "/dev/shm"};
+    if (tmp && *tmp == '/')
+        candidates.insert(candidates.begin(), tmp);
+    for (const std::string &dir : candidates) {
+        struct stat st {};
+        if (stat(dir.c_str(), &st) == 0 && S_ISDIR(st.st_mode) && sandboxCannotReach(dir + "/x", false).empty())
+            return dir;
+    }
+    return "/tmp";
 }
 
 std::string stagedForSandbox(const std::string &program)

@@ -123,8 +123,12 @@ bool openToSandboxGroup(const std::string &dir);
 // Always "" when the grader is not root (the program runs as the grader's user).
 std::string sandboxCannotReach(const std::string &path, bool exec);
 
+// A folder for what is staged for sandboxed runs: $TMPDIR when the sandbox's user can
+// reach what lies in it, else the first of /tmp, /var/tmp, /dev/shm that it can.
+std::string sandboxTempDir();
+
 // program itself when the sandbox's user can run it; else a copy of it in a folder of
-// this process's own under the temporary folder, open to the sandbox group, made once
+// this process's own under sandboxTempDir(), open to the sandbox group, made once
 // per program and removed when the process ends. "" when no copy could be made.
 // runSandboxed stages m_Argv[0] this way, so that a program lying in a private folder
 // (mode 0700, a home folder) runs all the same.

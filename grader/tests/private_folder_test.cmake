@@ -1,9 +1,9 @@
 # The grader's self-tests and the hidden tests run from copies of the probes and the
 # misbehaving programs placed in a folder closed to other users (mode 0700), whose path
-# has a space and Japanese characters in it: as root the sandbox's throwaway user cannot
-# reach that folder, so this passes only if everything that runs something in the
-# sandbox stages it where that user can (Sandbox.h, stagedForSandbox), as the grader
-# does for a submission.
+# has a space and Japanese characters in it, with TMPDIR in there too: as root the
+# sandbox's throwaway user cannot reach that folder, so this passes only if everything
+# that runs something in the sandbox stages it where that user can (Sandbox.h,
+# stagedForSandbox, sandboxTempDir), as the grader does for a submission.
 #
 # cmake -DSELF_TESTS=<grader_self_tests> -DHIDDEN_TESTS=<hidden_tests>
 #       -DPROBE_SOLUTION=<probe_solution> -DPROBE_STUDENT=<probe_student>
@@ -16,13 +16,14 @@ file(MAKE_DIRECTORY "${private}")
 file(CHMOD "${private}" PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE)
 file(COPY ${PROBE_SOLUTION} ${PROBE_STUDENT} DESTINATION "${private}")
 file(COPY ${EVIL_DIR}/ DESTINATION "${private}/evil")
+file(MAKE_DIRECTORY "${private}/tmp") # TMPDIR too: what is staged must go elsewhere
 get_filename_component(solution_name ${PROBE_SOLUTION} NAME)
 get_filename_component(student_name ${PROBE_STUDENT} NAME)
 
 execute_process(COMMAND ${CMAKE_COMMAND} -E env
                         "RAYLAB_TEST_PROBE_SOLUTION=${private}/${solution_name}"
                         "RAYLAB_TEST_PROBE_STUDENT=${private}/${student_name}"
-                        "RAYLAB_TEST_EVIL_DIR=${private}/evil"
+                        "RAYLAB_TEST_EVIL_DIR=${private}/evil" "TMPDIR=${private}/tmp"
                         ${SELF_TESTS} --gtest_brief=1
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT rc EQUAL 0 OR NOT out MATCHES "\\[  PASSED  \\] [1-9][0-9]* tests")
@@ -31,6 +32,7 @@ endif()
 string(REGEX MATCH "\\[  PASSED  \\] [0-9]+ tests" passed "${out}")
 
 execute_process(COMMAND ${CMAKE_COMMAND} -E env "RAYLAB_PROBE=${private}/${solution_name}" RAYLAB_LANG=en
+                        "TMPDIR=${private}/tmp"
                         ${HIDDEN_TESTS} --gtest_brief=1
                 RESULT_VARIABLE rc OUTPUT_VARIABLE hidden_out ERROR_VARIABLE hidden_err)
 if(NOT rc EQUAL 0)
