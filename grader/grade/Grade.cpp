@@ -7,7 +7,9 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <exception>
 #include <map>
+#include <mutex>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
@@ -168,12 +170,13 @@ private:
     {
         if (!m_Record)
             return;
+        std::lock_guard<std::mutex> lock(m_RecordMutex);
         ReferenceTime &t = m_Record->m_Jobs[job]; // the longest, for jobs measured many times
         t.m_Wall = std::max(t.m_Wall, wall);
         t.m_Cpu = std::max(t.m_Cpu, cpu);
     }
 
-    SandboxResult runJob(const std::string &job, SandboxSpec spec);
+    SandboxResult runJob(const std::string &job, SandboxSpec spec, Schedule::Slot &slot);
     TestResult runHiddenTest(const std::string &suite, const std::string &test, const std::string &probe);
     std::string probeStartFailure(const std::string &probe);
     struct ImageOutcome
@@ -183,7 +186,7 @@ private:
     };
     ImageOutcome gradeImage(const RubricImage &img, const Rubric &rubric, const BuildResult &build);
     SandboxResult render(const std::string &job, const RubricImage &img, const std::string &raytracer,
-                         int width, int height, const fs::path &outputPng);
+                         int width, int height, const fs::path &outputPng, Schedule::Slot &slot);
 
     std::vector<std::string> plan(const Rubric &rubric,
                                   const std::vector<std::pair<std::string, std::string>> &hidden) const;
@@ -195,21 +198,21 @@ private:
     ReferenceTimes *m_Record;
     std::chrono::steady_clock::time_point m_Start;
     std::unique_ptr<Schedule> m_Schedule;
-    Schedule::Slot m_LastSlot;
+    std::mutex m_RecordMutex; // the tests and the renders record their times from two threads
     fs::path m_Work, m_OutDir;
     int m_Threads = 1;
 };
 
-SandboxResult Grading::runJob(const std::string &job, SandboxSpec spec)
+SandboxResult Grading::runJob(const std::string &job, SandboxSpec spec, Schedule::Slot &slot)
 {
-    m_LastSlot = m_Schedule->start(job);
-    if (!m_LastSlot.m_Run) {
+    slot = m_Schedule->start(job);
+    if (!slot.m_Run) {
         SandboxResult r;
         r.m_Status = SandboxResult::Status::StartFailed;
         r.m_Error = kBudgetUsedUp;
         return r;
     }
-    spec.m_Limits = sandboxLimitsFor(m_LastSlot.m_Limit, spec.m_Limits);
+    spec.m_Limits = sandboxLimitsFor(slot.m_Limit, spec.m_Limits);
     const SandboxResult r = runSandboxed(spec);
     if (r.exitedCleanly())
         recordTime(job, r.m_WallSeconds, r.m_CpuSeconds);
@@ -295,20 +298,20 @@ TestResult Grading::runHiddenTest(const std::string &suite, const std::string &t
 // one limit, not one per test.
 std::string Grading::probeStartFailure(const std::string &probe)
 {
-    m_LastSlot = m_Schedule->start("probe.start");
-    if (!m_LastSlot.m_Run)
+    const Schedule::Slot slot = m_Schedule->start("probe.start");
+    if (!slot.m_Run)
         return notRunBudget();
     ProbeClient client(probe);
     ProbeLimits limits;
-    limits.m_WallSeconds = m_LastSlot.m_Limit.m_Wall;
-    limits.m_CpuSeconds = m_LastSlot.m_Limit.m_Cpu;
+    limits.m_WallSeconds = slot.m_Limit.m_Wall;
+    limits.m_CpuSeconds = slot.m_Limit.m_Cpu;
     client.setLimits(limits);
     try {
         client.meshHit({}, {});
         recordTime("probe.start", client.lastWallSeconds(), client.lastCpuSeconds());
         return "";
     } catch (const ProbeFailure &f) {
-        if (m_LastSlot.m_CutByDeadline && f.kind() == ProbeFailure::Kind::TimedOut)
+        if (slot.m_CutByDeadline && f.kind() == ProbeFailure::Kind::TimedOut)
             return stoppedBudget(client.lastWallSeconds());
         return say("Not run: your program did not start properly, so no test could run: it was asked a question "
                    "that calls none of your functions (an empty mesh, no rays), and did not answer within " +
@@ -324,7 +327,7 @@ std::string Grading::probeStartFailure(const std::string &probe)
 }
 
 SandboxResult Grading::render(const std::string &job, const RubricImage &img, const std::string &raytracer,
-                              int width, int height, const fs::path &outputPng)
+                              int width, int height, const fs::path &outputPng, Schedule::Slot &slot)
 {
     // The render sees a copy of the scene file, the models and its output folder;
     // nothing of the source tree (not the references).
@@ -341,7 +344,7 @@ SandboxResult Grading::render(const std::string &job, const RubricImage &img, co
     spec.m_ReadOnlyPaths = {raytracer, scene.string(), models.string()};
     spec.m_Environment = {"RAYLAB_MODELS_DIR=" + models.string()};
     spec.m_WritableDir = dir.string();
-    const SandboxResult r = runJob(job, spec);
+    const SandboxResult r = runJob(job, spec, slot);
     fs::remove(scene); // no other run sees this scene (a hidden one, maybe)
     return r;
 }
@@ -380,12 +383,13 @@ Grading::ImageOutcome Grading::gradeImage(const RubricImage &img, const Rubric &
     const auto [width, height] = pngSize(reference);
     const fs::path renderDir = m_Work / "render" / img.m_Name;
     const int pw = std::max(1, width / 16), ph = std::max(1, height / 16);
-    const SandboxResult preview =
-        render("render.preview/" + img.m_Name, img, build.m_RaytracerPath, pw, ph, renderDir / "preview.png");
+    Schedule::Slot slot;
+    const SandboxResult preview = render("render.preview/" + img.m_Name, img, build.m_RaytracerPath, pw, ph,
+                                         renderDir / "preview.png", slot);
     const auto budgetOrLimit = [&](const SandboxResult &r, const std::string &what) -> std::string {
         if (r.m_Status == SandboxResult::Status::StartFailed && r.m_Error == kBudgetUsedUp)
             return notRunBudget();
-        if (m_LastSlot.m_CutByDeadline && timeLimit(r.m_Status))
+        if (slot.m_CutByDeadline && timeLimit(r.m_Status))
             return stoppedBudget(r.m_WallSeconds);
         return what;
     };
@@ -400,7 +404,7 @@ Grading::ImageOutcome Grading::gradeImage(const RubricImage &img, const Rubric &
                                                   preview.describe() + "\n" + preview.m_Output));
 
     const fs::path rendered = renderDir / "image.png";
-    const SandboxResult r = render("render/" + img.m_Name, img, build.m_RaytracerPath, 0, 0, rendered);
+    const SandboxResult r = render("render/" + img.m_Name, img, build.m_RaytracerPath, 0, 0, rendered, slot);
     if (!r.exitedCleanly() || !fs::is_regular_file(rendered))
         return noImage(r.m_Error == kBudgetUsedUp ? "NOT RUN" : "NO IMAGE",
                        budgetOrLimit(r, say("The raytracer did not produce an image: ",
@@ -622,7 +626,10 @@ double Grading::run()
     fs::copy(src / "models", m_Work / "inputs" / "models", fs::copy_options::recursive);
     const BuildResult b = buildSubmission(
         (m_Work / "src").string(), (m_Work / "build").string(), (m_Work / "inputs").string(),
-        [this](const std::string &job, SandboxSpec spec) { return runJob(job, std::move(spec)); });
+        [this](const std::string &job, SandboxSpec spec) {
+            Schedule::Slot slot;
+            return runJob(job, std::move(spec), slot);
+        });
     build.m_Passed = b.m_Ok;
     build.m_Output += b.m_Ok ? say("Built.\n", "ビルドできました。\n")
                              : b.m_OutOfTime ? notRunBudget() + "\n"
@@ -630,7 +637,27 @@ double Grading::run()
     build.m_Output += b.m_Log;
     tests.push_back(build);
 
-    // 2. Hidden tests, each in its own process, once the probe is seen to start.
+    // 2. Grading renders and their comparison, in a thread of their own beside
+    //    3. the hidden tests, each in its own process, once the probe is seen to start.
+    std::vector<ImageOutcome> images(rubric.m_Images.size());
+    std::exception_ptr renderError;
+    std::thread renders([&] {
+        try {
+            for (size_t i = 0; i < images.size(); i++)
+                images[i] = gradeImage(rubric.m_Images[i], rubric, b);
+        } catch (...) {
+            renderError = std::current_exception();
+        }
+    });
+    struct Join // the render thread is joined on every way out of here
+    {
+        std::thread &m_Thread;
+        ~Join()
+        {
+            if (m_Thread.joinable())
+                m_Thread.join();
+        }
+    } join{renders};
     const std::string startFailure = b.m_Ok ? probeStartFailure(b.m_ProbePath) : "";
     for (const RubricSuite &suite : rubric.m_Suites) {
         const auto count = std::count_if(hidden.begin(), hidden.end(),
@@ -655,10 +682,11 @@ double Grading::run()
         }
     }
 
-    // 3. Grading renders and their comparison.
+    renders.join();
+    if (renderError)
+        std::rethrow_exception(renderError);
     ReportData report;
-    for (const RubricImage &img : rubric.m_Images) {
-        ImageOutcome io = gradeImage(img, rubric, b);
+    for (const ImageOutcome &io : images) {
         tests.push_back(io.m_Test);
         report.m_Images.push_back(io.m_Row);
     }

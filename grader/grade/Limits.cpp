@@ -97,16 +97,24 @@ std::string describeTimes(double wall, double cpu)
 
 // ---------------------------------------------------------------------------
 
+Schedule::Lane Schedule::laneOf(const std::string &job)
+{
+    if (job.rfind("build", 0) == 0)
+        return kBuild;
+    return job.rfind("render", 0) == 0 ? kRenders : kTests;
+}
+
 Schedule::Schedule(const Limits &limits, std::vector<std::string> jobsInOrder, double deadlineSeconds,
                    Clock::time_point start, double reserveSeconds)
     : m_Limits(limits), m_Plan(std::move(jobsInOrder)), m_Deadline(deadlineSeconds), m_Start(start),
       m_Reserve(reserveSeconds)
 {
     m_ReserveAfter.assign(m_Plan.size(), 0);
-    double after = 0;
+    double after[kLanes] = {0, 0, 0};
     for (size_t i = m_Plan.size(); i-- > 0;) {
-        m_ReserveAfter[i] = after;
-        after += m_Limits.forJob(m_Plan[i]).m_Expected;
+        const Lane lane = laneOf(m_Plan[i]);
+        m_ReserveAfter[i] = after[lane] + (lane == kBuild ? std::max(after[kTests], after[kRenders]) : 0);
+        after[lane] += m_Limits.forJob(m_Plan[i]).m_Expected;
     }
 }
 
@@ -119,12 +127,14 @@ Schedule::Slot Schedule::start(const std::string &job)
 {
     Slot slot;
     slot.m_Limit = m_Limits.forJob(job);
+    std::lock_guard<std::mutex> lock(m_Mutex);
     double reserveAfter = 0;
-    const auto it = std::find(m_Plan.begin() + long(std::min(m_Next, m_Plan.size())), m_Plan.end(), job);
+    size_t &next = m_Next[laneOf(job)];
+    const auto it = std::find(m_Plan.begin() + long(std::min(next, m_Plan.size())), m_Plan.end(), job);
     if (it != m_Plan.end()) {
         const size_t index = size_t(it - m_Plan.begin());
         reserveAfter = m_ReserveAfter[index];
-        m_Next = index + 1;
+        next = index + 1;
     }
     slot.m_Run = true;
     if (hasDeadline()) {

@@ -10,6 +10,7 @@
 
 #include <chrono>
 #include <map>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -84,10 +85,17 @@ std::string describeTimes(double wall, double cpu);
 // profile's limit. With one, a job starts only when the time left covers what it
 // should need (its m_Expected), and it may use what is left beyond what the jobs after
 // it should need: a job that hangs can only eat the slack, never the others' time.
+//
+// The jobs run in lanes: the build first, then the tests ("probe.*", "test/...") and
+// the renders ("render*") side by side, each lane in its own order. What a job must
+// leave is what the later jobs of its lane need, and for a build job, what the longer
+// of the two lanes after it needs. start() may be called from both lanes at once.
 class Schedule
 {
 public:
     using Clock = std::chrono::steady_clock;
+    enum Lane { kBuild, kTests, kRenders, kLanes };
+    static Lane laneOf(const std::string &job);
 
     // deadlineSeconds: counted from `start`; 0 means none. reserveSeconds: kept for
     // writing the results at the end.
@@ -105,7 +113,8 @@ public:
     // reserve is freed). A job not in the plan gets its limit and no reserve.
     Slot start(const std::string &job);
 
-    // Every job that started (run or not), with the limit it really had, in order.
+    // Every job that started (run or not), with the limit it really had, in the order
+    // they started (call it once both lanes are done).
     const std::vector<Slot> &slots() const { return m_Slots; }
 
     bool hasDeadline() const { return m_Deadline > 0; }
@@ -116,7 +125,8 @@ private:
     const Limits &m_Limits;
     std::vector<std::string> m_Plan;
     std::vector<double> m_ReserveAfter; // what the jobs after plan[i] should need together
-    size_t m_Next = 0;
+    size_t m_Next[kLanes] = {0, 0, 0};  // where each lane's next job is looked for in m_Plan
+    mutable std::mutex m_Mutex;
     double m_Deadline;
     Clock::time_point m_Start;
     double m_Reserve;
