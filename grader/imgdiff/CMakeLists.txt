@@ -3,7 +3,7 @@
 
 # The student handout carries this folder for raylab_check, without the tests.
 
-add_library(raylab_imgdiff STATIC ImageDiff.cpp Report.cpp AtomicWrite.cpp)
+add_library(raylab_imgdiff STATIC ImageDiff.cpp ZoomRegion.cpp Report.cpp AtomicWrite.cpp)
 target_include_directories(raylab_imgdiff PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_features(raylab_imgdiff PUBLIC cxx_std_17)
 target_compile_options(raylab_imgdiff PRIVATE ${RAYLAB_WARNINGS})

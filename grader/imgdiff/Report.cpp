@@ -1,7 +1,10 @@
 #include "Report.h"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <sstream>
 #include <stdexcept>
 
 #include "AtomicWrite.h"
@@ -81,15 +84,16 @@ std::string percent(double value)
     return std::string(buffer) + " %";
 }
 
-// A CSS class from a fixed list, never from the text itself: anything but a pass or a
-// warning ("failed", "FAILURE", "SIZE MISMATCH", "NOT BUILT", ...) shows as a failure.
+// A CSS class from a fixed list, never from the text itself: anything but a pass, a
+// warning or information ("failed", "FAILURE", "SIZE MISMATCH", "NOT BUILT", ...) shows
+// as a failure.
 const char *statusClass(const std::string &status)
 {
     if (status == "passed" || status == "PASS")
         return "pass";
     if (status == "WARNING")
         return "warn";
-    if (status.empty())
+    if (status.empty() || status == "info")
         return "other";
     return "fail";
 }
@@ -121,37 +125,180 @@ std::string bilingual(const char *english, const char *japanese)
     return std::string(english) + " / <span lang=\"ja\">" + japanese + "</span>";
 }
 
+// Text without line breaks for a table cell or a heading.
+std::string oneLine(std::string text)
+{
+    for (char &c : text)
+        if (c == '\n' || c == '\r')
+            c = ' ';
+    return text;
+}
+
+bool startsWith(const std::string &text, const char *prefix) { return text.rfind(prefix, 0) == 0; }
+
+// The part of a test's name before the first '/': "hidden_mesh_hit/Nearest" is in the
+// suite "hidden_mesh_hit", "build" in its own.
+std::string suiteOf(const std::string &name) { return name.substr(0, name.find('/')); }
+
+// A fragment identifier made only of letters, digits, '-' and '_'.
+std::string anchor(const char *prefix, const std::string &name)
+{
+    std::string id = prefix;
+    for (const char c : name)
+        id += (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_') ? c : '_';
+    return id;
+}
+
+// A percentage of a length, for inline CSS.
+std::string cssPercent(double part, double whole)
+{
+    char buffer[64];
+    std::snprintf(buffer, sizeof buffer, "%.4f%%", whole > 0 ? 100 * part / whole : 0.0);
+    return buffer;
+}
+
 const char *const kStyle = R"(
-body { font-family: sans-serif; margin: 1.5em; color: #222; max-width: 1400px; }
-h1 { margin-bottom: 0.2em; }
+:root { --ja: JAPANESE_FONTS; }
+body { font-family: "Segoe UI", "Helvetica Neue", Arial, var(--ja), sans-serif; margin: 24px; color: #222; line-height: 1.45; }
+pre, code { font-family: Consolas, Menlo, "DejaVu Sans Mono", "Noto Sans Mono CJK JP", var(--ja), monospace; }
+h1 { margin: 0 0 0.2em 0; }
+h2 { margin: 1.4em 0 0.4em 0; border-bottom: 2px solid #ddd; }
+h3 { margin: 1em 0 0.3em 0; }
 .summary { font-size: 1.2em; }
-.sandbox { color: #555; }
-table { border-collapse: collapse; margin: 0.5em 0 1.5em 0; }
-th, td { border: 1px solid #ccc; padding: 0.3em 0.6em; text-align: left; vertical-align: top; }
+.sandbox { color: #555; white-space: pre-wrap; }
+table { border-collapse: collapse; margin: 0.5em 0 1em 0; }
+th, td { border: 1px solid #ccc; padding: 0.25em 0.7em; text-align: left; vertical-align: top; }
 th { background: #f0f0f0; }
-td.num { text-align: right; white-space: nowrap; }
+td.num, th.num { text-align: right; white-space: nowrap; }
 .pass { color: #176f2c; font-weight: bold; }
 .warn { color: #8a6d00; font-weight: bold; }
 .fail { color: #b00020; font-weight: bold; }
 .other { color: #444; font-weight: bold; }
-pre { white-space: pre-wrap; word-break: break-word; background: #f7f7f7; padding: 0.5em; margin: 0.3em 0; max-height: 30em; overflow: auto; }
+details.test { border: 1px solid #ddd; border-left: 6px solid #999; margin: 0 0 4px 0; background: #fff; }
+details.test.is-pass { border-left-color: #2e9e4a; }
+details.test.is-warn { border-left-color: #c9a100; }
+details.test.is-fail { border-left-color: #c62828; }
+details.test > summary { display: flex; gap: 1em; align-items: baseline; padding: 0.3em 0.6em; cursor: pointer; }
+details.test > summary::before { content: "\25B8"; color: #777; }
+details.test[open] > summary::before { content: "\25BE"; }
+details.test > summary::-webkit-details-marker { display: none; }
+summary .name { flex: 1 1 auto; overflow-wrap: anywhere; }
+summary .status { flex: 0 0 6em; }
+summary .score { flex: 0 0 6em; text-align: right; white-space: nowrap; }
+.feedback { display: block; white-space: pre-wrap; overflow-wrap: anywhere; background: #f7f7f7; margin: 0; padding: 0.5em 0.8em; border-top: 1px solid #e4e4e4; max-height: 70vh; overflow: auto; font-size: 0.9em; }
+.nooutput { margin: 0; padding: 0.3em 0.8em; color: #777; border-top: 1px solid #e4e4e4; }
 section.scene { border-top: 1px solid #ccc; padding-top: 0.5em; margin-top: 1em; }
-.images { display: flex; flex-wrap: wrap; gap: 1em; }
-figure { margin: 0; }
-figure img { display: block; max-width: 420px; width: 100%; height: auto; border: 1px solid #999; image-rendering: pixelated; }
+.images, .zooms { display: grid; grid-template-columns: repeat(3, minmax(0, 1fr)); gap: 12px; }
+figure { margin: 0; min-width: 0; }
+.frame { position: relative; line-height: 0; }
+.frame img, .zoom img { image-rendering: pixelated; }
+.frame img { display: block; width: 100%; height: auto; border: 1px solid #999; box-sizing: border-box; }
+.mark { position: absolute; outline: 2px solid #00c8ff; box-shadow: 0 0 0 1px #000; pointer-events: none; }
+.zoom { position: relative; overflow: hidden; border: 1px solid #999; box-sizing: border-box; }
+.zoom img { position: absolute; display: block; max-width: none; height: auto; }
+.zoomnote { margin: 0.6em 0 0.3em 0; color: #444; font-size: 0.9em; }
 figcaption { text-align: center; font-size: 0.9em; margin-top: 0.2em; }
-.noimage { width: 256px; height: 256px; border: 1px dashed #999; display: flex; align-items: center; justify-content: center; color: #777; }
+.noimage { aspect-ratio: 1; border: 1px dashed #999; display: flex; align-items: center; justify-content: center; color: #777; }
+table.numbers { margin-top: 0.6em; }
 .legend span.swatch { display: inline-block; width: 1em; height: 1em; border: 1px solid #777; vertical-align: middle; }
 )";
 
-void appendFigure(std::string &html, const std::string &path, const std::string &caption)
+std::string style()
+{
+    std::string css = kStyle;
+    const std::string placeholder = "JAPANESE_FONTS";
+    css.replace(css.find(placeholder), placeholder.size(), kJapaneseFonts);
+    return css;
+}
+
+void appendFigure(std::string &html, const std::string &path, const std::string &caption, const ZoomRegion &zoom)
 {
     html += "<figure>";
-    if (path.empty())
+    if (path.empty()) {
         html += "<div class=\"noimage\">" + bilingual("no image", "画像なし") + "</div>";
-    else
-        html += "<img src=\"" + htmlEscape(urlPath(path)) + "\" alt=\"" + htmlEscape(path) + "\">";
+    } else {
+        html += "<div class=\"frame\"><img class=\"full\" src=\"" + htmlEscape(urlPath(path)) + "\" alt=\"" +
+                htmlEscape(path) + "\">";
+        if (zoom.valid())
+            html += "<div class=\"mark\" style=\"left:" + cssPercent(zoom.m_X, zoom.m_ImageWidth) +
+                    ";top:" + cssPercent(zoom.m_Y, zoom.m_ImageHeight) +
+                    ";width:" + cssPercent(zoom.m_Width, zoom.m_ImageWidth) +
+                    ";height:" + cssPercent(zoom.m_Height, zoom.m_ImageHeight) + "\"></div>";
+        html += "</div>";
+    }
     html += "<figcaption>" + caption + "</figcaption></figure>\n";
+}
+
+// The zoom's square of one image: the whole image scaled so that the region fills the box.
+void appendZoom(std::string &html, const std::string &path, const ZoomRegion &zoom)
+{
+    html += "<div class=\"zoom\" style=\"aspect-ratio:" + std::to_string(zoom.m_Width) + "/" +
+            std::to_string(zoom.m_Height) + "\">";
+    if (!path.empty())
+        html += "<img src=\"" + htmlEscape(urlPath(path)) + "\" alt=\"\" style=\"width:" +
+                cssPercent(zoom.m_ImageWidth, zoom.m_Width) + ";left:-" + cssPercent(zoom.m_X, zoom.m_Width) +
+                ";top:-" + cssPercent(zoom.m_Y, zoom.m_Height) + "\">";
+    html += "</div>\n";
+}
+
+struct SuiteTally
+{
+    std::string m_Name;
+    int m_Passed = 0, m_Failed = 0, m_Other = 0;
+    double m_Score = 0, m_MaxScore = 0;
+};
+
+// The suites in the order their first test comes.
+std::vector<SuiteTally> suites(const std::vector<ReportTestRow> &tests)
+{
+    std::vector<SuiteTally> out;
+    for (const ReportTestRow &t : tests) {
+        const std::string name = suiteOf(t.m_Name);
+        auto it = std::find_if(out.begin(), out.end(), [&](const SuiteTally &s) { return s.m_Name == name; });
+        if (it == out.end())
+            it = out.insert(out.end(), SuiteTally{name});
+        const std::string c = statusClass(t.m_Status);
+        (c == "pass" || c == "warn" ? it->m_Passed : c == "fail" ? it->m_Failed : it->m_Other)++;
+        it->m_Score += t.m_Score;
+        it->m_MaxScore += t.m_MaxScore;
+    }
+    return out;
+}
+
+void appendSummary(std::string &html, const std::vector<SuiteTally> &all)
+{
+    html += "<h2>" + bilingual("Summary", "概要") + "</h2>\n<table class=\"suites\">\n<tr><th>" +
+            bilingual("Suite", "スイート") + "</th><th class=\"num\">" + bilingual("Tests", "テスト数") +
+            "</th><th class=\"num\">" + bilingual("Passed", "成功") + "</th><th class=\"num\">" +
+            bilingual("Failed", "失敗") + "</th><th class=\"num\">" + bilingual("Score", "得点") + "</th></tr>\n";
+    for (const SuiteTally &s : all) {
+        if (s.m_Passed + s.m_Failed == 0)
+            continue; // only information, nothing graded
+        html += "<tr><td><a href=\"#" + anchor("suite-", s.m_Name) + "\">" + htmlEscape(s.m_Name) +
+                "</a></td><td class=\"num\">" + std::to_string(s.m_Passed + s.m_Failed) +
+                "</td><td class=\"num pass\">" + std::to_string(s.m_Passed) + "</td><td class=\"num" +
+                (s.m_Failed > 0 ? " fail" : "") + "\">" + std::to_string(s.m_Failed) + "</td><td class=\"num\">" +
+                number(s.m_Score) + " / " + number(s.m_MaxScore) + "</td></tr>\n";
+    }
+    html += "</table>\n";
+}
+
+void appendTest(std::string &html, const ReportTestRow &t, const std::string &suite)
+{
+    const std::string c = statusClass(t.m_Status);
+    const bool inSuite = t.m_Name.size() > suite.size() && t.m_Name.compare(0, suite.size() + 1, suite + "/") == 0;
+    html += "<details class=\"test is-" + c + "\"" + (c == "fail" ? " open" : "") + "><summary><span class=\"name\">" +
+            htmlEscape(inSuite ? t.m_Name.substr(suite.size() + 1) : t.m_Name) + "</span><span class=\"status " +
+            c + "\">" + htmlEscape(oneLine(t.m_Status)) + "</span><span class=\"score\">";
+    if (t.m_MaxScore > 0 || t.m_Score != 0)
+        html += number(t.m_Score) + " / " + number(t.m_MaxScore);
+    html += "</span></summary>";
+    const std::string text = withoutAssertionText(t.m_Output);
+    if (text.empty())
+        html += "<p class=\"nooutput\">" + bilingual("No output.", "出力はありません。") + "</p>";
+    else
+        html += "<pre class=\"feedback\">" + htmlEscape(truncated(text, kMaxOutputBytes)) + "</pre>";
+    html += "</details>\n";
 }
 
 void appendTests(std::string &html, const std::vector<ReportTestRow> &tests)
@@ -161,17 +308,16 @@ void appendTests(std::string &html, const std::vector<ReportTestRow> &tests)
         html += "<p>" + bilingual("No tests.", "テストはありません。") + "</p>\n";
         return;
     }
-    html += "<table>\n<tr><th>" + bilingual("Test", "テスト") + "</th><th>" + bilingual("Score", "得点") +
-            "</th><th>" + bilingual("Status", "結果") + "</th><th>" + bilingual("Output", "出力") + "</th></tr>\n";
-    for (const ReportTestRow &t : tests) {
-        html += "<tr><td>" + htmlEscape(t.m_Name) + "</td><td class=\"num\">" + number(t.m_Score) + " / " +
-                number(t.m_MaxScore) + "</td><td class=\"" + statusClass(t.m_Status) + "\">" +
-                htmlEscape(t.m_Status) + "</td><td>";
-        if (!t.m_Output.empty())
-            html += "<pre>" + htmlEscape(truncated(t.m_Output, kMaxOutputBytes)) + "</pre>";
-        html += "</td></tr>\n";
+    for (const SuiteTally &s : suites(tests)) {
+        html += "<section class=\"suite\" id=\"" + anchor("suite-", s.m_Name) + "\">\n<h3>" + htmlEscape(s.m_Name);
+        if (s.m_MaxScore > 0)
+            html += " — " + number(s.m_Score) + " / " + number(s.m_MaxScore);
+        html += "</h3>\n";
+        for (const ReportTestRow &t : tests)
+            if (suiteOf(t.m_Name) == s.m_Name)
+                appendTest(html, t, s.m_Name);
+        html += "</section>\n";
     }
-    html += "</table>\n";
 }
 
 void appendImages(std::string &html, const std::vector<ReportImageRow> &images)
@@ -190,28 +336,65 @@ void appendImages(std::string &html, const std::vector<ReportImageRow> &images)
             " &nbsp; <span class=\"swatch\" style=\"background:#606060\"></span> " +
             bilingual("forgiven silhouette pixel", "許容した輪郭の画素") + "</p>\n";
     for (const ReportImageRow &img : images) {
-        html += "<section class=\"scene\">\n<h3>" + htmlEscape(img.m_Scene) + " — <span class=\"" +
-                statusClass(img.m_Verdict) + "\">" + htmlEscape(img.m_Verdict) + "</span></h3>\n";
+        const ZoomRegion &zoom = img.m_Zoom;
+        html += "<section class=\"scene\" id=\"" + anchor("scene-", img.m_Scene) + "\">\n<h3>" +
+                htmlEscape(img.m_Scene) + " — <span class=\"" + statusClass(img.m_Verdict) + "\">" +
+                htmlEscape(oneLine(img.m_Verdict)) + "</span></h3>\n";
         html += "<div class=\"images\">\n";
-        appendFigure(html, img.m_RefPng, bilingual("Reference", "参照画像"));
-        appendFigure(html, img.m_TestPng, bilingual("Submission", "提出された画像"));
-        appendFigure(html, img.m_DiffPng, bilingual("Difference", "差分"));
-        html += "</div>\n<table>\n";
-        html += "<tr><th>" + bilingual("Failing pixels", "不一致の画素") + "</th><td class=\"num\">" +
-                percent(img.m_FailingPercent) + "</td></tr>\n";
-        html += "<tr><th>" + bilingual("Forgiven pixels", "許容した画素") + "</th><td class=\"num\">" +
-                std::to_string(img.m_ForgivenPixels) + "</td></tr>\n";
-        html += "<tr><th>" + bilingual("Max error", "最大誤差") + "</th><td class=\"num\">" +
-                number(img.m_MaxError * 100) + " %</td></tr>\n";
-        html += "<tr><th>" + bilingual("Verdict", "判定") + "</th><td class=\"" + statusClass(img.m_Verdict) +
-                "\">" + htmlEscape(img.m_Verdict) + "</td></tr>\n";
-        html += "<tr><th>" + bilingual("Score", "得点") + "</th><td class=\"num\">" + number(img.m_Score) +
-                " / " + number(img.m_MaxScore) + "</td></tr>\n";
+        appendFigure(html, img.m_RefPng, bilingual("Reference", "参照画像"), zoom);
+        appendFigure(html, img.m_TestPng, bilingual("Submission", "提出された画像"), zoom);
+        appendFigure(html, img.m_DiffPng, bilingual("Difference", "差分"), zoom);
+        html += "</div>\n";
+        if (zoom.valid()) {
+            const std::string where = std::to_string(zoom.m_Width) + "×" + std::to_string(zoom.m_Height) + " px (" +
+                                      std::to_string(zoom.m_X) + ", " + std::to_string(zoom.m_Y) + ")";
+            html += "<p class=\"zoomnote\">" + std::string("Enlarged: the ") + where +
+                    " with the most difference, framed above / <span lang=\"ja\">拡大: 差が最も大きい " + where +
+                    " の領域 (上の枠)</span></p>\n<div class=\"zooms\">\n";
+            for (const std::string *path : {&img.m_RefPng, &img.m_TestPng, &img.m_DiffPng})
+                appendZoom(html, *path, zoom);
+            html += "</div>\n";
+        }
+        html += "<table class=\"numbers\">\n<tr><th>" + bilingual("Failing pixels", "不一致の画素") + "</th><th>" +
+                bilingual("Forgiven pixels", "許容した画素") + "</th><th>" + bilingual("Max error", "最大誤差") +
+                "</th><th>" + bilingual("Verdict", "判定") + "</th><th>" + bilingual("Score", "得点") + "</th></tr>\n";
+        html += "<tr><td class=\"num\">" + percent(img.m_FailingPercent) + "</td><td class=\"num\">" +
+                std::to_string(img.m_ForgivenPixels) + "</td><td class=\"num\">" + number(img.m_MaxError * 100) +
+                " %</td><td class=\"" + statusClass(img.m_Verdict) + "\">" + htmlEscape(oneLine(img.m_Verdict)) +
+                "</td><td class=\"num\">" + number(img.m_Score) + " / " + number(img.m_MaxScore) + "</td></tr>\n";
         html += "</table>\n";
         if (!img.m_Message.empty())
-            html += "<pre>" + htmlEscape(truncated(img.m_Message, kMaxOutputBytes)) + "</pre>\n";
+            html += "<pre class=\"feedback\">" + htmlEscape(truncated(img.m_Message, kMaxOutputBytes)) + "</pre>\n";
         html += "</section>\n";
     }
+}
+
+// The lines GoogleTest writes for a failed assertion, before the message given with <<.
+// Returns how many lines from `first` belong to one such block (0: none starts there).
+size_t assertionLines(const std::vector<std::string> &lines, size_t first)
+{
+    const std::string &head = lines[first];
+    size_t n = 1;
+    const auto indented = [&](size_t i) { return i < lines.size() && startsWith(lines[i], "  "); };
+    if (head == "Failed")
+        return 1;
+    if (head == "Expected equality of these values:" || startsWith(head, "Expected: ") ||
+        startsWith(head, "Value of: ")) {
+        while (first + n < lines.size() &&
+               (indented(first + n) || startsWith(lines[first + n], "Expected: ") ||
+                startsWith(lines[first + n], "Which is: ")))
+            n++;
+        return n;
+    }
+    if (startsWith(head, "The difference between ") && head.find(", where") != std::string::npos) {
+        while (first + n < lines.size()) {
+            const std::string &line = lines[first + n++];
+            if (line.find(" evaluates to ") != std::string::npos && !line.empty() && line.back() == '.')
+                break;
+        }
+        return n;
+    }
+    return 0;
 }
 
 } // namespace
@@ -265,13 +448,38 @@ std::string htmlEscape(const std::string &text)
     return out;
 }
 
+const char *const kJapaneseFonts = "\"Hiragino Sans\", \"Hiragino Kaku Gothic ProN\", \"Yu Gothic UI\", "
+                                   "\"Yu Gothic\", YuGothic, Meiryo, \"Noto Sans CJK JP\", \"Noto Sans JP\", "
+                                   "\"IPAexGothic\", \"IPAGothic\"";
+
+std::string withoutAssertionText(const std::string &output)
+{
+    std::vector<std::string> lines;
+    std::istringstream in(output);
+    for (std::string line; std::getline(in, line);)
+        lines.push_back(line);
+    std::string kept;
+    for (size_t i = 0; i < lines.size();) {
+        const size_t n = assertionLines(lines, i);
+        if (n > 0)
+            i += n;
+        else
+            kept += lines[i++] + "\n";
+    }
+    if (kept.find_first_not_of(" \n") == std::string::npos)
+        return output;
+    if (!output.empty() && output.back() != '\n')
+        kept.pop_back();
+    return kept;
+}
+
 std::string renderHtmlReport(const ReportData &data)
 {
     std::string html;
     html += "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n";
     html += "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n";
     html += "<title>Grading report / 採点レポート: " + htmlEscape(data.m_Submission) + "</title>\n";
-    html += "<style>" + std::string(kStyle) + "</style>\n</head>\n<body>\n";
+    html += "<style>" + style() + "</style>\n</head>\n<body>\n";
     html += "<h1>" + bilingual("Grading report", "採点レポート") + "</h1>\n";
     html += "<p class=\"summary\">" + bilingual("Submission", "提出物") + ": <b>" + htmlEscape(data.m_Submission) +
             "</b> &nbsp; " + bilingual("Score", "得点") + ": <b>" + number(data.m_Score) + " / " +
@@ -279,6 +487,7 @@ std::string renderHtmlReport(const ReportData &data)
     if (!data.m_Sandbox.empty())
         html += "<p class=\"sandbox\">" + bilingual("Sandbox", "サンドボックス") + ": " +
                 htmlEscape(data.m_Sandbox) + "</p>\n";
+    appendSummary(html, suites(data.m_Tests));
     appendTests(html, data.m_Tests);
     appendImages(html, data.m_Images);
     html += "</body>\n</html>\n";
@@ -287,7 +496,16 @@ std::string renderHtmlReport(const ReportData &data)
 
 void writeHtmlReport(const std::string &path, const ReportData &data)
 {
+    ReportData filled = data;
+    const size_t slash = path.find_last_of("/\\");
+    const std::string folder = slash == std::string::npos ? "" : path.substr(0, slash + 1);
+    for (ReportImageRow &img : filled.m_Images) {
+        RgbImage heatMap;
+        std::string ignored; // no heat map to read: no zoom, the rest of the report stands
+        if (!img.m_Zoom.valid() && !img.m_DiffPng.empty() && loadImage(folder + img.m_DiffPng, heatMap, ignored))
+            img.m_Zoom = worstRegion(heatMap, zoomSide(heatMap.w, heatMap.h));
+    }
     std::string error;
-    if (!writeTextFileAtomically(path, renderHtmlReport(data), error))
+    if (!writeTextFileAtomically(path, renderHtmlReport(filled), error))
         throw std::runtime_error(error);
 }

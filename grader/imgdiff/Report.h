@@ -1,10 +1,17 @@
-// The grader's HTML report: one self-contained file with the tests' results and, per
-// grading scene, the reference, the submission's image and the difference heat map side by
-// side with their numbers. Headings are in English with Japanese alongside.
+// The grader's HTML report: one self-contained file that reads like a test report at
+// 1280 px: a summary table with a row per suite; then per suite one row per test (name,
+// status, score) with its feedback full-width under it, open for a failure and folded for
+// a pass; then per grading scene the reference, the submission's image and the
+// difference heat map side by side on one row, with the region of the most difference
+// enlarged under them. Headings are in English with Japanese alongside; the fonts named
+// first cover Japanese on Windows, macOS and Linux (kJapaneseFonts).
+// grader/imgdiff/report_in_browser.cmake checks the layout in headless Chromium.
 #pragma once
 
 #include <string>
 #include <vector>
+
+#include "ZoomRegion.h"
 
 struct ReportTestRow
 {
@@ -30,6 +37,8 @@ struct ReportImageRow
     double m_Score = 0;
     double m_MaxScore = 0;
     std::string m_Message; // optional: one more line, e.g. why there is no image
+    // The region shown enlarged; when invalid, writeHtmlReport finds it in m_DiffPng.
+    ZoomRegion m_Zoom;
 };
 
 struct ReportData
@@ -47,9 +56,23 @@ struct ReportData
 // tab, newline and carriage return become U+FFFD.
 std::string htmlEscape(const std::string &text);
 
+// The CSS font-family list of the report's text, ahead of sans-serif: fonts with Japanese
+// glyphs on Windows (Yu Gothic, Meiryo), macOS (Hiragino) and Linux (Noto Sans CJK JP,
+// IPAexGothic).
+extern const char *const kJapaneseFonts;
+
+// Feedback in our own words: GoogleTest's assertion text ("Expected equality of these
+// values:", "Which is: 64", "Value of: ...", "Expected: (a) > (b), actual: ...", "The
+// difference between ...", a lone "Failed") is dropped wherever a line starts such a
+// block (our own messages never start a line so); the message that follows stays. Text that is nothing but such lines
+// is kept as it is.
+std::string withoutAssertionText(const std::string &output);
+
 // The whole report as one HTML document.
 std::string renderHtmlReport(const ReportData &data);
 
-// Writes renderHtmlReport(data) to path atomically (temporary file, then rename).
+// Writes renderHtmlReport(data) to path atomically (temporary file, then rename); an
+// image row with a difference image and no valid m_Zoom gets the worstRegion of that
+// image (its path relative to the report's folder).
 // Throws std::runtime_error when it cannot.
 void writeHtmlReport(const std::string &path, const ReportData &data);

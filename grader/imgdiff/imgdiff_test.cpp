@@ -1100,3 +1100,110 @@ TEST(HtmlReport, WritesAtomically)
     EXPECT_THROW(writeHtmlReport(dir.path("no/such/dir/report.html"), sampleReport()), std::runtime_error);
     EXPECT_EQ(dir.fileCount(), 1u);
 }
+
+TEST(HtmlReport, OneRowPerTestUnderASummaryPerSuite)
+{
+    ReportData d = sampleReport();
+    d.m_Tests = {{"hidden_mesh_hit/nearest", 2, 2, "passed", "fine"},
+                 {"hidden_mesh_hit/tmin", 0, 2, "failed", "Pass tmin on."},
+                 {"image/mesh_test", 6, 6, "passed", ""},
+                 {"limits", 0, 0, "info", "20 x the reference"}};
+    const std::string html = renderHtmlReport(d);
+    // The summary: one row per graded suite, linked to its tests; "limits" only informs.
+    const size_t summary = html.find("<table class=\"suites\">");
+    ASSERT_NE(summary, std::string::npos);
+    const std::string table = html.substr(summary, html.find("</table>", summary) - summary);
+    EXPECT_NE(table.find("href=\"#suite-hidden_mesh_hit\">hidden_mesh_hit</a></td><td class=\"num\">2</td>"
+                         "<td class=\"num pass\">1</td><td class=\"num fail\">1</td><td class=\"num\">2 / 4</td>"),
+              std::string::npos)
+        << table;
+    EXPECT_NE(table.find("#suite-image"), std::string::npos);
+    EXPECT_EQ(table.find("limits"), std::string::npos);
+    // A failure is open, a pass folded; the feedback sits under the test's row.
+    EXPECT_NE(html.find("<details class=\"test is-fail\" open><summary><span class=\"name\">tmin</span>"),
+              std::string::npos);
+    EXPECT_NE(html.find("<details class=\"test is-pass\"><summary><span class=\"name\">nearest</span>"),
+              std::string::npos);
+    EXPECT_NE(html.find("</summary><pre class=\"feedback\">Pass tmin on.</pre></details>"), std::string::npos);
+    EXPECT_NE(html.find("<details class=\"test is-other\"><summary><span class=\"name\">limits</span>"),
+              std::string::npos);
+    EXPECT_LT(html.find("id=\"suite-hidden_mesh_hit\""), html.find("id=\"suite-image\""));
+}
+
+TEST(HtmlReport, NamesJapaneseFontsOfEveryPlatformBeforeSansSerif)
+{
+    const std::string html = renderHtmlReport(sampleReport());
+    for (const char *font : {"\"Yu Gothic\"", "Meiryo", "\"Hiragino Sans\"", "\"Hiragino Kaku Gothic ProN\"",
+                             "\"Noto Sans CJK JP\"", "\"IPAexGothic\""})
+        EXPECT_NE(std::string(kJapaneseFonts).find(font), std::string::npos) << font;
+    EXPECT_NE(html.find(std::string("--ja: ") + kJapaneseFonts + ";"), std::string::npos);
+    EXPECT_NE(html.find("var(--ja), sans-serif"), std::string::npos);
+}
+
+TEST(HtmlReport, FeedbackKeepsOnlyOurOwnWords)
+{
+    EXPECT_EQ(withoutAssertionText("Expected equality of these values:\n  bad\n    Which is: 64\n  0\n"
+                                   "3 of 8 normals are not of length 1.\n"),
+              "3 of 8 normals are not of length 1.\n");
+    EXPECT_EQ(withoutAssertionText("Value of: ok\n  Actual: false\nExpected: true\nNo hit.\n"
+                                   "Expected: (blocked) > (400), actual: 3 vs 400\nToo few.\n"),
+              "No hit.\nToo few.\n");
+    EXPECT_EQ(withoutAssertionText("The difference between a and b is 1, which exceeds tol, where\n"
+                                   "a evaluates to 1,\nb evaluates to 2, and\ntol evaluates to 0.5.\nOff by one."),
+              "Off by one.");
+    // Our own lines, indented ones included, stay; text that is only GoogleTest's stays too.
+    EXPECT_EQ(withoutAssertionText("Triangle::hit:\n  Expected a hit at t = 2; got false.\n"),
+              "Triangle::hit:\n  Expected a hit at t = 2; got false.\n");
+    EXPECT_EQ(withoutAssertionText("Failed\n"), "Failed\n");
+    ReportData d = sampleReport();
+    d.m_Tests[1].m_Output = "Expected equality of these values:\n  bad\n    Which is: 64\n  0\nNormalise the sum.";
+    const std::string html = renderHtmlReport(d);
+    EXPECT_EQ(html.find("Which is"), std::string::npos);
+    EXPECT_NE(html.find("<pre class=\"feedback\">Normalise the sum.</pre>"), std::string::npos);
+}
+
+TEST(HtmlReport, ZoomsOnTheRegionWithTheMostDifference)
+{
+    RgbImage heat;
+    heat.w = 200;
+    heat.h = 100;
+    heat.rgb.assign(3 * 200 * 100, 0);
+    const auto paint = [&](int x, int y, Rgb8 c) {
+        unsigned char *p = &heat.rgb[3 * (size_t(y) * heat.w + x)];
+        p[0] = c.r, p[1] = c.g, p[2] = c.b;
+    };
+    EXPECT_FALSE(worstRegion(heat, 16).valid()); // nothing differs
+    for (int y = 0; y < 100; y++)
+        paint(5, y, kForgivenColour); // forgiven pixels count for nothing
+    EXPECT_FALSE(worstRegion(heat, 16).valid());
+    paint(20, 20, heatMapColour(1.0)); // one red pixel ...
+    for (int y = 60; y < 70; y++)      // ... against a patch of 100 blue ones
+        for (int x = 150; x < 160; x++)
+            paint(x, y, heatMapColour(0.11));
+    EXPECT_NEAR(differenceOfHeatColour(heatMapColour(0.11)), 0.11, 0.002);
+    EXPECT_EQ(differenceOfHeatColour(kForgivenColour), 0);
+    const ZoomRegion z = worstRegion(heat, 16);
+    ASSERT_TRUE(z.valid());
+    EXPECT_EQ(z.m_Width, 16);
+    EXPECT_EQ(z.m_ImageWidth, 200);
+    EXPECT_TRUE(z.m_X <= 150 && z.m_X + 16 >= 160 && z.m_Y <= 60 && z.m_Y + 16 >= 70) << z.m_X << "," << z.m_Y;
+    EXPECT_EQ(zoomSide(512, 512), 64);
+    EXPECT_EQ(zoomSide(100, 40), 16);
+
+    // writeHtmlReport finds it in the difference image and frames it on all three images.
+    TempDir dir;
+    std::string error;
+    ASSERT_TRUE(writePngAtomically(dir.path("diff.png"), heat, error)) << error;
+    ReportData d = sampleReport();
+    d.m_Images[0].m_DiffPng = "diff.png";
+    writeHtmlReport(dir.path("report.html"), d);
+    const std::string html = readFile(dir.path("report.html"));
+    EXPECT_NE(html.find("class=\"zooms\""), std::string::npos);
+    EXPECT_NE(html.find("aspect-ratio:16/16"), std::string::npos);
+    EXPECT_NE(html.find("style=\"width:1250.0000%;left:-"), std::string::npos) << "200 px shown through 16";
+    size_t marks = 0;
+    for (size_t at = html.find("class=\"mark\""); at != std::string::npos; at = html.find("class=\"mark\"", at + 1))
+        marks++;
+    EXPECT_EQ(marks, 3u);
+    EXPECT_EQ(renderHtmlReport(sampleReport()).find("class=\"zooms\""), std::string::npos);
+}
