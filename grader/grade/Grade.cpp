@@ -45,6 +45,29 @@ struct TestResult
     std::string m_Visibility = "visible";
 };
 
+// GoogleTest's JSON report writes each byte over 0x7F of a UTF-8 message as a "\u00XX"
+// of its own, so the parsed text is the message's bytes read as Latin-1: gives the bytes
+// back (text that is not such, or whose bytes are not UTF-8, stays as it is).
+std::string utf8FromGtestJson(const std::string &text)
+{
+    std::string bytes;
+    for (size_t i = 0; i < text.size(); i++) {
+        const unsigned char c = static_cast<unsigned char>(text[i]);
+        if (c < 0x80)
+            bytes += char(c);
+        else if ((c == 0xC2 || c == 0xC3) && i + 1 < text.size())
+            bytes += char(((c & 0x03) << 6) | (static_cast<unsigned char>(text[++i]) & 0x3F));
+        else
+            return text; // beyond U+00FF: not GoogleTest's escaping
+    }
+    try {
+        (void)json(bytes).dump(); // throws on bytes that are not UTF-8
+    } catch (const json::exception &) {
+        return text;
+    }
+    return bytes;
+}
+
 // The file appears complete or not at all (see AtomicWrite.h); failing is a grader error.
 void writeAtomically(const fs::path &path, const std::string &text)
 {
@@ -268,7 +291,7 @@ TestResult Grading::runHiddenTest(const std::string &suite, const std::string &t
         t.m_Passed = !tc.contains("failures");
         if (tc.contains("failures"))
             for (const json &f : tc["failures"]) {
-                std::string msg = f.value("failure", "");
+                std::string msg = utf8FromGtestJson(f.value("failure", ""));
                 // GoogleTest puts "file:line\n" first: the student needs only the message.
                 const size_t nl = msg.find('\n');
                 if (nl != std::string::npos && msg.substr(0, nl).find(".cpp:") != std::string::npos)
