@@ -87,6 +87,13 @@ SandboxLimits sandboxLimitsFor(const JobLimit &limit, SandboxLimits base)
     base.m_WallSeconds = limit.m_Wall;
     base.m_CpuSeconds = limit.m_Cpu;
     base.m_MemoryBytes = p.m_MemoryBytes;
+#if defined(__SANITIZE_ADDRESS__)
+    // A sanitizer build compiles the submission with AddressSanitizer too, whose run-time
+    // reserves terabytes of address space, which RLIMIT_AS refuses: its programs run
+    // without a memory limit (the compiler keeps its own).
+    if (std::string(p.m_Name).rfind("build", 0) != 0)
+        base.m_MemoryBytes = 0;
+#endif
     return base;
 }
 
