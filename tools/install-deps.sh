@@ -28,8 +28,9 @@ case "${1:-}" in
     *)         if [ -d "$here/third_party" ]; then
                    PACKAGES=""
                else
+                   # chromium and a Japanese font: the report's check in a real browser
                    PACKAGES="cmake make g++ pkg-config libgtest-dev libglm-dev libstb-dev libfast-float-dev
-                             nlohmann-json3-dev bubblewrap tar"
+                             nlohmann-json3-dev bubblewrap tar chromium fonts-noto-cjk"
                fi ;;
 esac
 

@@ -29,3 +29,20 @@ add_executable(raylab_check check_main.cpp)
 # raylab_framework for core/Platform (starting the raytracer, UTF-8 arguments).
 target_link_libraries(raylab_check PRIVATE raylab_imgdiff raylab_framework)
 target_compile_options(raylab_check PRIVATE ${RAYLAB_WARNINGS})
+
+# The report in headless Chromium at 1280 px (report_in_browser.cmake): a graded mutant's
+# report must show feedback full-width, each scene's images on one row and Japanese in a
+# font that has it; and the check must reject a page laid out wrongly on all three counts.
+# Skipped where Chromium is not installed.
+if(RAYLAB_HAVE_SOLUTION AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/report_in_browser.cmake)
+  add_test(NAME grader.report_in_browser
+           COMMAND ${CMAKE_COMMAND} -DSOURCE=${CMAKE_SOURCE_DIR} -DGRADE=$<TARGET_FILE:raylab_grade>
+                   -DWORK=${CMAKE_BINARY_DIR}/report-in-browser-test -P ${CMAKE_CURRENT_SOURCE_DIR}/report_in_browser.cmake)
+  add_test(NAME grader.report_in_browser_rejects_a_bad_layout
+           COMMAND ${CMAKE_COMMAND} -DSOURCE=${CMAKE_SOURCE_DIR} -DPAGE=${CMAKE_CURRENT_SOURCE_DIR}/report_in_browser_bad.html
+                   -DEXPECT=fail -DWORK=${CMAKE_BINARY_DIR}/report-in-browser-bad-test
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/report_in_browser.cmake)
+  set_tests_properties(grader.report_in_browser grader.report_in_browser_rejects_a_bad_layout
+                       PROPERTIES SKIP_REGULAR_EXPRESSION "SKIP: Chromium is not installed")
+  set_tests_properties(grader.report_in_browser PROPERTIES TIMEOUT 900)
+endif()
