@@ -24,7 +24,8 @@ cp -R student scenes models bench "$dest/"
 cp docs/performance.md "$dest/docs/"
 [ -d tests/malformed ] && mkdir -p "$dest/tests" && cp -R tests/malformed "$dest/tests/"
 cp -R grader/imgdiff "$dest/grader/"
-rm "$dest/grader/imgdiff/imgdiff_test.cpp" # the grader's own test
+# The grader's own tests (they run only where the solution is).
+(cd "$dest/grader/imgdiff" && rm imgdiff_test.cpp report_in_browser.cmake report_check.js report_in_browser_bad.html)
 find "$dest" -name '__pycache__' -prune -exec rm -rf {} +
 
 mkdir -p "$(dirname "$out")"
