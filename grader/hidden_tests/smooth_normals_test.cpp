@@ -301,7 +301,8 @@ TEST(hidden_smooth_normals, normals_are_of_unit_length_at_any_scale)
                 first = say("vertex " + std::to_string(v) + " has the normal " + str(got[v]) + " of length " + num(l),
                             "頂点 " + std::to_string(v) + " の法線が " + str(got[v]) + " で、長さが " + num(l));
         }
-        EXPECT_EQ(bad, 0) << say("MeshLoader::computeSmoothNormals on " + what + ": " + std::to_string(bad) + " of " +
+        if (bad > 0)
+            ADD_FAILURE() << say("MeshLoader::computeSmoothNormals on " + what + ": " + std::to_string(bad) + " of " +
                                      std::to_string(got.size()) + " normals are not of length 1; for example " + first +
                                      ". Normalise each vertex's sum (divide it by its length).",
                                  "MeshLoader::computeSmoothNormals: " + what + "。" + std::to_string(got.size()) +
@@ -455,7 +456,8 @@ TEST(hidden_smooth_normals, closed_spheres_match_the_analytic_normals)
                             "頂点 " + std::to_string(v) + " (" + str(m.m_Verts[v]) + ") の結果は " + str(got[v]) +
                                 " ですが、中心から外へ向かう方向は " + str(analytic[v]) + " です");
         }
-        EXPECT_EQ(bad, 0) << say("MeshLoader::computeSmoothNormals on " + what + ": on a sphere every vertex normal "
+        if (bad > 0)
+            ADD_FAILURE() << say("MeshLoader::computeSmoothNormals on " + what + ": on a sphere every vertex normal "
                                  "should be a unit vector pointing away from the centre (within " + num(maxDegrees) +
                                  " degrees); " + std::to_string(bad) + " of " + std::to_string(got.size()) +
                                  " are not. For example " + first + ".",
