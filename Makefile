@@ -10,6 +10,7 @@
 #   make handout          dist/raylab-handout.tar.gz for students
 #   make gradescope       dist/raylab-gradescope.zip (Gradescope autograder)
 #   make bench            benchmarks (docs/performance.md)
+#   make bench-grade      the phases of grading one submission, timed (docs/grader-performance.md)
 #   make test-sanitize    every test in an ASan + UBSan build
 #   make test-platforms   the handout built and tested with mingw-w64 + wine (Windows),
 #                         clang + libc++ (as on macOS) and g++-11 (Ubuntu 22.04)
@@ -25,7 +26,7 @@ BIN   := $(BUILD)/bin
 FUZZ_SECONDS ?= 60
 
 .PHONY: all deps build render test check grade grade-class references handout gradescope \
-        bench test-sanitize test-platforms fuzz clean
+        bench bench-grade test-sanitize test-platforms fuzz clean
 
 all: build
 
@@ -71,6 +72,9 @@ bench: deps
 	cmake --preset release >/dev/null
 	cmake --build $(BUILD) -j $(JOBS) --target raylab_bench
 	$(BIN)/raylab_bench
+
+bench-grade: build
+	sh grader/bench_grade.sh $(BENCH_GRADE_ARGS) after=$(BIN)/raylab_grade
 
 test-sanitize: deps
 	cmake --preset sanitize >/dev/null
