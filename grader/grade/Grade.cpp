@@ -298,7 +298,7 @@ TestResult Grading::runHiddenTest(const std::string &suite, const std::string &t
                     msg = msg.substr(nl + 1);
                 if (msg.rfind("Failed\n", 0) == 0) // FAIL()'s own first line says nothing more
                     msg = msg.substr(7);
-                t.m_Output += msg + "\n";
+                t.m_Output += withoutAssertionText(msg) + "\n"; // only our own words
             }
     } catch (const std::exception &) {
         t.m_Passed = false;
