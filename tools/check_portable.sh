@@ -15,7 +15,7 @@ problem() { echo "portable: $*" >&2; problems=$((problems + 1)); }
 
 guarded=student/framework/core/Platform.cpp
 headers='unistd\.h|sys/[a-z_/]+\.h|fcntl\.h|spawn\.h|dirent\.h|pwd\.h|grp\.h|pthread\.h|dlfcn\.h|termios\.h|poll\.h|libgen\.h|strings\.h|netinet/[a-z_]+\.h|arpa/[a-z_]+\.h|windows\.h|winbase\.h|io\.h|direct\.h|process\.h|shellapi\.h'
-for dir in student grader/imgdiff bench; do
+found=$(for dir in student grader/imgdiff bench; do
     [ -d "$dir" ] || continue
     find "$dir" \( -name '*.cpp' -o -name '*.h' \) -type f | sort
 done | while IFS= read -r f; do
@@ -24,12 +24,11 @@ done | while IFS= read -r f; do
     [ "$f" = grader/imgdiff/imgdiff_test.cpp ] && continue
     grep -nE "^[[:space:]]*#[[:space:]]*include[[:space:]]*<($headers)>" "$f" |
         sed "s|^|portable: $f:|; s|\$| (an operating system's header: only $guarded may include one)|"
-done >"${TMPDIR:-/tmp}/portable.$$" || true
-if [ -s "${TMPDIR:-/tmp}/portable.$$" ]; then
-    cat "${TMPDIR:-/tmp}/portable.$$" >&2
-    problems=$((problems + $(wc -l <"${TMPDIR:-/tmp}/portable.$$")))
+done)
+if [ -n "$found" ]; then
+    echo "$found" >&2
+    problems=$((problems + $(echo "$found" | wc -l)))
 fi
-rm -f "${TMPDIR:-/tmp}/portable.$$"
 
 # version_le A B: true when dotted version A <= B.
 version_le() {

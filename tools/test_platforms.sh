@@ -28,6 +28,11 @@ jobs=$(nproc 2>/dev/null || echo 2)
 
 fail() { echo "platforms: $*" >&2; exit 1; }
 say() { echo "platforms: $*"; }
+# skipped <what is missing>: says so for this platform (the caller goes on to the next).
+skipped() {
+    say "$platform: skipped ($1 missing: sh tools/install-deps.sh platforms)"
+    summary="$summary\n  $platform: skipped"
+}
 
 tarball=$work/raylab-handout.tar.gz
 sh tools/make_handout.sh "$tarball" >/dev/null
@@ -40,8 +45,7 @@ for platform in $platforms; do
         mingw)
             wine=$(command -v wine64 || command -v wine || echo /usr/lib/wine/wine64)
             if ! command -v x86_64-w64-mingw32-g++-posix >/dev/null 2>&1 || [ ! -x "$wine" ]; then
-                say "$platform: skipped (x86_64-w64-mingw32-g++-posix or wine64 missing: sh tools/install-deps.sh platforms)"
-                summary="$summary\n  $platform: skipped"
+                skipped "x86_64-w64-mingw32-g++-posix or wine64"
                 continue
             fi
             configure="-DCMAKE_TOOLCHAIN_FILE=$lab/tools/platforms/mingw-w64.cmake -DRAYLAB_WINE=$wine"
@@ -51,8 +55,7 @@ for platform in $platforms; do
             ;;
         libcxx)
             if ! command -v clang++-14 >/dev/null 2>&1 || [ ! -f /usr/lib/llvm-14/include/c++/v1/vector ]; then
-                say "$platform: skipped (clang++-14 or libc++-14-dev missing: sh tools/install-deps.sh platforms)"
-                summary="$summary\n  $platform: skipped"
+                skipped "clang++-14 or libc++-14-dev"
                 continue
             fi
             configure="-DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_C_COMPILER=clang-14 -DCMAKE_EXE_LINKER_FLAGS=-stdlib=libc++"
@@ -62,8 +65,7 @@ for platform in $platforms; do
             ;;
         gcc11)
             if ! command -v g++-11 >/dev/null 2>&1; then
-                say "$platform: skipped (g++-11 missing: sh tools/install-deps.sh platforms)"
-                summary="$summary\n  $platform: skipped"
+                skipped "g++-11"
                 continue
             fi
             configure="-DCMAKE_CXX_COMPILER=g++-11 -DCMAKE_C_COMPILER=gcc-11"
@@ -71,8 +73,7 @@ for platform in $platforms; do
             ;;
         gradescope)
             if ! command -v g++-11 >/dev/null 2>&1; then
-                say "$platform: skipped (g++-11 missing: sh tools/install-deps.sh platforms)"
-                summary="$summary\n  $platform: skipped"
+                skipped "g++-11"
                 continue
             fi
             started=$(date +%s)
@@ -93,7 +94,6 @@ for platform in $platforms; do
 
     dir=$work/$platform
     rm -rf "$dir"
-    mkdir -p "$dir"
     # Unpacked under a folder with a Japanese name, like C:\Users\山田\ on Windows.
     mkdir -p "$dir/山田"
     tar -xzf "$tarball" -C "$dir/山田"

@@ -43,9 +43,11 @@ bool runCompiler(const std::string &job, std::vector<std::string> argv, const st
     spec.m_Limits.m_MaxFileBytes = size_t(256) << 20;
     spec.m_Limits.m_MaxOutputBytes = size_t(32) << 10;
     const SandboxResult r = run(job, spec);
-    if (r.m_Status == SandboxResult::Status::StartFailed && r.m_Error == kBudgetUsedUp) {
+    if (r.m_Error == kBudgetUsedUp) { // not started, or stopped at a limit the deadline cut
         result.m_OutOfTime = true;
-        result.m_Log += "[" + job + " was not run: " + kBudgetUsedUp + "]\n";
+        result.m_Log += r.m_Status == SandboxResult::Status::StartFailed
+                            ? "[" + job + " was not run: " + kBudgetUsedUp + "]\n"
+                            : r.m_Output + "\n[" + job + " was stopped: " + kBudgetUsedUp + "]\n";
         return false;
     }
     result.m_Log += r.m_Output;

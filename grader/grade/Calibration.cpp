@@ -12,7 +12,7 @@
 #include <sstream>
 #include <thread>
 
-#include "AtomicWrite.h"
+#include "core/AtomicWrite.h"
 #include "GraderConfig.h"
 #include "Rubric.h"
 

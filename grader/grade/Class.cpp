@@ -13,7 +13,7 @@
 #include <thread>
 #include <vector>
 
-#include "AtomicWrite.h"
+#include "core/AtomicWrite.h"
 #include "Calibration.h"
 #include "Isolation.h"
 #include "Submission.h"

@@ -15,7 +15,7 @@
 #include <stdexcept>
 #include <thread>
 
-#include "AtomicWrite.h"
+#include "core/AtomicWrite.h"
 #include "Build.h"
 #include "Calibration.h"
 #include "GraderConfig.h"
@@ -651,7 +651,12 @@ double Grading::run()
         (m_Work / "src").string(), (m_Work / "build").string(), (m_Work / "inputs").string(),
         [this](const std::string &job, SandboxSpec spec) {
             Schedule::Slot slot;
-            return runJob(job, std::move(spec), slot);
+            SandboxResult r = runJob(job, std::move(spec), slot);
+            // A compile killed at a limit the deadline shortened ran out of budget, as a
+            // render does (gradeImage).
+            if (slot.m_CutByDeadline && timeLimit(r.m_Status))
+                r.m_Error = kBudgetUsedUp;
+            return r;
         });
     build.m_Passed = b.m_Ok;
     build.m_Output += b.m_Ok ? say("Built.\n", "ビルドできました。\n")

@@ -3,11 +3,12 @@
 
 # The student handout carries this folder for raylab_check, without the tests.
 
-add_library(raylab_imgdiff STATIC ImageDiff.cpp ZoomRegion.cpp Report.cpp AtomicWrite.cpp)
+# Built on the framework: its core/ (Platform, AtomicWrite) and PNG encoding.
+add_library(raylab_imgdiff STATIC ImageDiff.cpp ZoomRegion.cpp Report.cpp)
 target_include_directories(raylab_imgdiff PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_features(raylab_imgdiff PUBLIC cxx_std_17)
 target_compile_options(raylab_imgdiff PRIVATE ${RAYLAB_WARNINGS})
-target_link_libraries(raylab_imgdiff PRIVATE raylab_stb)
+target_link_libraries(raylab_imgdiff PUBLIC raylab_framework)
 
 add_executable(imgdiff imgdiff_main.cpp)
 target_link_libraries(imgdiff PRIVATE raylab_imgdiff)
@@ -15,7 +16,7 @@ target_compile_options(imgdiff PRIVATE ${RAYLAB_WARNINGS})
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/imgdiff_test.cpp)
   add_executable(imgdiff_tests imgdiff_test.cpp)
-  target_link_libraries(imgdiff_tests PRIVATE raylab_imgdiff raylab_stb GTest::gtest GTest::gtest_main)
+  target_link_libraries(imgdiff_tests PRIVATE raylab_imgdiff GTest::gtest GTest::gtest_main)
   target_compile_options(imgdiff_tests PRIVATE ${RAYLAB_WARNINGS})
   # The command-line tests run the built imgdiff.
   target_compile_definitions(imgdiff_tests PRIVATE IMGDIFF_EXE="$<TARGET_FILE:imgdiff>")
@@ -26,8 +27,7 @@ endif()
 
 # raylab_check: the students' self-check (`make check`).
 add_executable(raylab_check check_main.cpp)
-# raylab_framework for core/Platform (starting the raytracer, UTF-8 arguments).
-target_link_libraries(raylab_check PRIVATE raylab_imgdiff raylab_framework)
+target_link_libraries(raylab_check PRIVATE raylab_imgdiff)
 target_compile_options(raylab_check PRIVATE ${RAYLAB_WARNINGS})
 
 # The report in headless Chromium at 1280 px (report_in_browser.cmake): a graded mutant's

@@ -11,10 +11,11 @@
 #include <fstream>
 #include <sstream>
 #include <stb_image.h>
-#include <stb_image_write.h>
 #include <system_error>
 
-#include "AtomicWrite.h"
+#include "core/AtomicWrite.h"
+#include "core/Platform.h"
+#include "render/Image.h"
 
 namespace fs = std::filesystem;
 
@@ -359,7 +360,7 @@ namespace {
 // Missing files and folders get the same words on every system.
 bool readFileBytes(const std::string &path, std::string &bytes, std::string &error)
 {
-    const fs::path file = fs::u8path(path);
+    const fs::path file = platform::pathFromUtf8(path);
     std::error_code ignored;
     const fs::file_status status = fs::status(file, ignored);
     if (status.type() == fs::file_type::not_found) {
@@ -373,7 +374,7 @@ bool readFileBytes(const std::string &path, std::string &bytes, std::string &err
     errno = 0;
     std::ifstream in(file, std::ios::binary);
     if (!in) {
-        error = "cannot read " + path + ": " + (errno != 0 ? std::strerror(errno) : "cannot open the file");
+        error = "cannot read " + path + ": " + (errno != 0 ? platform::errorText(errno) : "cannot open the file");
         return false;
     }
     std::ostringstream content;
@@ -384,14 +385,6 @@ bool readFileBytes(const std::string &path, std::string &bytes, std::string &err
     }
     bytes = content.str();
     return true;
-}
-
-// stb_image_write hands the encoded PNG over in pieces; they are collected here.
-void appendBytes(void *context, void *data, int size)
-{
-    auto *bytes = static_cast<std::vector<unsigned char> *>(context);
-    const auto *first = static_cast<const unsigned char *>(data);
-    bytes->insert(bytes->end(), first, first + size);
 }
 
 } // namespace
@@ -427,8 +420,8 @@ bool writePngAtomically(const std::string &path, const RgbImage &image, std::str
         return false;
     }
     // Encoded in memory and written by writeBytesToFile, which opens any file name.
-    std::vector<unsigned char> png;
-    if (!stbi_write_png_to_func(appendBytes, &png, image.w, image.h, 3, image.rgb.data(), image.w * 3)) {
+    const std::vector<unsigned char> png = encodePng(image.rgb.data(), image.w, image.h);
+    if (png.empty()) {
         error = "cannot write " + path + ": the image cannot be encoded as PNG";
         return false;
     }

@@ -7,7 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "AtomicWrite.h"
+#include "core/AtomicWrite.h"
 
 namespace {
 

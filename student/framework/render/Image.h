@@ -26,6 +26,10 @@ struct Image
     std::vector<unsigned char> toRgb8() const;
 };
 
+// An 8-bit RGB image (rgb: width * height * 3 bytes, row 0 at the top) encoded as PNG
+// in memory; empty when it cannot be encoded.
+std::vector<unsigned char> encodePng(const unsigned char *rgb, int width, int height);
+
 // Writes img as an 8-bit RGB PNG. The file appears complete or not at all: the data
 // goes to a temporary file beside path, renamed over path on success.
 // Throws std::runtime_error on failure.

@@ -9,7 +9,7 @@
 // it over path (replacing a file there, also on Windows). write returns false (and may set
 // error) when it could not write the file. On any failure the temporary file is removed,
 // path is left as it was, error says why, and the result is false. Paths are UTF-8; open
-// tmpPath with writeBytesToFile (or std::filesystem::u8path), never with a narrow fopen.
+// tmpPath with writeBytesToFile (or platform::openFile), never with a narrow fopen.
 bool writeFileAtomically(const std::string &path,
                          const std::function<bool(const std::string &tmpPath, std::string &error)> &write,
                          std::string &error);
