@@ -29,12 +29,29 @@ configure_file(GraderConfig.h.in ${CMAKE_CURRENT_BINARY_DIR}/GraderConfig.h.in2 
 file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/GraderConfig.h
      INPUT ${CMAKE_CURRENT_BINARY_DIR}/GraderConfig.h.in2)
 
-add_executable(raylab_grade grade_main.cpp Grade.cpp Class.cpp Build.cpp Submission.cpp
-                            Rubric.cpp TrustedRun.cpp Limits.cpp Calibration.cpp Isolation.cpp)
-target_include_directories(raylab_grade PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
+# The result model and a writer per platform (results/ResultWriters.h).
 raylab_find_nlohmann_json()
-target_link_libraries(raylab_grade PRIVATE raylab_sandbox raylab_probe_client raylab_imgdiff
+add_library(raylab_results STATIC results/ResultModel.cpp results/ResultWriters.cpp results/GradescopeWriter.cpp
+                                  results/PrairieLearnWriter.cpp results/AutolabWriter.cpp results/EmbeddedPng.cpp)
+target_include_directories(raylab_results PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(raylab_results PUBLIC raylab_imgdiff nlohmann_json::nlohmann_json)
+target_compile_options(raylab_results PRIVATE ${RAYLAB_WARNINGS})
+
+add_executable(raylab_grade grade_main.cpp Grade.cpp Class.cpp Build.cpp Submission.cpp
+                            Rubric.cpp TrustedRun.cpp Limits.cpp Calibration.cpp Isolation.cpp
+                            results/FailedGrading.cpp)
+target_include_directories(raylab_grade PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
+target_link_libraries(raylab_grade PRIVATE raylab_sandbox raylab_probe_client raylab_results
                                            nlohmann_json::nlohmann_json Threads::Threads)
 target_compile_options(raylab_grade PRIVATE ${RAYLAB_WARNINGS})
 # Everything a grading run links or runs is built with the grader.
 add_dependencies(raylab_grade raylab_probe_main raylab_app_main raylab_framework raylab_stb hidden_tests)
+
+# The writers' own tests (not in a deployed grader, which has no solution and no tests).
+if(RAYLAB_HAVE_SOLUTION AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/results/results_test.cpp)
+  add_executable(results_tests results/results_test.cpp results/FailedGrading.cpp Rubric.cpp)
+  target_link_libraries(results_tests PRIVATE raylab_results raylab_stb GTest::gtest GTest::gtest_main)
+  target_compile_options(results_tests PRIVATE ${RAYLAB_WARNINGS})
+  target_compile_definitions(results_tests PRIVATE RAYLAB_RUBRIC="${CMAKE_SOURCE_DIR}/grader/rubric.json")
+  gtest_discover_tests(results_tests TEST_PREFIX "grader.results." DISCOVERY_TIMEOUT 60)
+endif()

@@ -27,23 +27,13 @@
 #include "Submission.h"
 #include "TrustedRun.h"
 #include "probe/ProbeClient.h"
+#include "results/ResultWriters.h"
 #include "sandbox/Sandbox.h"
 
 namespace fs = std::filesystem;
 using nlohmann::json;
 
 namespace {
-
-// One line of results.json's tests[].
-struct TestResult
-{
-    std::string m_Name;
-    double m_Score = 0;
-    double m_MaxScore = 0;
-    bool m_Passed = false;
-    std::string m_Output;
-    std::string m_Visibility = "visible";
-};
 
 // GoogleTest's JSON report writes each byte over 0x7F of a UTF-8 message as a "\u00XX"
 // of its own, so the parsed text is the message's bytes read as Latin-1: gives the bytes
@@ -66,14 +56,6 @@ std::string utf8FromGtestJson(const std::string &text)
         return text;
     }
     return bytes;
-}
-
-// The file appears complete or not at all (see AtomicWrite.h); failing is a grader error.
-void writeAtomically(const fs::path &path, const std::string &text)
-{
-    std::string error;
-    if (!writeTextFileAtomically(path.string(), text, error))
-        throw std::runtime_error("cannot write " + path.string() + ": " + error);
 }
 
 // A folder of this grading run's own under sandboxTempDir(), open to the sandbox group of this
@@ -388,6 +370,7 @@ Grading::ImageOutcome Grading::gradeImage(const RubricImage &img, const Rubric &
     const fs::path reference = fs::path(config::kSourceDir) / img.m_Reference;
     const fs::path ref = images / (img.m_Name + ".reference.png");
     row.m_RefPng = fs::relative(ref, m_OutDir).string();
+    out.m_Test.m_Images.push_back({ResultImage::Kind::Reference, row.m_RefPng});
     const auto noImage = [&](const std::string &verdict, const std::string &message) {
         fs::copy_file(reference, ref, fs::copy_options::overwrite_existing);
         row.m_Verdict = verdict;
@@ -441,8 +424,11 @@ Grading::ImageOutcome Grading::gradeImage(const RubricImage &img, const Rubric &
     const double credit = partialCredit(d, rubric.m_Diff);
 
     row.m_TestPng = fs::relative(test, m_OutDir).string();
-    if (fs::exists(diff))
+    out.m_Test.m_Images.push_back({ResultImage::Kind::Submission, row.m_TestPng});
+    if (fs::exists(diff)) {
         row.m_DiffPng = fs::relative(diff, m_OutDir).string();
+        out.m_Test.m_Images.push_back({ResultImage::Kind::Difference, row.m_DiffPng});
+    }
     row.m_FailingPercent = d.m_FailingPercent;
     row.m_ForgivenPixels = d.m_ForgivenPixels;
     row.m_MaxError = d.m_MaxError;
@@ -570,49 +556,6 @@ std::string Grading::limitsSummary() const
     return text.str();
 }
 
-json resultsJson(const std::vector<TestResult> &tests, double score, double seconds, const std::string &output,
-                 const json &extra)
-{
-    json j;
-    j["score"] = score;
-    j["max_score"] = 100;
-    j["execution_time"] = seconds;
-    j["output"] = output;
-    j["visibility"] = "visible";
-    j["stdout_visibility"] = "hidden";
-    j["extra_data"] = extra;
-    j["tests"] = json::array();
-    for (const TestResult &t : tests) {
-        j["tests"].push_back({{"name", t.m_Name},
-                              {"score", t.m_Score},
-                              {"max_score", t.m_MaxScore},
-                              {"status", t.m_Passed ? "passed" : "failed"},
-                              {"output", t.m_Output},
-                              {"visibility", t.m_Visibility}});
-    }
-    return j;
-}
-
-void printSummary(const std::string &name, const std::vector<TestResult> &tests, double score)
-{
-    std::map<std::string, std::pair<double, double>> groups; // group -> (score, max)
-    std::map<std::string, int> failed;
-    std::vector<std::string> order;
-    for (const TestResult &t : tests) {
-        const std::string group = t.m_Name.substr(0, t.m_Name.find('/'));
-        if (!groups.count(group))
-            order.push_back(group);
-        groups[group].first += t.m_Score;
-        groups[group].second += t.m_MaxScore;
-        if (!t.m_Passed)
-            failed[group]++;
-    }
-    std::printf("%s: %.2f / 100\n", name.c_str(), score);
-    for (const std::string &g : order)
-        std::printf("  %-24s %6.2f / %6.2f  %s\n", g.c_str(), groups[g].first, groups[g].second,
-                    failed[g] ? (std::to_string(failed[g]) + " failed").c_str() : "ok");
-}
-
 double Grading::run()
 {
     const std::string unsafe = checkIsolation(m_O.m_UnsafeNoIsolation);
@@ -733,9 +676,17 @@ double Grading::run()
     const std::string summary = say("Graded ", "採点: ") + sub.m_Name + "\n" + sandbox + "\n" + limits;
 
     // 4. Results, report, summary.
-    writeAtomically(m_OutDir / "results.json",
-                    resultsJson(tests, score, seconds, summary, {{"limits", limitsJson()}, {"isolation", sandbox}})
-                            .dump(2) + "\n");
+    ResultModel model;
+    model.m_Outcome = !b.m_Ok && !b.m_OutOfTime ? ResultModel::Outcome::BuildFailed : ResultModel::Outcome::Graded;
+    model.m_Lang = m_O.m_Lang;
+    model.m_Submission = sub.m_Name;
+    model.m_Score = score;
+    model.m_Seconds = seconds;
+    model.m_Output = summary;
+    model.m_BuildLog = b.m_Log;
+    model.m_Tests = tests;
+    model.m_Extra = {{"limits", limitsJson()}, {"isolation", sandbox}};
+    writeResults(model, m_O.m_Format, m_OutDir.string());
     report.m_Submission = sub.m_Name;
     report.m_Score = score;
     report.m_MaxScore = 100;
@@ -746,7 +697,7 @@ double Grading::run()
     report.m_Tests.push_back({"limits", 0, 0, "info", limits});
     writeHtmlReport((m_OutDir / "report.html").string(), report);
     if (!m_O.m_Quiet)
-        printSummary(sub.m_Name, tests, score);
+        std::fputs(summaryText(model).c_str(), stdout);
     return score;
 }
 

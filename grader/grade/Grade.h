@@ -1,15 +1,18 @@
 // Grading one submission: build, hidden tests, grading renders, image comparison,
-// scores, results.json (Gradescope's schema), report.html and a terminal summary.
+// scores, the platform's results file (results/ResultWriters.h), report.html and a
+// terminal summary.
 #pragma once
 
 #include <string>
 
 #include "Limits.h"
+#include "results/ResultWriters.h"
 
 struct GradeOptions
 {
     std::string m_Submission; // a folder or an archive
-    std::string m_OutDir;     // results.json, report.html, images/ and work/ go here
+    std::string m_OutDir;     // the results file, report.html and images/ go here
+    ResultFormat m_Format = ResultFormat::Gradescope; // which platform's results file
     std::string m_Lang = "en"; // "en" or "ja": the language of the feedback
     int m_RenderThreads = 0;  // threads per render; 0: all cores
     bool m_Quiet = false;     // no terminal summary

@@ -1,31 +1,42 @@
 // raylab_grade: grades one submission, or a whole class.
 //
-//   raylab_grade --submission DIR|ARCHIVE --out DIR [--lang en|ja] [--threads N] [--deadline S] [--quiet]
+//   raylab_grade --submission DIR|ARCHIVE --out DIR [--format F] [--lang en|ja] [--threads N] [--deadline S] [--quiet]
 //   raylab_grade --class DIR --out DIR [--jobs N] [--lang en|ja] [--deadline S]
+//   raylab_grade --failed-with REASON_FILE --out DIR [--format F] [--lang en|ja]
 //   raylab_grade --calibrate
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <exception>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <string>
 
 #include "Calibration.h"
 #include "Class.h"
 #include "Grade.h"
+#include "GraderConfig.h"
+#include "results/FailedGrading.h"
 
 namespace {
 
 const char *kUsage =
-    "usage: raylab_grade --submission DIR|ARCHIVE --out DIR [--lang en|ja] [--threads N]\n"
-    "                    [--deadline SECONDS] [--unsafe-no-isolation] [--quiet]\n"
+    "usage: raylab_grade --submission DIR|ARCHIVE --out DIR [--format FORMAT] [--lang en|ja]\n"
+    "                    [--threads N] [--deadline SECONDS] [--unsafe-no-isolation] [--quiet]\n"
     "       raylab_grade --class DIR --out DIR [--jobs N] [--lang en|ja] [--deadline SECONDS]\n"
+    "       raylab_grade --failed-with REASON_FILE --out DIR [--format FORMAT] [--lang en|ja]\n"
     "       raylab_grade --calibrate\n"
     "\n"
     "Grades a submission (a folder or a .zip/.tar.gz holding any of TriangleMesh.cpp,\n"
     "MeshLoader.cpp, Triangle.cpp) against the pristine framework: hidden tests, grading\n"
-    "renders compared with the references. Writes OUT/results.json (Gradescope's schema)\n"
-    "and OUT/report.html. With --class, grades every folder and archive in DIR into\n"
-    "OUT/<name>/ and writes OUT/gradebook.csv.\n"
+    "renders compared with the references. Writes the platform's results file and\n"
+    "OUT/report.html. --format: gradescope (the default: OUT/results.json, Gradescope's\n"
+    "schema), prairielearn (OUT/results.json, PrairieLearn's, images inside, under 1 MB) or\n"
+    "autolab (OUT/autolab-output.txt: the feedback, then {\"scores\": ...} as its last line).\n"
+    "With --class, grades every folder and archive in DIR into OUT/<name>/ and writes\n"
+    "OUT/gradebook.csv. --failed-with writes the results file of a grading that could not\n"
+    "be done: score 0, the reason read from REASON_FILE (its last 4000 bytes).\n"
     "\n"
     "Every job's time limit is a multiple of the reference solution's time for it on this\n"
     "machine, measured once and cached in the build folder (--calibrate measures again).\n"
@@ -43,12 +54,37 @@ const char *kUsage =
     std::exit(2);
 }
 
+// --failed-with: the results file of a grading that could not be done, through the same
+// writer as a grading's.
+int writeFailedResults(const std::string &reasonFile, const GradeOptions &o)
+{
+    std::ifstream in(reasonFile, std::ios::binary);
+    std::string reason(std::istreambuf_iterator<char>(in), {});
+    if (!in.is_open())
+        reason = "(" + reasonFile + " cannot be read)";
+    const size_t kKeep = 4000;
+    if (reason.size() > kKeep)
+        reason = "..." + reason.substr(reason.size() - kKeep);
+    while (!reason.empty() && (reason.back() == '\n' || reason.back() == ' '))
+        reason.pop_back();
+    try {
+        std::filesystem::create_directories(o.m_OutDir);
+        writeResults(failedGrading(reason, o.m_Lang, std::string(config::kSourceDir) + "/grader/rubric.json"),
+                     o.m_Format, o.m_OutDir);
+        return 0;
+    } catch (const std::exception &e) {
+        std::fprintf(stderr, "raylab_grade: %s\n", e.what());
+        return 1;
+    }
+}
+
 } // namespace
 
 int main(int argc, char **argv)
 {
     GradeOptions o;
-    std::string classDir;
+    std::string classDir, failedWith;
+    bool formatGiven = false;
     int jobs = 1;
     bool calibrate = false;
     const char *lang = std::getenv("LANG");
@@ -69,6 +105,12 @@ int main(int argc, char **argv)
             o.m_OutDir = next();
         else if (a == "--lang")
             o.m_Lang = next();
+        else if (a == "--format") {
+            if (!parseResultFormat(next(), o.m_Format))
+                usage("--format must be gradescope, prairielearn or autolab");
+            formatGiven = true;
+        } else if (a == "--failed-with")
+            failedWith = next();
         else if (a == "--jobs")
             jobs = std::atoi(next().c_str());
         else if (a == "--threads")
@@ -107,8 +149,15 @@ int main(int argc, char **argv)
             return 1;
         }
     }
+    if (!failedWith.empty()) {
+        if (o.m_OutDir.empty() || !o.m_Submission.empty() || !classDir.empty())
+            usage("--failed-with takes --out, and neither --submission nor --class");
+        return writeFailedResults(failedWith, o);
+    }
     if (o.m_OutDir.empty() || (o.m_Submission.empty() == classDir.empty()))
         usage("give --out and exactly one of --submission and --class");
+    if (!classDir.empty() && formatGiven && o.m_Format != ResultFormat::Gradescope)
+        usage("--class writes Gradescope's results.json only (no --format)");
     if (jobs < 1)
         usage("--jobs must be at least 1");
     try {
