@@ -8,7 +8,13 @@
 #   make grade-class SUBMISSIONS=<folder> [OUT=<folder>] [JOBS=n]
 #   make references       re-render every reference image with the solution
 #   make handout          dist/raylab-handout.tar.gz for students
-#   make gradescope       dist/raylab-gradescope.zip (Gradescope autograder)
+#   make gradescope       dist/raylab-gradescope.zip (Gradescope autograder; docs/gradescope.md)
+#   make prairielearn [PL_IMAGE=name] [TIMEOUT=s] [LANG=ja]
+#                         dist/raylab-prairielearn/: a question, serverFilesCourse/raylab and
+#                         the grading image's Dockerfile (docs/prairielearn.md)
+#   make autolab [TIMEOUT=s] [LANG=ja] [UNSAFE_NO_ISOLATION=1]
+#                         dist/raylab-autolab/: autograde-Makefile, autograde.tar and the
+#                         grading image's Dockerfile (docs/autolab.md)
 #   make bench            benchmarks (docs/performance.md)
 #   make bench-grade      the phases of grading one submission, timed (docs/grader-performance.md)
 #   make test-sanitize    every test in an ASan + UBSan build
@@ -25,7 +31,7 @@ BUILD := build/release
 BIN   := $(BUILD)/bin
 FUZZ_SECONDS ?= 60
 
-.PHONY: all deps build render test check grade grade-class references handout gradescope \
+.PHONY: all deps build render test check grade grade-class references handout gradescope prairielearn autolab \
         bench bench-grade test-sanitize test-platforms fuzz clean
 
 all: build
@@ -66,6 +72,14 @@ handout:
 
 gradescope: build
 	sh tools/make_gradescope.sh dist/raylab-gradescope.zip
+
+prairielearn: build
+	sh tools/make_prairielearn.sh dist/raylab-prairielearn "$(or $(PL_IMAGE),raylab/grader:latest)" \
+	   "$(or $(TIMEOUT),60)" $(if $(filter ja%,$(LANG)),ja,en)
+
+autolab: build
+	sh tools/make_autolab.sh dist/raylab-autolab "$(or $(TIMEOUT),180)" $(if $(filter ja%,$(LANG)),ja,en) \
+	   "$(or $(UNSAFE_NO_ISOLATION),0)"
 
 bench: deps
 	@sh tools/install-deps.sh bench

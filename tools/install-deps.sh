@@ -5,7 +5,8 @@
 #   sh tools/install-deps.sh fuzz       what `make fuzz` needs besides (clang, libFuzzer)
 #   sh tools/install-deps.sh platforms  what `make test-platforms` needs besides (mingw-w64,
 #                                       wine, libc++, g++-11)
-#   sh tools/install-deps.sh grader     a grading machine (the Gradescope image)
+#   sh tools/install-deps.sh grader     a grading machine (the Gradescope, PrairieLearn or
+#                                       Autolab image: grader/package/Dockerfile)
 #
 # In the lab's own tree the libraries come from Debian's packages. A packed lab (the
 # student handout, the Gradescope package) carries them in third_party/, and needs only
@@ -23,14 +24,16 @@ case "${1:-}" in
     bench)     PACKAGES="libembree-dev libtinyobjloader-dev" ;;
     fuzz)      PACKAGES="clang libclang-rt-14-dev llvm" ;;
     platforms) PACKAGES="g++-mingw-w64-x86-64-posix wine64 clang-14 libc++-14-dev libc++abi-14-dev g++-11" ;;
-    grader)    PACKAGES="cmake make g++ bubblewrap tar"
+    grader)    PACKAGES="cmake make g++ bubblewrap tar unzip"
                OPTIONAL="libgtest-dev libglm-dev libstb-dev libfast-float-dev nlohmann-json3-dev" ;;
     *)         if [ -d "$here/third_party" ]; then
                    PACKAGES=""
                else
-                   # chromium and a Japanese font: the report's check in a real browser
+                   # chromium and a Japanese font: the report's check in a real browser;
+                   # python3-jsonschema: the grading packages' results checked against
+                   # their platforms' schemas (grader/schemas/)
                    PACKAGES="cmake make g++ pkg-config libgtest-dev libglm-dev libstb-dev libfast-float-dev
-                             nlohmann-json3-dev bubblewrap tar chromium fonts-noto-cjk"
+                             nlohmann-json3-dev bubblewrap tar unzip chromium fonts-noto-cjk python3-jsonschema"
                fi ;;
 esac
 
