@@ -154,10 +154,20 @@ if("solution" IN_LIST RAYLAB_IMPLEMENTATIONS AND TARGET raylab_grade AND NOT RAY
   # The student handout builds on its own and holds no solution and no hidden tests.
   add_test(NAME lab.handout COMMAND sh tools/test_handout.sh ${CMAKE_BINARY_DIR}/handout-test
            WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
-  # The Gradescope package grades the solution 100 in a simulated /autograder tree.
-  add_test(NAME lab.gradescope COMMAND sh tools/test_gradescope.sh ${CMAKE_BINARY_DIR}/gradescope-test
+  # The grading packages (Gradescope, PrairieLearn, Autolab), each unpacked into a
+  # simulated tree of its platform and run through its own entrypoint on the solution,
+  # the skeleton, a mutant and a broken grader; all three share one build of the packed
+  # grader tree (the fixture: Gradescope's setup.sh).
+  add_test(NAME lab.grader_package_build
+           COMMAND sh tools/test_grader_package_build.sh ${CMAKE_BINARY_DIR}/package-test
            WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
-  set_tests_properties(lab.handout lab.gradescope PROPERTIES TIMEOUT 1800)
+  set_tests_properties(lab.grader_package_build PROPERTIES FIXTURES_SETUP raylab_grader_package)
+  foreach(platform gradescope prairielearn autolab)
+    add_test(NAME lab.${platform} COMMAND sh tools/test_${platform}.sh ${CMAKE_BINARY_DIR}/package-test
+             WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+    set_tests_properties(lab.${platform} PROPERTIES FIXTURES_REQUIRED raylab_grader_package TIMEOUT 900)
+  endforeach()
+  set_tests_properties(lab.handout lab.grader_package_build PROPERTIES TIMEOUT 1800)
   # `make check` runs the public tests on the student's code, wherever it is run.
   add_test(NAME lab.make_check
            COMMAND sh tools/test_make_check.sh ${CMAKE_BINARY_DIR} ${CMAKE_BINARY_DIR}/make-check-test

@@ -41,8 +41,9 @@ else
 fi
 
 # The unpacked tree holds the rubric, the references and the hidden tests: closed to the
-# users the submission runs as (where this user may).
-chmod 700 "$root" 2>/dev/null || true
+# users the submission runs as (where this user may). The handin's copy stays where the
+# sandbox that unpacks it reaches it.
+chmod 700 "$tree" 2>/dev/null || true
 set -- --lang "$RAYLAB_LANG"
 [ "$RAYLAB_UNSAFE_NO_ISOLATION" = 1 ] && set -- "$@" --unsafe-no-isolation
 grade=$(raylab_grader "$tree" 2>>"$log") || grade=""
