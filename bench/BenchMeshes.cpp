@@ -74,7 +74,7 @@ std::vector<BenchMesh> loadBenchMeshes(const std::string &dir)
 {
     const struct
     {
-        const char *name, *file;
+        const char *m_Name, *m_File;
     } scanned[] = {
         {"bunny", "stanford-bunny.obj"},
         {"dragon", "dragon_vrip_res3.ply"},
@@ -82,17 +82,17 @@ std::vector<BenchMesh> loadBenchMeshes(const std::string &dir)
     };
     std::vector<BenchMesh> meshes;
     for (const auto &s : scanned) {
-        const std::string path = (std::filesystem::path(dir) / s.file).string();
+        const std::string path = (std::filesystem::path(dir) / s.m_File).string();
         if (!std::filesystem::exists(path)) {
-            std::printf("mesh %s: %s not found, skipped\n", s.name, path.c_str());
+            std::printf("mesh %s: %s not found, skipped\n", s.m_Name, path.c_str());
             continue;
         }
         try {
             MeshData data = MeshLoader().read(path);
             normalizeMesh(data);
-            meshes.push_back(makeBenchMesh(s.name, std::move(data), true));
+            meshes.push_back(makeBenchMesh(s.m_Name, std::move(data), true));
         } catch (const InputError &e) {
-            std::printf("mesh %s: %s, skipped\n", s.name, e.what());
+            std::printf("mesh %s: %s, skipped\n", s.m_Name, e.what());
         }
     }
     meshes.push_back(makeBenchMesh("torus1m", makeBumpyTorus(1000, 500), false));

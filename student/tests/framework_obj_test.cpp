@@ -401,8 +401,8 @@ TEST(framework_obj_real, every_shared_obj_loads_or_fails_with_a_position)
             EXPECT_TRUE(m.m_CornerTexcoords.empty() || m.m_CornerTexcoords.size() == m.m_Indices.size()) << path;
         } catch (const InputError &e) {
             // A refusal must say where: "path:line:column: error: ...".
-            EXPECT_GT(e.pos().line, 0) << e.what();
-            EXPECT_EQ(std::string(e.what()).rfind(path + ":" + std::to_string(e.pos().line), 0), 0u) << e.what();
+            EXPECT_GT(e.pos().m_Line, 0) << e.what();
+            EXPECT_EQ(std::string(e.what()).rfind(path + ":" + std::to_string(e.pos().m_Line), 0), 0u) << e.what();
         }
     }
     EXPECT_GT(files, 0) << "the folder " << dir << " has no .obj files";

@@ -803,7 +803,7 @@ TEST(framework_ply_real, every_shared_ply_loads_or_fails_with_a_position)
         } catch (const InputError &e) {
             // A refusal must say where: a line (text) or a byte offset (binary data).
             const std::string what = e.what();
-            const bool hasLine = e.pos().line > 0 && what.rfind(path + ":" + std::to_string(e.pos().line), 0) == 0;
+            const bool hasLine = e.pos().m_Line > 0 && what.rfind(path + ":" + std::to_string(e.pos().m_Line), 0) == 0;
             EXPECT_TRUE(hasLine || what.find("(at byte offset ") != std::string::npos) << what;
         }
     }

@@ -192,9 +192,9 @@ protected:
             ADD_FAILURE() << "expected an InputError at " << name << ":" << line << ":" << column;
         } catch (const InputError &e) {
             const std::string what = e.what();
-            EXPECT_EQ(e.pos().file, path) << what;
-            EXPECT_EQ(e.pos().line, line) << what;
-            EXPECT_EQ(e.pos().column, column) << what;
+            EXPECT_EQ(e.pos().m_File, path) << what;
+            EXPECT_EQ(e.pos().m_Line, line) << what;
+            EXPECT_EQ(e.pos().m_Column, column) << what;
             const std::string where = name + ":" + std::to_string(line) + ":" + std::to_string(column) + ": error: ";
             EXPECT_TRUE(contains(what, where)) << what << "\n  lacks: " << where;
             for (const std::string &part : parts)
@@ -686,9 +686,9 @@ TEST_F(framework_scene_builder, MeshErrorsNameTheObjFile)
         ADD_FAILURE() << "expected an InputError";
     } catch (const InputError &e) {
         const std::string what = e.what();
-        EXPECT_EQ(fs::path(e.pos().file).filename().string(), "bunny_409.obj") << what;
-        EXPECT_EQ(e.pos().line, 2) << what;
-        EXPECT_EQ(e.pos().column, 5) << what;
+        EXPECT_EQ(fs::path(e.pos().m_File).filename().string(), "bunny_409.obj") << what;
+        EXPECT_EQ(e.pos().m_Line, 2) << what;
+        EXPECT_EQ(e.pos().m_Column, 5) << what;
         EXPECT_TRUE(contains(what, "bunny_409.obj:2:5: error: ")) << what;
         EXPECT_TRUE(contains(what, "abc")) << what;
     }

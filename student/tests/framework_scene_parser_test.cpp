@@ -97,9 +97,9 @@ std::string repeat(const std::string &piece, int times)
 
 void expectPos(const SourcePos &pos, long line, long column)
 {
-    EXPECT_EQ(pos.file, kFile);
-    EXPECT_EQ(pos.line, line);
-    EXPECT_EQ(pos.column, column);
+    EXPECT_EQ(pos.m_File, kFile);
+    EXPECT_EQ(pos.m_Line, line);
+    EXPECT_EQ(pos.m_Column, column);
 }
 
 // The handout block must give exactly one top-level block with three children.
@@ -192,9 +192,9 @@ TEST(framework_scene_parser, parse_scene_file_reads_binary_and_names_the_file)
     std::filesystem::remove(platform::pathFromUtf8(path), ignored);
     EXPECT_EQ(syntax.m_File, path);
     ASSERT_EQ(syntax.m_Statements.size(), 1u);
-    EXPECT_EQ(syntax.m_Statements[0].m_Pos.file, path);
+    EXPECT_EQ(syntax.m_Statements[0].m_Pos.m_File, path);
     ASSERT_EQ(syntax.m_Statements[0].m_Children.size(), 3u);
-    EXPECT_EQ(syntax.m_Statements[0].m_Children[2].m_Pos.line, 15);
+    EXPECT_EQ(syntax.m_Statements[0].m_Children[2].m_Pos.m_Line, 15);
 }
 
 // A missing file: the error names only the file (no line) and says why.
@@ -205,8 +205,8 @@ TEST(framework_scene_parser, parse_scene_file_missing)
         parseSceneFile(path);
         FAIL() << "expected an InputError";
     } catch (const InputError &e) {
-        EXPECT_EQ(e.pos().file, path);
-        EXPECT_EQ(e.pos().line, 0);
+        EXPECT_EQ(e.pos().m_File, path);
+        EXPECT_EQ(e.pos().m_Line, 0);
         EXPECT_EQ(e.message(), "cannot open scene file: No such file or directory");
         EXPECT_EQ(std::string(e.what()), path + ": error: cannot open scene file: No such file or directory");
     }
@@ -221,7 +221,7 @@ TEST(framework_scene_parser, parse_scene_file_directory)
             parseSceneFile(path);
             ADD_FAILURE() << "expected an InputError for " << path;
         } catch (const InputError &e) {
-            EXPECT_EQ(e.pos().file, path);
+            EXPECT_EQ(e.pos().m_File, path);
             EXPECT_EQ(e.message(), "cannot open scene file: it is a folder, not a file");
         }
     }
@@ -652,9 +652,9 @@ TEST(framework_scene_parser, error_parts)
         parse("a = ;");
         FAIL() << "expected an InputError";
     } catch (const InputError &e) {
-        EXPECT_EQ(e.pos().file, kFile);
-        EXPECT_EQ(e.pos().line, 1);
-        EXPECT_EQ(e.pos().column, 5);
+        EXPECT_EQ(e.pos().m_File, kFile);
+        EXPECT_EQ(e.pos().m_Line, 1);
+        EXPECT_EQ(e.pos().m_Column, 5);
         EXPECT_EQ(e.message().rfind("expected a value after '='", 0), 0u);
     }
 }

@@ -17,7 +17,7 @@ const char *kUsage =
     "\n"
     "Renders the scene file SCENE.cfg to a PNG image.\n"
     "\n"
-    "  -o, --output FILE  the image to write (default: the scene's image.output,\n"
+    "  -o, --output FILE  the image to write (default: the scene's image.m_Output,\n"
     "                     else the scene file's name with .png)\n"
     "  --width W          image width in pixels (default: the scene's, else 512)\n"
     "  --height H         image height in pixels (default: the scene's, else 512)\n"
@@ -32,9 +32,9 @@ const char *kUsage =
 
 struct Args
 {
-    std::string scene, output;
-    int width = 0, height = 0, spp = 0, threads = 0;
-    bool quiet = false;
+    std::string m_Scene, m_Output;
+    int m_Width = 0, m_Height = 0, m_Spp = 0, m_Threads = 0;
+    bool m_Quiet = false;
 };
 
 [[noreturn]] void usageError(const std::string &message)
@@ -68,26 +68,26 @@ Args parseArgs(const std::vector<std::string> &argv)
             std::fputs(kUsage, stdout);
             std::exit(0);
         } else if (arg == "-o" || arg == "--output") {
-            a.output = next();
+            a.m_Output = next();
         } else if (arg == "--width") {
-            a.width = positiveInt("--width", next(), 16384);
+            a.m_Width = positiveInt("--width", next(), 16384);
         } else if (arg == "--height") {
-            a.height = positiveInt("--height", next(), 16384);
+            a.m_Height = positiveInt("--height", next(), 16384);
         } else if (arg == "--spp") {
-            a.spp = positiveInt("--spp", next(), 4096);
+            a.m_Spp = positiveInt("--spp", next(), 4096);
         } else if (arg == "--threads") {
-            a.threads = positiveInt("--threads", next(), 1024);
+            a.m_Threads = positiveInt("--threads", next(), 1024);
         } else if (arg == "-q" || arg == "--quiet") {
-            a.quiet = true;
+            a.m_Quiet = true;
         } else if (!arg.empty() && arg[0] == '-') {
             usageError("unknown option '" + arg + "'");
-        } else if (a.scene.empty()) {
-            a.scene = arg;
+        } else if (a.m_Scene.empty()) {
+            a.m_Scene = arg;
         } else {
-            usageError("only one scene file, please (got '" + a.scene + "' and '" + arg + "')");
+            usageError("only one scene file, please (got '" + a.m_Scene + "' and '" + arg + "')");
         }
     }
-    if (a.scene.empty())
+    if (a.m_Scene.empty())
         usageError("no scene file given");
     return a;
 }
@@ -102,24 +102,24 @@ int main(int argc, char **argv)
     const Args args = parseArgs(platform::utf8Arguments(argc, argv));
     Scene scene;
     try {
-        scene = loadScene(args.scene);
+        scene = loadScene(args.m_Scene);
     } catch (const InputError &e) {
         std::fprintf(stderr, "%s\n", e.what());
         return 2;
     } catch (const std::exception &e) {
-        std::fprintf(stderr, "%s: error: %s\n", args.scene.c_str(), e.what());
+        std::fprintf(stderr, "%s: error: %s\n", args.m_Scene.c_str(), e.what());
         return 2;
     }
-    if (args.width || args.height)
-        setImageSize(scene, args.width ? args.width : scene.m_Image.m_Width,
-                     args.height ? args.height : scene.m_Image.m_Height);
-    if (args.spp)
-        scene.m_Image.m_SamplesPerPixel = args.spp;
-    const std::string output = args.output.empty() ? scene.m_Image.m_Output : args.output;
+    if (args.m_Width || args.m_Height)
+        setImageSize(scene, args.m_Width ? args.m_Width : scene.m_Image.m_Width,
+                     args.m_Height ? args.m_Height : scene.m_Image.m_Height);
+    if (args.m_Spp)
+        scene.m_Image.m_SamplesPerPixel = args.m_Spp;
+    const std::string output = args.m_Output.empty() ? scene.m_Image.m_Output : args.m_Output;
 
     RenderOptions options;
-    options.m_Threads = args.threads;
-    options.m_ShowProgress = !args.quiet;
+    options.m_Threads = args.m_Threads;
+    options.m_ShowProgress = !args.m_Quiet;
     const Image image = render(scene, options);
     try {
         writePng(output, image);
@@ -127,7 +127,7 @@ int main(int argc, char **argv)
         std::fprintf(stderr, "raytracer: %s\n", e.what());
         return 1;
     }
-    if (!args.quiet)
+    if (!args.m_Quiet)
         std::fprintf(stderr, "wrote %s (%dx%d)\n", output.c_str(), image.m_Width, image.m_Height);
     return 0;
 }

@@ -8,18 +8,18 @@
 // 0 means "not known" (for example a position inside binary data).
 struct SourcePos
 {
-    std::string file;
-    long line = 0;
-    long column = 0;
+    std::string m_File;
+    long m_Line = 0;
+    long m_Column = 0;
 
     // "file:line:column", "file:line" or "file", depending on what is known.
     std::string str() const
     {
-        std::string s = file;
-        if (line > 0)
-            s += ":" + std::to_string(line);
-        if (line > 0 && column > 0)
-            s += ":" + std::to_string(column);
+        std::string s = m_File;
+        if (m_Line > 0)
+            s += ":" + std::to_string(m_Line);
+        if (m_Line > 0 && m_Column > 0)
+            s += ":" + std::to_string(m_Column);
         return s;
     }
 };

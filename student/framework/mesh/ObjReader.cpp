@@ -35,27 +35,27 @@ constexpr uint32_t kNoIndex = std::numeric_limits<uint32_t>::max();
 
 struct LineCol
 {
-    long line = 0;
-    long column = 0;
+    long m_Line = 0;
+    long m_Column = 0;
 };
 
 // One face corner: 0-based indices, kNoIndex where the corner has no vt / vn.
 struct Corner
 {
-    uint32_t v, vt, vn;
+    uint32_t m_V, m_Vt, m_Vn;
 };
 
 // One kind of element (v, vt or vn) as seen by face indices.
 struct IndexKind
 {
-    IndexKind(const char *name_, const char *keyword_) : name(name_), keyword(keyword_) {}
+    IndexKind(const char *name, const char *keyword) : m_Name(name), m_Keyword(keyword) {}
 
-    const char *name;    // "vertex", "texture coordinate", "normal"
-    const char *keyword; // "v", "vt", "vn"
+    const char *m_Name;    // "vertex", "texture coordinate", "normal"
+    const char *m_Keyword; // "v", "vt", "vn"
     // The largest index that was past the end when it was read, and where it was.
-    bool anyForward = false;
-    uint32_t maxForward = 0;
-    LineCol maxForwardPos;
+    bool m_AnyForward = false;
+    uint32_t m_MaxForward = 0;
+    LineCol m_MaxForwardPos;
 };
 
 class ObjParser
@@ -88,7 +88,7 @@ private:
     LineCol posOf(const char *p) const { return {m_Line, static_cast<long>(p - m_LineStart) + 1}; }
     [[noreturn]] void fail(LineCol pos, const std::string &message) const
     {
-        throw InputError(SourcePos{m_File, pos.line, pos.column}, message);
+        throw InputError(SourcePos{m_File, pos.m_Line, pos.m_Column}, message);
     }
     [[noreturn]] void fail(const char *p, const std::string &message) const { fail(posOf(p), message); }
 
@@ -290,26 +290,26 @@ uint32_t ObjParser::readIndex(IndexKind &kind, size_t defined, const char *corne
                               meshtext::quote(tokenAt(cornerStart)));
     if ((p != m_End && *p >= '0' && *p <= '9') || value >= kNoIndex) {
         const std::string_view token = tokenAt(start);
-        fail(start, std::string(kind.name) + " index " + meshtext::quote(token.substr(0, token.find('/'))) +
+        fail(start, std::string(kind.m_Name) + " index " + meshtext::quote(token.substr(0, token.find('/'))) +
                         " is too large");
     }
     if (value == 0)
-        fail(start, std::string(kind.name) + " index 0 is invalid: OBJ indices start at 1 (or count back from -1)");
+        fail(start, std::string(kind.m_Name) + " index 0 is invalid: OBJ indices start at 1 (or count back from -1)");
     m_P = p;
 
     if (negative) {
         // Relative: -1 is the last element defined so far.
         if (value > defined)
-            fail(start, "relative " + std::string(kind.name) + " index -" + std::to_string(value) +
-                            " reaches before the first '" + kind.keyword + "': only " + std::to_string(defined) +
+            fail(start, "relative " + std::string(kind.m_Name) + " index -" + std::to_string(value) +
+                            " reaches before the first '" + kind.m_Keyword + "': only " + std::to_string(defined) +
                             " are defined so far");
         return static_cast<uint32_t>(defined - value);
     }
     const uint32_t resolved = static_cast<uint32_t>(value - 1);
-    if (resolved >= defined && (!kind.anyForward || resolved > kind.maxForward)) {
-        kind.anyForward = true;
-        kind.maxForward = resolved;
-        kind.maxForwardPos = posOf(start);
+    if (resolved >= defined && (!kind.m_AnyForward || resolved > kind.m_MaxForward)) {
+        kind.m_AnyForward = true;
+        kind.m_MaxForward = resolved;
+        kind.m_MaxForwardPos = posOf(start);
     }
     return resolved;
 }
@@ -318,15 +318,15 @@ Corner ObjParser::readCorner()
 {
     const char *start = m_P;
     Corner c{kNoIndex, kNoIndex, kNoIndex};
-    c.v = readIndex(m_V, m_Mesh.m_Positions.size(), start);
+    c.m_V = readIndex(m_V, m_Mesh.m_Positions.size(), start);
     if (m_P != m_End && *m_P == '/') {
         ++m_P;
         if (m_P != m_End && *m_P != '/' && !atTokenEnd(m_P))
-            c.vt = readIndex(m_Vt, m_Texcoords.size(), start);
+            c.m_Vt = readIndex(m_Vt, m_Texcoords.size(), start);
         if (m_P != m_End && *m_P == '/') {
             ++m_P;
             if (!atTokenEnd(m_P))
-                c.vn = readIndex(m_Vn, m_Normals.size(), start);
+                c.m_Vn = readIndex(m_Vn, m_Normals.size(), start);
         }
     }
     if (!atTokenEnd(m_P))
@@ -357,11 +357,11 @@ void ObjParser::addFace()
 {
     // From the first corner with a vt (vn) on, every corner records one; earlier ones get none.
     for (const Corner &c : m_Face) {
-        if (c.vt != kNoIndex && !m_TrackVt) {
+        if (c.m_Vt != kNoIndex && !m_TrackVt) {
             m_TrackVt = true;
             m_Mesh.m_CornerTexcoords.assign(m_Mesh.m_Indices.size(), vec2(0.0));
         }
-        if (c.vn != kNoIndex && !m_TrackVn) {
+        if (c.m_Vn != kNoIndex && !m_TrackVn) {
             m_TrackVn = true;
             m_Mesh.m_CornerNormals.assign(m_Mesh.m_Indices.size(), vec3(0.0));
         }
@@ -376,24 +376,24 @@ void ObjParser::addFace()
 
 void ObjParser::pushCorner(const Corner &c)
 {
-    m_Mesh.m_Indices.push_back(c.v);
+    m_Mesh.m_Indices.push_back(c.m_V);
     const size_t corner = m_Mesh.m_Indices.size() - 1;
     if (m_TrackVt) {
-        if (c.vt < m_Texcoords.size()) {
-            m_Mesh.m_CornerTexcoords.push_back(m_Texcoords[c.vt]);
+        if (c.m_Vt < m_Texcoords.size()) {
+            m_Mesh.m_CornerTexcoords.push_back(m_Texcoords[c.m_Vt]);
         } else {
             m_Mesh.m_CornerTexcoords.emplace_back(0.0);
-            if (c.vt != kNoIndex)
-                m_PendingVt.emplace_back(corner, c.vt);
+            if (c.m_Vt != kNoIndex)
+                m_PendingVt.emplace_back(corner, c.m_Vt);
         }
     }
     if (m_TrackVn) {
-        if (c.vn < m_Normals.size()) {
-            m_Mesh.m_CornerNormals.push_back(m_Normals[c.vn]);
+        if (c.m_Vn < m_Normals.size()) {
+            m_Mesh.m_CornerNormals.push_back(m_Normals[c.m_Vn]);
         } else {
             m_Mesh.m_CornerNormals.emplace_back(0.0);
-            if (c.vn != kNoIndex)
-                m_PendingVn.emplace_back(corner, c.vn);
+            if (c.m_Vn != kNoIndex)
+                m_PendingVn.emplace_back(corner, c.m_Vn);
         }
     }
 }
@@ -430,10 +430,10 @@ void ObjParser::reserveStorage()
 
 void ObjParser::checkForward(const IndexKind &kind, size_t defined) const
 {
-    if (kind.anyForward && kind.maxForward >= defined)
-        fail(kind.maxForwardPos, std::string(kind.name) + " index " + std::to_string(kind.maxForward + 1ULL) +
+    if (kind.m_AnyForward && kind.m_MaxForward >= defined)
+        fail(kind.m_MaxForwardPos, std::string(kind.m_Name) + " index " + std::to_string(kind.m_MaxForward + 1ULL) +
                                      " is out of range: the file defines only " + std::to_string(defined) + " '" +
-                                     kind.keyword + "'");
+                                     kind.m_Keyword + "'");
 }
 
 // Runs after checkForward, so every pending index is in range.

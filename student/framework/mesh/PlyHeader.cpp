@@ -9,8 +9,8 @@ namespace {
 
 struct TypeName
 {
-    const char *name;
-    PlyType type;
+    const char *m_Name;
+    PlyType m_Type;
 };
 
 const TypeName kTypeNames[] = {
@@ -24,8 +24,8 @@ const TypeName kTypeNames[] = {
 
 struct Token
 {
-    std::string_view text;
-    long column;
+    std::string_view m_Text;
+    long m_Column;
 };
 
 class HeaderParser
@@ -50,10 +50,10 @@ private:
         throw InputError(SourcePos{m_File, m_Line, column}, message);
     }
     // Column of token i, or of the line end when the line has fewer tokens.
-    long columnOf(size_t i) const { return i < m_Tokens.size() ? m_Tokens[i].column : m_LineEndColumn; }
+    long columnOf(size_t i) const { return i < m_Tokens.size() ? m_Tokens[i].m_Column : m_LineEndColumn; }
     std::string found(size_t i) const
     {
-        return i < m_Tokens.size() ? meshtext::quote(m_Tokens[i].text) : std::string("end of line");
+        return i < m_Tokens.size() ? meshtext::quote(m_Tokens[i].m_Text) : std::string("end of line");
     }
 
     bool nextLine();
@@ -104,7 +104,7 @@ void HeaderParser::expectTokenCount(size_t n, const char *what) const
 
 PlyHeader HeaderParser::parse()
 {
-    if (!nextLine() || m_Tokens.size() != 1 || m_Tokens[0].text != "ply") {
+    if (!nextLine() || m_Tokens.size() != 1 || m_Tokens[0].m_Text != "ply") {
         m_Line = 1; // also for an empty file
         fail(1, "not a PLY file: the first line must be 'ply'");
     }
@@ -114,7 +114,7 @@ PlyHeader HeaderParser::parse()
             fail(1, "the header has no 'end_header' line (the file ends in the header)");
         if (m_Tokens.empty())
             continue;
-        const std::string_view keyword = m_Tokens[0].text;
+        const std::string_view keyword = m_Tokens[0].m_Text;
         if (keyword == "format") {
             parseFormat();
         } else if (keyword == "comment" || keyword == "obj_info") {
@@ -127,37 +127,37 @@ PlyHeader HeaderParser::parse()
             expectTokenCount(1, "'end_header'");
             break;
         } else {
-            fail(m_Tokens[0].column, "unknown header keyword " + found(0) +
+            fail(m_Tokens[0].m_Column, "unknown header keyword " + found(0) +
                                          ": expected format, comment, obj_info, element, property or end_header");
         }
     }
     if (!m_HaveFormat)
         fail(1, "the header has no 'format' line");
-    m_Header.bodyOffset = m_Pos;
-    m_Header.bodyLine = m_Line + 1;
+    m_Header.m_BodyOffset = m_Pos;
+    m_Header.m_BodyLine = m_Line + 1;
     return std::move(m_Header);
 }
 
 void HeaderParser::parseFormat()
 {
     if (m_HaveFormat)
-        fail(m_Tokens[0].column, "a second 'format' line");
+        fail(m_Tokens[0].m_Column, "a second 'format' line");
     if (m_Tokens.size() < 2)
         fail(columnOf(1), "expected ascii, binary_little_endian or binary_big_endian after 'format'");
-    const std::string_view name = m_Tokens[1].text;
+    const std::string_view name = m_Tokens[1].m_Text;
     if (name == "ascii")
-        m_Header.format = PlyFormat::Ascii;
+        m_Header.m_Format = PlyFormat::Ascii;
     else if (name == "binary_little_endian")
-        m_Header.format = PlyFormat::BinaryLittleEndian;
+        m_Header.m_Format = PlyFormat::BinaryLittleEndian;
     else if (name == "binary_big_endian")
-        m_Header.format = PlyFormat::BinaryBigEndian;
+        m_Header.m_Format = PlyFormat::BinaryBigEndian;
     else
-        fail(m_Tokens[1].column,
+        fail(m_Tokens[1].m_Column,
              "unknown format " + found(1) + ": expected ascii, binary_little_endian or binary_big_endian");
     if (m_Tokens.size() < 3)
         fail(columnOf(2), "expected a version number (1.0) after the format name");
-    if (m_Tokens[2].text != "1.0" && m_Tokens[2].text != "1")
-        fail(m_Tokens[2].column, "unsupported PLY version " + found(2) + ": expected 1.0");
+    if (m_Tokens[2].m_Text != "1.0" && m_Tokens[2].m_Text != "1")
+        fail(m_Tokens[2].m_Column, "unsupported PLY version " + found(2) + ": expected 1.0");
     expectTokenCount(3, "the version number");
     m_HaveFormat = true;
 }
@@ -167,28 +167,28 @@ void HeaderParser::parseElement()
     if (m_Tokens.size() < 2)
         fail(columnOf(1), "expected an element name after 'element'");
     if (m_Tokens.size() < 3)
-        fail(columnOf(2), "expected the number of '" + std::string(m_Tokens[1].text) + "' elements");
+        fail(columnOf(2), "expected the number of '" + std::string(m_Tokens[1].m_Text) + "' elements");
     PlyElement element;
-    element.name = std::string(m_Tokens[1].text);
-    element.line = m_Line;
-    element.nameColumn = m_Tokens[1].column;
-    element.countColumn = m_Tokens[2].column;
+    element.m_Name = std::string(m_Tokens[1].m_Text);
+    element.m_Line = m_Line;
+    element.m_NameColumn = m_Tokens[1].m_Column;
+    element.m_CountColumn = m_Tokens[2].m_Column;
 
-    const std::string_view count = m_Tokens[2].text;
+    const std::string_view count = m_Tokens[2].m_Text;
     if (!count.empty() && count[0] == '-')
-        fail(m_Tokens[2].column, "the number of '" + element.name + "' elements must not be negative, found " +
+        fail(m_Tokens[2].m_Column, "the number of '" + element.m_Name + "' elements must not be negative, found " +
                                      found(2));
-    std::from_chars_result r = std::from_chars(count.data(), count.data() + count.size(), element.count);
+    std::from_chars_result r = std::from_chars(count.data(), count.data() + count.size(), element.m_Count);
     if (r.ec == std::errc::result_out_of_range)
-        fail(m_Tokens[2].column, "the number of '" + element.name + "' elements is too large: " + found(2));
+        fail(m_Tokens[2].m_Column, "the number of '" + element.m_Name + "' elements is too large: " + found(2));
     if (r.ec != std::errc() || r.ptr != count.data() + count.size())
-        fail(m_Tokens[2].column, "expected the number of '" + element.name + "' elements, found " + found(2));
+        fail(m_Tokens[2].m_Column, "expected the number of '" + element.m_Name + "' elements, found " + found(2));
     expectTokenCount(3, "the element count");
 
-    for (const PlyElement &other : m_Header.elements)
-        if (other.name == element.name)
-            fail(m_Tokens[1].column, "a second element named '" + element.name + "'");
-    m_Header.elements.push_back(std::move(element));
+    for (const PlyElement &other : m_Header.m_Elements)
+        if (other.m_Name == element.m_Name)
+            fail(m_Tokens[1].m_Column, "a second element named '" + element.m_Name + "'");
+    m_Header.m_Elements.push_back(std::move(element));
 }
 
 PlyType HeaderParser::parseType(size_t i) const
@@ -196,36 +196,36 @@ PlyType HeaderParser::parseType(size_t i) const
     if (i >= m_Tokens.size())
         fail(columnOf(i), "expected a property type, found end of line");
     for (const TypeName &t : kTypeNames)
-        if (m_Tokens[i].text == t.name)
-            return t.type;
-    fail(m_Tokens[i].column, "unknown property type " + found(i) +
+        if (m_Tokens[i].m_Text == t.m_Name)
+            return t.m_Type;
+    fail(m_Tokens[i].m_Column, "unknown property type " + found(i) +
                                  ": expected char, uchar, short, ushort, int, uint, float, double, int8, uint8, "
                                  "int16, uint16, int32, uint32, float32 or float64");
 }
 
 void HeaderParser::parseProperty()
 {
-    if (m_Header.elements.empty())
-        fail(m_Tokens[0].column, "a 'property' line before any 'element' line");
+    if (m_Header.m_Elements.empty())
+        fail(m_Tokens[0].m_Column, "a 'property' line before any 'element' line");
     PlyProperty property;
-    property.line = m_Line;
+    property.m_Line = m_Line;
     size_t nameIndex = 2;
-    if (m_Tokens.size() >= 2 && m_Tokens[1].text == "list") {
-        property.isList = true;
-        property.countType = parseType(2);
-        if (!plyTypeIsInteger(property.countType))
-            fail(m_Tokens[2].column, "a list count type must be an integer type, found " + found(2));
-        property.type = parseType(3);
+    if (m_Tokens.size() >= 2 && m_Tokens[1].m_Text == "list") {
+        property.m_IsList = true;
+        property.m_CountType = parseType(2);
+        if (!plyTypeIsInteger(property.m_CountType))
+            fail(m_Tokens[2].m_Column, "a list count type must be an integer type, found " + found(2));
+        property.m_Type = parseType(3);
         nameIndex = 4;
     } else {
-        property.type = parseType(1);
+        property.m_Type = parseType(1);
     }
     if (nameIndex >= m_Tokens.size())
         fail(columnOf(nameIndex), "expected a property name, found end of line");
-    property.name = std::string(m_Tokens[nameIndex].text);
-    property.nameColumn = m_Tokens[nameIndex].column;
+    property.m_Name = std::string(m_Tokens[nameIndex].m_Text);
+    property.m_NameColumn = m_Tokens[nameIndex].m_Column;
     expectTokenCount(nameIndex + 1, "the property name");
-    m_Header.elements.back().properties.push_back(std::move(property));
+    m_Header.m_Elements.back().m_Properties.push_back(std::move(property));
 }
 
 } // namespace
@@ -233,8 +233,8 @@ void HeaderParser::parseProperty()
 const char *plyTypeName(PlyType type)
 {
     for (const TypeName &t : kTypeNames)
-        if (t.type == type)
-            return t.name;
+        if (t.m_Type == type)
+            return t.m_Name;
     return "?";
 }
 

@@ -53,30 +53,30 @@ const char *plyTypeName(PlyType type);
 
 struct PlyProperty
 {
-    std::string name;
-    PlyType type = PlyType::Float32; // the value type; for a list, the type of its items
-    bool isList = false;
-    PlyType countType = PlyType::UInt8; // lists only
-    long line = 0;
-    long nameColumn = 0;
+    std::string m_Name;
+    PlyType m_Type = PlyType::Float32; // the value type; for a list, the type of its items
+    bool m_IsList = false;
+    PlyType m_CountType = PlyType::UInt8; // lists only
+    long m_Line = 0;
+    long m_NameColumn = 0;
 };
 
 struct PlyElement
 {
-    std::string name;
-    uint64_t count = 0; // as declared; not yet checked against the file size
-    std::vector<PlyProperty> properties;
-    long line = 0;
-    long nameColumn = 0;
-    long countColumn = 0;
+    std::string m_Name;
+    uint64_t m_Count = 0; // as declared; not yet checked against the file size
+    std::vector<PlyProperty> m_Properties;
+    long m_Line = 0;
+    long m_NameColumn = 0;
+    long m_CountColumn = 0;
 };
 
 struct PlyHeader
 {
-    PlyFormat format = PlyFormat::Ascii;
-    std::vector<PlyElement> elements;
-    size_t bodyOffset = 0; // first byte after the end_header line
-    long bodyLine = 0;     // line number of that byte (meaningful for ascii bodies)
+    PlyFormat m_Format = PlyFormat::Ascii;
+    std::vector<PlyElement> m_Elements;
+    size_t m_BodyOffset = 0; // first byte after the end_header line
+    long m_BodyLine = 0;     // line number of that byte (meaningful for ascii bodies)
 };
 
 // Parses the header at the start of bytes. Throws InputError with line:column on a

@@ -56,12 +56,12 @@ constexpr int kValueSlots = 8;
 
 struct Layout
 {
-    int vertexElement = -1;
-    int faceElement = -1;
-    std::vector<std::vector<Role>> roles; // per element, per property
-    bool hasNormals = false;
-    bool hasTexcoords = false;
-    bool hasFaceTexcoords = false;
+    int m_VertexElement = -1;
+    int m_FaceElement = -1;
+    std::vector<std::vector<Role>> m_Roles; // per element, per property
+    bool m_HasNormals = false;
+    bool m_HasTexcoords = false;
+    bool m_HasFaceTexcoords = false;
 };
 
 // ---------------------------------------------------------------------------
@@ -74,8 +74,8 @@ struct Layout
 
 int findProperty(const PlyElement &element, const char *name)
 {
-    for (size_t i = 0; i < element.properties.size(); ++i)
-        if (element.properties[i].name == name)
+    for (size_t i = 0; i < element.m_Properties.size(); ++i)
+        if (element.m_Properties[i].m_Name == name)
             return static_cast<int>(i);
     return -1;
 }
@@ -84,9 +84,9 @@ int findProperty(const PlyElement &element, const char *name)
 int findScalar(const PlyElement &element, const char *name, const std::string &file)
 {
     const int i = findProperty(element, name);
-    if (i >= 0 && element.properties[i].isList)
-        failHeader(file, element.properties[i].line, element.properties[i].nameColumn,
-                   "property '" + std::string(name) + "' of element '" + element.name + "' must be a scalar, not a list");
+    if (i >= 0 && element.m_Properties[i].m_IsList)
+        failHeader(file, element.m_Properties[i].m_Line, element.m_Properties[i].m_NameColumn,
+                   "property '" + std::string(name) + "' of element '" + element.m_Name + "' must be a scalar, not a list");
     return i;
 }
 
@@ -96,7 +96,7 @@ void assignVertexRoles(const PlyElement &element, std::vector<Role> &roles, Layo
     for (int k = 0; k < 3; ++k) {
         const int i = findScalar(element, coordinates[k], file);
         if (i < 0)
-            failHeader(file, element.line, element.nameColumn,
+            failHeader(file, element.m_Line, element.m_NameColumn,
                        "element 'vertex' has no property '" + std::string(coordinates[k]) + "'");
         roles[i] = static_cast<Role>(static_cast<int>(Role::X) + k);
     }
@@ -107,7 +107,7 @@ void assignVertexRoles(const PlyElement &element, std::vector<Role> &roles, Layo
         roles[nx] = Role::NX;
         roles[ny] = Role::NY;
         roles[nz] = Role::NZ;
-        layout.hasNormals = true;
+        layout.m_HasNormals = true;
     }
 
     const char *pairs[4][2] = {{"s", "t"}, {"u", "v"}, {"texture_u", "texture_v"}, {"texture_s", "texture_t"}};
@@ -116,7 +116,7 @@ void assignVertexRoles(const PlyElement &element, std::vector<Role> &roles, Layo
         if (u >= 0 && v >= 0) {
             roles[u] = Role::U;
             roles[v] = Role::V;
-            layout.hasTexcoords = true;
+            layout.m_HasTexcoords = true;
             break;
         }
     }
@@ -128,38 +128,38 @@ void assignFaceRoles(const PlyElement &element, std::vector<Role> &roles, Layout
     if (i < 0)
         i = findProperty(element, "vertex_index");
     if (i < 0)
-        failHeader(file, element.line, element.nameColumn,
+        failHeader(file, element.m_Line, element.m_NameColumn,
                    "element 'face' has no list property 'vertex_indices' (or 'vertex_index')");
-    const PlyProperty &indices = element.properties[i];
-    if (!indices.isList)
-        failHeader(file, indices.line, indices.nameColumn, "property '" + indices.name + "' must be a list");
-    if (!plyTypeIsInteger(indices.type))
-        failHeader(file, indices.line, indices.nameColumn,
-                   "the vertex indices must have an integer type, not '" + std::string(plyTypeName(indices.type)) + "'");
+    const PlyProperty &indices = element.m_Properties[i];
+    if (!indices.m_IsList)
+        failHeader(file, indices.m_Line, indices.m_NameColumn, "property '" + indices.m_Name + "' must be a list");
+    if (!plyTypeIsInteger(indices.m_Type))
+        failHeader(file, indices.m_Line, indices.m_NameColumn,
+                   "the vertex indices must have an integer type, not '" + std::string(plyTypeName(indices.m_Type)) + "'");
     roles[i] = Role::Indices;
 
     const int t = findProperty(element, "texcoord");
-    if (t >= 0 && element.properties[t].isList) {
+    if (t >= 0 && element.m_Properties[t].m_IsList) {
         roles[t] = Role::FaceTexcoords;
-        layout.hasFaceTexcoords = true;
+        layout.m_HasFaceTexcoords = true;
     }
 }
 
 Layout buildLayout(const PlyHeader &header, const std::string &file)
 {
     Layout layout;
-    for (size_t e = 0; e < header.elements.size(); ++e) {
-        const PlyElement &element = header.elements[e];
-        layout.roles.emplace_back(element.properties.size(), Role::Skip);
-        if (element.name == "vertex") {
-            if (element.count > std::numeric_limits<unsigned int>::max())
-                failHeader(file, element.line, element.countColumn,
-                           "too many vertices for one mesh: " + std::to_string(element.count));
-            layout.vertexElement = static_cast<int>(e);
-            assignVertexRoles(element, layout.roles.back(), layout, file);
-        } else if (element.name == "face") {
-            layout.faceElement = static_cast<int>(e);
-            assignFaceRoles(element, layout.roles.back(), layout, file);
+    for (size_t e = 0; e < header.m_Elements.size(); ++e) {
+        const PlyElement &element = header.m_Elements[e];
+        layout.m_Roles.emplace_back(element.m_Properties.size(), Role::Skip);
+        if (element.m_Name == "vertex") {
+            if (element.m_Count > std::numeric_limits<unsigned int>::max())
+                failHeader(file, element.m_Line, element.m_CountColumn,
+                           "too many vertices for one mesh: " + std::to_string(element.m_Count));
+            layout.m_VertexElement = static_cast<int>(e);
+            assignVertexRoles(element, layout.m_Roles.back(), layout, file);
+        } else if (element.m_Name == "face") {
+            layout.m_FaceElement = static_cast<int>(e);
+            assignFaceRoles(element, layout.m_Roles.back(), layout, file);
         }
     }
     return layout;
@@ -170,13 +170,13 @@ Layout buildLayout(const PlyHeader &header, const std::string &file)
 uint64_t minRecordUnits(const PlyElement &element, const std::vector<Role> &roles, bool binary)
 {
     uint64_t units = 0;
-    for (size_t i = 0; i < element.properties.size(); ++i) {
-        const PlyProperty &p = element.properties[i];
+    for (size_t i = 0; i < element.m_Properties.size(); ++i) {
+        const PlyProperty &p = element.m_Properties[i];
         const uint64_t minItems = roles[i] == Role::Indices ? 3 : 0;
         if (binary)
-            units += p.isList ? plyTypeSize(p.countType) + minItems * plyTypeSize(p.type) : plyTypeSize(p.type);
+            units += p.m_IsList ? plyTypeSize(p.m_CountType) + minItems * plyTypeSize(p.m_Type) : plyTypeSize(p.m_Type);
         else
-            units += p.isList ? 1 + minItems : 1;
+            units += p.m_IsList ? 1 + minItems : 1;
     }
     return units;
 }
@@ -184,29 +184,29 @@ uint64_t minRecordUnits(const PlyElement &element, const std::vector<Role> &role
 // Refuses headers whose counts cannot fit in the rest of the file, before anything is allocated.
 void checkCountsAgainstSize(const PlyHeader &header, const Layout &layout, uint64_t bodyBytes, const std::string &file)
 {
-    const bool binary = header.format != PlyFormat::Ascii;
+    const bool binary = header.m_Format != PlyFormat::Ascii;
     // An ascii number takes at least one character and one separator (except the last).
     const uint64_t budget = binary ? bodyBytes : (bodyBytes + 1) / 2;
     uint64_t used = 0;
-    for (size_t e = 0; e < header.elements.size(); ++e) {
-        const PlyElement &element = header.elements[e];
-        const uint64_t units = minRecordUnits(element, layout.roles[e], binary);
-        if (units == 0 || element.count == 0)
+    for (size_t e = 0; e < header.m_Elements.size(); ++e) {
+        const PlyElement &element = header.m_Elements[e];
+        const uint64_t units = minRecordUnits(element, layout.m_Roles[e], binary);
+        if (units == 0 || element.m_Count == 0)
             continue;
-        if (element.count > (budget - used) / units) {
+        if (element.m_Count > (budget - used) / units) {
             const std::string unit = binary ? " bytes" : " numbers (of at least 2 bytes)";
-            const std::string entries = element.count == 1
+            const std::string entries = element.m_Count == 1
                                             ? " entry of at least " + std::to_string(units) + unit
                                             : " entries of at least " + std::to_string(units) + unit + " each";
-            std::string message = "element '" + element.name + "' declares " + std::to_string(element.count) +
+            std::string message = "element '" + element.m_Name + "' declares " + std::to_string(element.m_Count) +
                                   entries + ", more than the " + std::to_string(bodyBytes) +
                                   " bytes after the header can hold";
             if (used > 0)
                 message += " after the " + std::to_string(used) + (binary ? " bytes" : " numbers") +
                            " that the elements before it need";
-            failHeader(file, element.line, element.countColumn, message);
+            failHeader(file, element.m_Line, element.m_CountColumn, message);
         }
-        used += element.count * units;
+        used += element.m_Count * units;
     }
 }
 
@@ -217,14 +217,14 @@ void checkCountsAgainstSize(const PlyHeader &header, const Layout &layout, uint6
 // A position in the body, for messages.
 struct Mark
 {
-    const char *ptr = nullptr;
-    long line = 0;
-    const char *lineStart = nullptr;
+    const char *m_Ptr = nullptr;
+    long m_Line = 0;
+    const char *m_LineStart = nullptr;
 };
 
 std::string recordName(const PlyElement *element, uint64_t record)
 {
-    return "element '" + element->name + "' #" + std::to_string(record) + " of " + std::to_string(element->count);
+    return "element '" + element->m_Name + "' #" + std::to_string(record) + " of " + std::to_string(element->m_Count);
 }
 
 template <class T, bool Swap>
@@ -283,20 +283,20 @@ public:
     }
     std::string recordName() const { return ::recordName(m_Element, m_Record); }
 
-    double readReal(const PlyProperty &p) { return loadAs<double, Swap>(take(plyTypeSize(p.type)), p.type); }
+    double readReal(const PlyProperty &p) { return loadAs<double, Swap>(take(plyTypeSize(p.m_Type)), p.m_Type); }
     // Only called for integer types (checked in the header).
-    int64_t readIndex(const PlyProperty &p) { return loadAs<int64_t, Swap>(take(plyTypeSize(p.type)), p.type); }
-    void skipScalar(const PlyProperty &p) { take(plyTypeSize(p.type)); }
+    int64_t readIndex(const PlyProperty &p) { return loadAs<int64_t, Swap>(take(plyTypeSize(p.m_Type)), p.m_Type); }
+    void skipScalar(const PlyProperty &p) { take(plyTypeSize(p.m_Type)); }
 
     uint64_t readListCount(const PlyProperty &p)
     {
-        const int64_t n = loadAs<int64_t, Swap>(take(plyTypeSize(p.countType)), p.countType);
+        const int64_t n = loadAs<int64_t, Swap>(take(plyTypeSize(p.m_CountType)), p.m_CountType);
         if (n < 0)
-            failAt(lastMark(), recordName() + ": list '" + p.name + "' has a negative count " + std::to_string(n));
-        const size_t itemSize = plyTypeSize(p.type);
+            failAt(lastMark(), recordName() + ": list '" + p.m_Name + "' has a negative count " + std::to_string(n));
+        const size_t itemSize = plyTypeSize(p.m_Type);
         const size_t left = static_cast<size_t>(m_End - m_P);
         if (static_cast<uint64_t>(n) > left / itemSize)
-            failAt(lastMark(), recordName() + ": list '" + p.name + "' claims " + std::to_string(n) +
+            failAt(lastMark(), recordName() + ": list '" + p.m_Name + "' claims " + std::to_string(n) +
                                    " entries of " + std::to_string(itemSize) + " bytes, more than the " +
                                    std::to_string(left) + " bytes left in the file");
         return static_cast<uint64_t>(n);
@@ -304,13 +304,13 @@ public:
     void skipList(const PlyProperty &p)
     {
         const uint64_t n = readListCount(p);
-        m_P += n * plyTypeSize(p.type);
+        m_P += n * plyTypeSize(p.m_Type);
     }
     // The items of a list whose count readListCount has just checked.
     const char *takeListItems(uint64_t n, const PlyProperty &p)
     {
         const char *items = m_P;
-        m_P += n * plyTypeSize(p.type);
+        m_P += n * plyTypeSize(p.m_Type);
         return items;
     }
 
@@ -319,12 +319,12 @@ public:
     const char *takeRecords(const PlyElement &element, size_t recordSize)
     {
         const size_t left = static_cast<size_t>(m_End - m_P);
-        if (element.count > left / recordSize) {
+        if (element.m_Count > left / recordSize) {
             beginRecord(element, left / recordSize);
             failAt(Mark{m_End, 0, nullptr}, "file ends inside " + recordName());
         }
         const char *start = m_P;
-        m_P += element.count * recordSize;
+        m_P += element.m_Count * recordSize;
         return start;
     }
 
@@ -332,7 +332,7 @@ public:
     [[noreturn]] void failAt(const Mark &mark, const std::string &message) const
     {
         throw InputError(SourcePos{m_File, 0, 0},
-                         message + " (at byte offset " + std::to_string(mark.ptr - m_Begin) + ")");
+                         message + " (at byte offset " + std::to_string(mark.m_Ptr - m_Begin) + ")");
     }
 
 private:
@@ -387,25 +387,25 @@ public:
         const std::string_view t = token();
         double value = 0;
         if (meshtext::parseReal(t.data(), t.data() + t.size(), value) != t.data() + t.size())
-            failAt(m_Last, recordName() + ": expected a number for property '" + p.name + "', found " +
+            failAt(m_Last, recordName() + ": expected a number for property '" + p.m_Name + "', found " +
                                meshtext::quote(t) + binaryHint(t));
         return value;
     }
     int64_t readIndex(const PlyProperty &p)
     {
-        return readInteger([&] { return "an entry of list '" + p.name + "'"; });
+        return readInteger([&] { return "an entry of list '" + p.m_Name + "'"; });
     }
     void skipScalar(const PlyProperty &) { token(); }
 
     uint64_t readListCount(const PlyProperty &p)
     {
-        const int64_t n = readInteger([&] { return "the count of list '" + p.name + "'"; });
+        const int64_t n = readInteger([&] { return "the count of list '" + p.m_Name + "'"; });
         if (n < 0)
-            failAt(m_Last, recordName() + ": list '" + p.name + "' has a negative count " + std::to_string(n));
+            failAt(m_Last, recordName() + ": list '" + p.m_Name + "' has a negative count " + std::to_string(n));
         // Each entry needs at least one character and a separator.
         const uint64_t left = static_cast<uint64_t>(m_End - m_P);
         if (static_cast<uint64_t>(n) > (left + 1) / 2)
-            failAt(m_Last, recordName() + ": list '" + p.name + "' claims " + std::to_string(n) +
+            failAt(m_Last, recordName() + ": list '" + p.m_Name + "' claims " + std::to_string(n) +
                                " entries, more than the " + std::to_string(left) + " bytes left in the file can hold");
         return static_cast<uint64_t>(n);
     }
@@ -419,7 +419,7 @@ public:
     Mark lastMark() const { return m_Last; }
     [[noreturn]] void failAt(const Mark &mark, const std::string &message) const
     {
-        throw InputError(SourcePos{m_File, mark.line, static_cast<long>(mark.ptr - mark.lineStart) + 1}, message);
+        throw InputError(SourcePos{m_File, mark.m_Line, static_cast<long>(mark.m_Ptr - mark.m_LineStart) + 1}, message);
     }
 
 private:
@@ -475,19 +475,19 @@ public:
     BodyReader(Source &source, const PlyHeader &header, const Layout &layout)
         : m_Src(source), m_Header(header), m_Layout(layout)
     {
-        if (layout.vertexElement >= 0)
-            m_VertexCount = header.elements[layout.vertexElement].count;
+        if (layout.m_VertexElement >= 0)
+            m_VertexCount = header.m_Elements[layout.m_VertexElement].m_Count;
     }
 
     MeshData read()
     {
-        for (size_t e = 0; e < m_Header.elements.size(); ++e) {
-            const PlyElement &element = m_Header.elements[e];
-            if (static_cast<int>(e) == m_Layout.vertexElement)
-                readVertices(element, m_Layout.roles[e]);
-            else if (static_cast<int>(e) == m_Layout.faceElement)
-                readFaces(element, m_Layout.roles[e]);
-            else if (!element.properties.empty())
+        for (size_t e = 0; e < m_Header.m_Elements.size(); ++e) {
+            const PlyElement &element = m_Header.m_Elements[e];
+            if (static_cast<int>(e) == m_Layout.m_VertexElement)
+                readVertices(element, m_Layout.m_Roles[e]);
+            else if (static_cast<int>(e) == m_Layout.m_FaceElement)
+                readFaces(element, m_Layout.m_Roles[e]);
+            else if (!element.m_Properties.empty())
                 skipElement(element);
         }
         expandPerVertexAttributes();
@@ -509,14 +509,14 @@ private:
     {
         const double value = m_Src.readReal(p);
         if (!std::isfinite(value))
-            m_Src.failAt(m_Src.lastMark(), m_Src.recordName() + ": property '" + p.name +
+            m_Src.failAt(m_Src.lastMark(), m_Src.recordName() + ": property '" + p.m_Name +
                                                "' is not a finite number (" + std::to_string(value) + ")");
         return value;
     }
 
     void skip(const PlyProperty &p)
     {
-        if (p.isList)
+        if (p.m_IsList)
             m_Src.skipList(p);
         else
             m_Src.skipScalar(p);
@@ -528,29 +528,29 @@ private:
     {
         struct Field
         {
-            size_t offset;
-            PlyType type;
-            int slot;
-            const std::string *name;
+            size_t m_Offset;
+            PlyType m_Type;
+            int m_Slot;
+            const std::string *m_Name;
         };
         std::vector<Field> fields;
         size_t recordSize = 0;
-        for (size_t i = 0; i < element.properties.size(); ++i) {
-            const PlyProperty &p = element.properties[i];
+        for (size_t i = 0; i < element.m_Properties.size(); ++i) {
+            const PlyProperty &p = element.m_Properties[i];
             if (roles[i] != Role::Skip)
-                fields.push_back({recordSize, p.type, static_cast<int>(roles[i]) - 1, &p.name});
-            recordSize += plyTypeSize(p.type);
+                fields.push_back({recordSize, p.m_Type, static_cast<int>(roles[i]) - 1, &p.m_Name});
+            recordSize += plyTypeSize(p.m_Type);
         }
         const char *data = m_Src.takeRecords(element, recordSize);
-        for (uint64_t r = 0; r < element.count; ++r) {
+        for (uint64_t r = 0; r < element.m_Count; ++r) {
             const char *record = data + r * recordSize;
             double v[kValueSlots] = {};
             for (const Field &f : fields) {
-                v[f.slot] = loadAs<double, Source::kSwap>(record + f.offset, f.type);
-                if (!std::isfinite(v[f.slot]))
-                    m_Src.failAt(Mark{record + f.offset, 0, nullptr},
-                                 recordName(&element, r) + ": property '" + *f.name + "' is not a finite number (" +
-                                     std::to_string(v[f.slot]) + ")");
+                v[f.m_Slot] = loadAs<double, Source::kSwap>(record + f.m_Offset, f.m_Type);
+                if (!std::isfinite(v[f.m_Slot]))
+                    m_Src.failAt(Mark{record + f.m_Offset, 0, nullptr},
+                                 recordName(&element, r) + ": property '" + *f.m_Name + "' is not a finite number (" +
+                                     std::to_string(v[f.m_Slot]) + ")");
             }
             addVertex(v);
         }
@@ -559,16 +559,16 @@ private:
     void addVertex(const double *v)
     {
         m_Mesh.m_Positions.emplace_back(v[0], v[1], v[2]);
-        if (m_Layout.hasNormals)
+        if (m_Layout.m_HasNormals)
             m_VertexNormals.emplace_back(v[3], v[4], v[5]);
-        if (m_Layout.hasTexcoords)
+        if (m_Layout.m_HasTexcoords)
             m_VertexTexcoords.emplace_back(v[6], v[7]);
     }
 
     static bool hasLists(const PlyElement &element)
     {
-        for (const PlyProperty &p : element.properties)
-            if (p.isList)
+        for (const PlyProperty &p : element.m_Properties)
+            if (p.m_IsList)
                 return true;
         return false;
     }
@@ -576,25 +576,25 @@ private:
     void readVertices(const PlyElement &element, const std::vector<Role> &roles)
     {
         // The count was checked against the file size, so these allocations are bounded.
-        m_Mesh.m_Positions.reserve(element.count);
-        if (m_Layout.hasNormals)
-            m_VertexNormals.reserve(element.count);
-        if (m_Layout.hasTexcoords)
-            m_VertexTexcoords.reserve(element.count);
+        m_Mesh.m_Positions.reserve(element.m_Count);
+        if (m_Layout.m_HasNormals)
+            m_VertexNormals.reserve(element.m_Count);
+        if (m_Layout.m_HasTexcoords)
+            m_VertexTexcoords.reserve(element.m_Count);
         if constexpr (Source::kBinary) {
             if (!hasLists(element))
                 return readFixedSizeVertices(element, roles);
         }
 
-        const size_t n = element.properties.size();
-        for (uint64_t r = 0; r < element.count; ++r) {
+        const size_t n = element.m_Properties.size();
+        for (uint64_t r = 0; r < element.m_Count; ++r) {
             m_Src.beginRecord(element, r);
             double v[kValueSlots] = {};
             for (size_t i = 0; i < n; ++i) {
                 if (roles[i] == Role::Skip)
-                    skip(element.properties[i]);
+                    skip(element.m_Properties[i]);
                 else
-                    v[static_cast<int>(roles[i]) - 1] = readFinite(element.properties[i]);
+                    v[static_cast<int>(roles[i]) - 1] = readFinite(element.m_Properties[i]);
             }
             addVertex(v);
         }
@@ -622,10 +622,10 @@ private:
                                                std::to_string(n));
         if constexpr (Source::kBinary) {
             // The count check above guarantees that the items are in the file.
-            const size_t size = plyTypeSize(p.type);
+            const size_t size = plyTypeSize(p.m_Type);
             const char *items = m_Src.takeListItems(n, p);
             for (uint64_t k = 0; k < n; ++k) {
-                const int64_t index = loadAs<int64_t, Source::kSwap>(items + k * size, p.type);
+                const int64_t index = loadAs<int64_t, Source::kSwap>(items + k * size, p.m_Type);
                 checkIndex(index, Mark{items + k * size, 0, nullptr});
                 m_Polygon.push_back(static_cast<uint32_t>(index));
             }
@@ -648,25 +648,25 @@ private:
 
     void readFaces(const PlyElement &element, const std::vector<Role> &roles)
     {
-        m_Mesh.m_Indices.reserve(3 * element.count);
-        if (m_Layout.hasFaceTexcoords)
-            m_Mesh.m_CornerTexcoords.reserve(3 * element.count);
+        m_Mesh.m_Indices.reserve(3 * element.m_Count);
+        if (m_Layout.m_HasFaceTexcoords)
+            m_Mesh.m_CornerTexcoords.reserve(3 * element.m_Count);
 
-        const size_t n = element.properties.size();
-        for (uint64_t r = 0; r < element.count; ++r) {
+        const size_t n = element.m_Properties.size();
+        for (uint64_t r = 0; r < element.m_Count; ++r) {
             m_Src.beginRecord(element, r);
             m_Polygon.clear();
             m_PolygonTexcoords.clear();
             Mark texcoordMark;
             for (size_t i = 0; i < n; ++i) {
                 if (roles[i] == Role::Indices)
-                    readIndexList(element.properties[i]);
+                    readIndexList(element.m_Properties[i]);
                 else if (roles[i] == Role::FaceTexcoords)
-                    readTexcoordList(element.properties[i], texcoordMark);
+                    readTexcoordList(element.m_Properties[i], texcoordMark);
                 else
-                    skip(element.properties[i]);
+                    skip(element.m_Properties[i]);
             }
-            if (m_Layout.hasFaceTexcoords && m_PolygonTexcoords.size() != 2 * m_Polygon.size())
+            if (m_Layout.m_HasFaceTexcoords && m_PolygonTexcoords.size() != 2 * m_Polygon.size())
                 m_Src.failAt(texcoordMark, m_Src.recordName() + ": list 'texcoord' has " +
                                                std::to_string(m_PolygonTexcoords.size()) + " values, expected " +
                                                std::to_string(2 * m_Polygon.size()) + " (2 per corner)");
@@ -677,7 +677,7 @@ private:
     void addCorner(size_t k)
     {
         m_Mesh.m_Indices.push_back(m_Polygon[k]);
-        if (m_Layout.hasFaceTexcoords)
+        if (m_Layout.m_HasFaceTexcoords)
             m_Mesh.m_CornerTexcoords.emplace_back(m_PolygonTexcoords[2 * k], m_PolygonTexcoords[2 * k + 1]);
     }
 
@@ -693,9 +693,9 @@ private:
 
     void skipElement(const PlyElement &element)
     {
-        for (uint64_t r = 0; r < element.count; ++r) {
+        for (uint64_t r = 0; r < element.m_Count; ++r) {
             m_Src.beginRecord(element, r);
-            for (const PlyProperty &p : element.properties)
+            for (const PlyProperty &p : element.m_Properties)
                 skip(p);
         }
     }
@@ -703,12 +703,12 @@ private:
     void expandPerVertexAttributes()
     {
         const std::vector<unsigned int> &indices = m_Mesh.m_Indices;
-        if (m_Layout.hasNormals) {
+        if (m_Layout.m_HasNormals) {
             m_Mesh.m_CornerNormals.reserve(indices.size());
             for (unsigned int i : indices)
                 m_Mesh.m_CornerNormals.push_back(m_VertexNormals[i]);
         }
-        if (m_Layout.hasTexcoords && !m_Layout.hasFaceTexcoords) {
+        if (m_Layout.m_HasTexcoords && !m_Layout.m_HasFaceTexcoords) {
             m_Mesh.m_CornerTexcoords.reserve(indices.size());
             for (unsigned int i : indices)
                 m_Mesh.m_CornerTexcoords.push_back(m_VertexTexcoords[i]);
@@ -728,14 +728,14 @@ MeshData parsePly(std::string_view bytes, const std::string &fileName)
 {
     const PlyHeader header = parsePlyHeader(bytes, fileName);
     const Layout layout = buildLayout(header, fileName);
-    checkCountsAgainstSize(header, layout, bytes.size() - header.bodyOffset, fileName);
-    switch (header.format) {
+    checkCountsAgainstSize(header, layout, bytes.size() - header.m_BodyOffset, fileName);
+    switch (header.m_Format) {
     case PlyFormat::Ascii:
-        return readBody(AsciiSource(bytes, header.bodyOffset, header.bodyLine, fileName), header, layout);
+        return readBody(AsciiSource(bytes, header.m_BodyOffset, header.m_BodyLine, fileName), header, layout);
     case PlyFormat::BinaryLittleEndian:
-        return readBody(BinarySource<kHostBigEndian>(bytes, header.bodyOffset, fileName), header, layout);
+        return readBody(BinarySource<kHostBigEndian>(bytes, header.m_BodyOffset, fileName), header, layout);
     case PlyFormat::BinaryBigEndian:
-        return readBody(BinarySource<!kHostBigEndian>(bytes, header.bodyOffset, fileName), header, layout);
+        return readBody(BinarySource<!kHostBigEndian>(bytes, header.m_BodyOffset, fileName), header, layout);
     }
     return MeshData();
 }

@@ -20,8 +20,8 @@ namespace {
 // Closes the FILE on every way out of readWholeFile.
 struct FileCloser
 {
-    std::FILE *f;
-    ~FileCloser() { std::fclose(f); }
+    std::FILE *m_File;
+    ~FileCloser() { std::fclose(m_File); }
 };
 
 } // namespace

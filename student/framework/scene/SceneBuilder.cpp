@@ -158,7 +158,7 @@ void dispatch(const std::vector<SceneStatement> &statements, const std::string &
             fail(s.m_Pos, "unknown key '" + s.m_Name + "' in " + where + didYouMean(s.m_Name, names));
         }
         if (!allowRepeats) {
-            const auto [prev, fresh] = seenAt.emplace(s.m_Name, s.m_Pos.line);
+            const auto [prev, fresh] = seenAt.emplace(s.m_Name, s.m_Pos.m_Line);
             if (!fresh)
                 fail(s.m_Pos, "'" + s.m_Name + "' is given twice in " + where + " (first at line " +
                                   std::to_string(prev->second) + ")");
@@ -242,7 +242,7 @@ private:
                                              Scene &scene) {
             if (material)
                 fail(s.m_Pos, "an object has one material, and one was already given at line " +
-                                  std::to_string(materialPos.line));
+                                  std::to_string(materialPos.m_Line));
             material = m.get();
             materialPos = s.m_Pos;
             scene.m_Materials.push_back(std::move(m));

@@ -57,8 +57,8 @@ std::string hex(std::uint32_t value, int digits)
 
 struct DecodedChar
 {
-    std::uint32_t codePoint = 0;
-    std::size_t length = 0; // bytes; 0 when the bytes are not valid UTF-8
+    std::uint32_t m_CodePoint = 0;
+    std::size_t m_Length = 0; // bytes; 0 when the bytes are not valid UTF-8
 };
 
 // Decodes the UTF-8 sequence at the start of bytes (which is not empty).
@@ -119,16 +119,16 @@ std::string describeAsciiChar(char c)
 std::string describeNonAscii(std::string_view rest)
 {
     const DecodedChar decoded = decodeUtf8(rest);
-    if (decoded.length == 0) {
+    if (decoded.m_Length == 0) {
         const auto byte = static_cast<unsigned char>(rest[0]);
         return "unexpected byte 0x" + hex(byte, 2) +
                ", which is not valid UTF-8 (save the scene file as UTF-8)";
     }
-    const std::string shown(rest.substr(0, decoded.length));
-    const std::string code = "U+" + hex(decoded.codePoint, 4);
-    const char ascii = asciiLookalike(decoded.codePoint);
-    const bool fullWidth = decoded.codePoint == 0x3000 ||
-                           (decoded.codePoint >= 0xFF01 && decoded.codePoint <= 0xFF5E);
+    const std::string shown(rest.substr(0, decoded.m_Length));
+    const std::string code = "U+" + hex(decoded.m_CodePoint, 4);
+    const char ascii = asciiLookalike(decoded.m_CodePoint);
+    const bool fullWidth = decoded.m_CodePoint == 0x3000 ||
+                           (decoded.m_CodePoint >= 0xFF01 && decoded.m_CodePoint <= 0xFF5E);
     if (fullWidth)
         return "unexpected full-width character '" + shown + "' (" + code + "); use " +
                describeAsciiChar(ascii);
@@ -156,19 +156,19 @@ struct Token
 {
     enum class Kind { Name, Number, String, LBrace, RBrace, Semicolon, Equals, LParen, RParen, Comma, End };
 
-    Kind kind = Kind::End;
-    std::string text;  // Name: the name; Number: as written; String: unquoted, escapes resolved
-    double number = 0; // Number
-    SourcePos pos;     // first character
-    SourcePos end;     // just after the last character
+    Kind m_Kind = Kind::End;
+    std::string m_Text;  // Name: the name; Number: as written; String: unquoted, escapes resolved
+    double m_Number = 0; // Number
+    SourcePos m_Pos;     // first character
+    SourcePos m_End;     // just after the last character
 };
 
 // How a token is named in "found ..." parts of messages.
 std::string describe(const Token &token)
 {
-    switch (token.kind) {
+    switch (token.m_Kind) {
     case Token::Kind::Name:
-    case Token::Kind::Number: return "'" + token.text + "'";
+    case Token::Kind::Number: return "'" + token.m_Text + "'";
     case Token::Kind::String: return "a string";
     case Token::Kind::LBrace: return "'{'";
     case Token::Kind::RBrace: return "'}'";
@@ -280,11 +280,11 @@ private:
     Token punctuation(Token::Kind kind, int length)
     {
         Token token;
-        token.kind = kind;
-        token.pos = here();
+        token.m_Kind = kind;
+        token.m_Pos = here();
         for (int i = 0; i < length; ++i)
             advance();
-        token.end = here();
+        token.m_End = here();
         return token;
     }
 
@@ -310,13 +310,13 @@ private:
     Token lexName()
     {
         Token token;
-        token.kind = Token::Kind::Name;
-        token.pos = here();
+        token.m_Kind = Token::Kind::Name;
+        token.m_Pos = here();
         while (!atEnd() && isNameChar(peek())) {
-            token.text += peek();
+            token.m_Text += peek();
             advance();
         }
-        token.end = here();
+        token.m_End = here();
         return token;
     }
 
@@ -345,8 +345,8 @@ private:
     Token lexNumber()
     {
         Token token;
-        token.kind = Token::Kind::Number;
-        token.pos = here();
+        token.m_Kind = Token::Kind::Number;
+        token.m_Pos = here();
         const std::size_t begin = m_Index;
         if (peek() == '+' || peek() == '-')
             advance();
@@ -362,10 +362,10 @@ private:
                 advance();
             skipDigits();
         }
-        failIfGlued(token.pos, begin);
-        token.text = std::string(m_Text.substr(begin, m_Index - begin));
-        token.number = convertNumber(token.text, token.pos);
-        token.end = here();
+        failIfGlued(token.m_Pos, begin);
+        token.m_Text = std::string(m_Text.substr(begin, m_Index - begin));
+        token.m_Number = convertNumber(token.m_Text, token.m_Pos);
+        token.m_End = here();
         return token;
     }
 
@@ -419,13 +419,13 @@ private:
     Token lexString()
     {
         Token token;
-        token.kind = Token::Kind::String;
-        token.pos = here();
+        token.m_Kind = Token::Kind::String;
+        token.m_Pos = here();
         advance(); // opening quote
         bool escapedQuote = false; // a \" was read: perhaps meant as a path's last backslash
         while (peek() != '"') {
             if (atEnd() || peek() == '\n' || peek() == '\r')
-                fail(token.pos, std::string("unterminated string: missing closing '\"' before the end of the line") +
+                fail(token.m_Pos, std::string("unterminated string: missing closing '\"' before the end of the line") +
                                     (escapedQuote ? " (\\\" is a quote inside the string; write a backslash "
                                                     "just before the closing quote as \\\\)"
                                                   : ""));
@@ -433,11 +433,11 @@ private:
                 escapedQuote = escapedQuote || peek(1) == '"';
                 advance(); // the backslash; the character it escapes follows
             }
-            token.text += peek();
+            token.m_Text += peek();
             advance();
         }
         advance(); // closing quote
-        token.end = here();
+        token.m_End = here();
         return token;
     }
 };
@@ -470,7 +470,7 @@ private:
         return token;
     }
 
-    bool peekIs(Token::Kind kind) { return peek().kind == kind; }
+    bool peekIs(Token::Kind kind) { return peek().m_Kind == kind; }
 
     [[noreturn]] static void fail(const SourcePos &pos, const std::string &message)
     {
@@ -480,8 +480,8 @@ private:
     // The block whose statements are being read, for the error when its '}' is missing.
     struct OpenBlock
     {
-        std::string name;
-        long braceLine = 0; // the line of its '{'
+        std::string m_Name;
+        long m_BraceLine = 0; // the line of its '{'
     };
 
     // Statements up to the end of the file (block == nullptr), or up to and
@@ -493,12 +493,12 @@ private:
             if (peekIs(Token::Kind::End)) {
                 if (block == nullptr)
                     return statements;
-                fail(peek().pos, "expected '}' to close block '" + block->name + "' opened at line " +
-                                     std::to_string(block->braceLine) + ", found end of file");
+                fail(peek().m_Pos, "expected '}' to close block '" + block->m_Name + "' opened at line " +
+                                     std::to_string(block->m_BraceLine) + ", found end of file");
             }
             if (peekIs(Token::Kind::RBrace)) {
                 if (block == nullptr)
-                    fail(peek().pos, "unexpected '}' with no block open");
+                    fail(peek().m_Pos, "unexpected '}' with no block open");
                 take();
                 return statements;
             }
@@ -509,12 +509,12 @@ private:
     SceneStatement parseStatement(int depth)
     {
         if (!peekIs(Token::Kind::Name))
-            fail(peek().pos, "expected a name at the start of a statement, found " + describe(peek()));
+            fail(peek().m_Pos, "expected a name at the start of a statement, found " + describe(peek()));
         const Token name = take();
         SceneStatement statement;
-        statement.m_Name = name.text;
-        statement.m_Pos = name.pos;
-        switch (peek().kind) {
+        statement.m_Name = name.m_Text;
+        statement.m_Pos = name.m_Pos;
+        switch (peek().m_Kind) {
         case Token::Kind::LBrace: parseBlockRest(statement, depth + 1); break;
         case Token::Kind::Equals: parseAssignmentRest(statement); break;
         case Token::Kind::Semicolon:
@@ -524,7 +524,7 @@ private:
         default:
             // Placed just after the name, where the missing '{', '=' or ';' belongs
             // (the token found may well be on a later line).
-            fail(name.end, "expected '{', '=' or ';' after '" + name.text + "', found " + describe(peek()));
+            fail(name.m_End, "expected '{', '=' or ';' after '" + name.m_Text + "', found " + describe(peek()));
         }
         return statement;
     }
@@ -534,9 +534,9 @@ private:
     {
         const Token open = take();
         if (depth > kMaxBlockDepth)
-            fail(open.pos, "blocks nested too deeply (limit " + std::to_string(kMaxBlockDepth) + ")");
+            fail(open.m_Pos, "blocks nested too deeply (limit " + std::to_string(kMaxBlockDepth) + ")");
         statement.m_Kind = SceneStatement::Kind::Block;
-        const OpenBlock block{statement.m_Name, open.pos.line};
+        const OpenBlock block{statement.m_Name, open.m_Pos.m_Line};
         statement.m_Children = parseStatements(&block, depth);
         if (peekIs(Token::Kind::Semicolon))
             take();
@@ -559,8 +559,8 @@ private:
     SceneValue parseValue(const std::string &key, SourcePos &end)
     {
         SceneValue value;
-        value.m_Pos = peek().pos;
-        switch (peek().kind) {
+        value.m_Pos = peek().m_Pos;
+        switch (peek().m_Kind) {
         case Token::Kind::Number: value.m_Kind = SceneValue::Kind::Number; break;
         case Token::Kind::String: value.m_Kind = SceneValue::Kind::String; break;
         case Token::Kind::Name: value.m_Kind = SceneValue::Kind::Identifier; break;
@@ -569,15 +569,15 @@ private:
             value.m_Tuple = parseTuple(end);
             return value;
         default:
-            fail(peek().pos, "expected a value after '=' for '" + key +
+            fail(peek().m_Pos, "expected a value after '=' for '" + key +
                                  "' (a number, \"string\", identifier or (tuple)), found " + describe(peek()));
         }
         Token token = take();
-        value.m_Number = token.number;
-        value.m_Text = std::move(token.text);
+        value.m_Number = token.m_Number;
+        value.m_Text = std::move(token.m_Text);
         if (value.m_Kind == SceneValue::Kind::Number)
             value.m_Text.clear(); // m_Text is only for strings and identifiers
-        end = token.end;
+        end = token.m_End;
         return value;
     }
 
@@ -588,15 +588,15 @@ private:
         std::vector<double> numbers;
         for (;;) {
             if (!peekIs(Token::Kind::Number))
-                fail(peek().pos, "expected a number in tuple, found " + describe(peek()));
-            numbers.push_back(take().number);
+                fail(peek().m_Pos, "expected a number in tuple, found " + describe(peek()));
+            numbers.push_back(take().m_Number);
             if (peekIs(Token::Kind::RParen))
                 break;
             if (!peekIs(Token::Kind::Comma))
-                fail(peek().pos, "expected ',' or ')' in tuple, found " + describe(peek()));
+                fail(peek().m_Pos, "expected ',' or ')' in tuple, found " + describe(peek()));
             take();
         }
-        end = take().end; // ')'
+        end = take().m_End; // ')'
         return numbers;
     }
 };
