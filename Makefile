@@ -39,33 +39,33 @@ all: build
 deps:
 	@sh tools/install-deps.sh
 
-$(BUILD)/CMakeCache.txt: | deps
-	cmake --preset release >/dev/null
-
-build: deps $(BUILD)/CMakeCache.txt
-	cmake --build $(BUILD) -j $(JOBS)
+# No target is named after $(BUILD): make cannot handle a file name with a space, and
+# BUILD may be a full path (a folder named "My Documents", or Japanese with a space).
+build: deps
+	@test -f "$(BUILD)/CMakeCache.txt" || cmake --preset release >/dev/null
+	cmake --build "$(BUILD)" -j $(JOBS)
 
 render: build
 	@out="$(or $(OUT),out/$(basename $(notdir $(SCENE))).png)"; mkdir -p "$$(dirname "$$out")"; \
-	$(BIN)/raytracer_$(IMPL) $(SCENE) -o "$$out"
+	"$(BIN)/raytracer_$(IMPL)" "$(SCENE)" -o "$$out"
 
 test: build
-	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
+	ctest --test-dir "$(BUILD)" --output-on-failure -j $(JOBS)
 
 check: build
-	-$(BIN)/public_tests_student --gtest_brief=1
-	$(BIN)/raylab_check --raytracer $(BIN)/raytracer_student --out $(or $(OUT),out/check) scenes/*.cfg
+	-"$(BIN)/public_tests_student" --gtest_brief=1
+	"$(BIN)/raylab_check" --raytracer "$(BIN)/raytracer_student" --out "$(or $(OUT),out/check)" scenes/*.cfg
 
 grade: build
 	@test -n "$(SUBMISSION)" || { echo "usage: make grade SUBMISSION=<folder or archive> [OUT=<folder>]"; exit 2; }
-	$(BIN)/raylab_grade --submission "$(SUBMISSION)" --out "$(or $(OUT),out/grade)" $(if $(filter ja%,$(LANG)),--lang ja)
+	"$(BIN)/raylab_grade" --submission "$(SUBMISSION)" --out "$(or $(OUT),out/grade)" $(if $(filter ja%,$(LANG)),--lang ja)
 
 grade-class: build
 	@test -n "$(SUBMISSIONS)" || { echo "usage: make grade-class SUBMISSIONS=<folder> [OUT=<folder>] [JOBS=n]"; exit 2; }
-	$(BIN)/raylab_grade --class "$(SUBMISSIONS)" --out "$(or $(OUT),out/class)" --jobs $(JOBS) $(if $(filter ja%,$(LANG)),--lang ja)
+	"$(BIN)/raylab_grade" --class "$(SUBMISSIONS)" --out "$(or $(OUT),out/class)" --jobs $(JOBS) $(if $(filter ja%,$(LANG)),--lang ja)
 
 references: build
-	sh tools/references.sh $(BIN)/raytracer_solution
+	sh tools/references.sh "$(BIN)/raytracer_solution"
 
 handout:
 	sh tools/make_handout.sh dist/raylab-handout.tar.gz
@@ -84,11 +84,11 @@ autolab: build
 bench: deps
 	@sh tools/install-deps.sh bench
 	cmake --preset release >/dev/null
-	cmake --build $(BUILD) -j $(JOBS) --target raylab_bench
-	$(BIN)/raylab_bench
+	cmake --build "$(BUILD)" -j $(JOBS) --target raylab_bench
+	"$(BIN)/raylab_bench"
 
 bench-grade: build
-	sh grader/bench_grade.sh $(BENCH_GRADE_ARGS) after=$(BIN)/raylab_grade
+	sh grader/bench_grade.sh $(BENCH_GRADE_ARGS) "after=$(BIN)/raylab_grade"
 
 test-sanitize: deps
 	cmake --preset sanitize >/dev/null

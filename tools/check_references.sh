@@ -7,13 +7,17 @@ raytracer=$1
 scratch=$2
 rm -rf "$scratch"
 stale=0
-for png in $(sh tools/references.sh "$raytracer" "$scratch"); do
+# One image per line: the paths may hold spaces (a lab under "My Documents").
+rendered=$(sh tools/references.sh "$raytracer" "$scratch")
+while IFS= read -r png; do
     committed=${png#"$scratch"/}
     if [ ! -f "$committed" ]; then
         echo "missing reference: $committed (run 'make references')"; stale=1
     elif ! cmp -s "$png" "$committed"; then
         echo "stale reference: $committed differs from a fresh render (run 'make references')"; stale=1
     fi
-done
+done <<RENDERED
+$rendered
+RENDERED
 [ "$stale" -eq 0 ] && echo "every reference image matches a fresh render"
 exit "$stale"
