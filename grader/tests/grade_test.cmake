@@ -25,8 +25,10 @@
 #   refused_without_isolation  (as root) the grader run as the user nobody with rlimits
 #                     only: it refuses to grade the solution and says why, and grades it
 #                     with --unsafe-no-isolation, the results saying UNSAFE.
-# MODE=rlimits runs the grader with RAYLAB_SANDBOX=rlimits (no bubblewrap); -DBINARY=<the
-# build folder> names one more place the peeking submission must not see.
+# MODE=rlimits runs the grader with RAYLAB_SANDBOX=rlimits (no bubblewrap); not run as
+# root, the grader must then refuse (there is no other user to run the submission as),
+# and that is what is checked. -DBINARY=<the build folder> names one more place the
+# peeking submission must not see.
 
 cmake_minimum_required(VERSION 3.21)
 file(REMOVE_RECURSE ${WORK})
@@ -108,6 +110,18 @@ endif()
 execute_process(COMMAND ${CMAKE_COMMAND} -E env ${env} ${GRADE} --submission ${WORK}/submission
                         --out ${WORK}/out --quiet ${args}
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(MODE STREQUAL "rlimits")
+  execute_process(COMMAND id -u OUTPUT_VARIABLE uid OUTPUT_STRIP_TRAILING_WHITESPACE)
+  if(NOT uid STREQUAL "0")
+    # Not root and no bubblewrap: there is no other user id to run the submission as,
+    # so the grader must refuse to grade, say why, and write no results.
+    if(rc EQUAL 0 OR NOT err MATCHES "refusing to grade: " OR EXISTS ${WORK}/out/results.json)
+      message(FATAL_ERROR "not root, rlimits only: the grader did not refuse (exit ${rc}):\n${out}\n${err}")
+    endif()
+    message(STATUS "${CASE} (rlimits, not root): the grader refused to grade, as it must")
+    return()
+  endif()
+endif()
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "raylab_grade exited with ${rc}:\n${out}\n${err}")
 endif()

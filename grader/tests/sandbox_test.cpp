@@ -291,7 +291,12 @@ TEST_P(SandboxTest, KillsEverythingAtTheWallClockLimit)
     SandboxSpec spec;
     // A program named in the arguments is staged by hand, as the grader stages its inputs.
     const std::string misbehave = stagedForSandbox(kMisbehave);
-    spec.m_Argv = {"/bin/sh", "-c", misbehave + " orphan " + token + " hold; exec " + misbehave + " sleep 100"};
+    // Quoted: the lab's path may hold spaces (a folder named "My Documents").
+    std::string quoted = "'";
+    for (const char c : misbehave)
+        quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    quoted += "'";
+    spec.m_Argv = {"/bin/sh", "-c", quoted + " orphan " + token + " hold; exec " + quoted + " sleep 100"};
     spec.m_ReadOnlyPaths = {misbehave};
     spec.m_Limits = limits;
     const SandboxResult result = run(spec);
