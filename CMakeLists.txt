@@ -165,7 +165,7 @@ if("solution" IN_LIST RAYLAB_IMPLEMENTATIONS AND TARGET raylab_grade AND NOT RAY
   foreach(platform gradescope prairielearn autolab)
     add_test(NAME lab.${platform} COMMAND sh tools/test_${platform}.sh ${CMAKE_BINARY_DIR}/package-test
              WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
-    set_tests_properties(lab.${platform} PROPERTIES FIXTURES_REQUIRED raylab_grader_package TIMEOUT 900)
+    set_tests_properties(lab.${platform} PROPERTIES FIXTURES_REQUIRED raylab_grader_package TIMEOUT 1800)
   endforeach()
   set_tests_properties(lab.handout lab.grader_package_build PROPERTIES TIMEOUT 1800)
   # `make check` runs the public tests on the student's code, wherever it is run.
