@@ -110,6 +110,8 @@ if("solution" IN_LIST RAYLAB_IMPLEMENTATIONS)
                    -P ${CMAKE_SOURCE_DIR}/tools/check_skeleton.cmake)
   # No operating-system header outside core/Platform.cpp; no CMake newer than stated.
   add_test(NAME lab.portable COMMAND sh tools/check_portable.sh WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  # The assignment regions: their parser and command, and the skeleton's drift from the solution.
+  add_subdirectory(tools/regions)
 else()
   # In the handout: the public tests against the student's own code.
   gtest_discover_tests(public_tests_student TEST_PREFIX "student." DISCOVERY_TIMEOUT 60)
