@@ -141,18 +141,6 @@ if("solution" IN_LIST RAYLAB_IMPLEMENTATIONS AND TARGET raylab_grade AND NOT RAY
            COMMAND sh tools/check_references.sh $<TARGET_FILE:raytracer_solution>
                    ${CMAKE_BINARY_DIR}/references-check
            WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
-  # The corpus of known-wrong and valid submissions is well formed, and the grader
-  # tells every one of them apart.
-  raylab_find_nlohmann_json()
-  add_executable(check_corpus grader/corpus/check_corpus.cpp)
-  target_link_libraries(check_corpus PRIVATE nlohmann_json::nlohmann_json)
-  target_compile_options(check_corpus PRIVATE ${RAYLAB_WARNINGS})
-  add_test(NAME lab.corpus_well_formed COMMAND sh grader/corpus/check_corpus.sh --lint
-           WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
-  add_test(NAME lab.grader_discriminates COMMAND sh grader/corpus/check_corpus.sh
-           WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
-  set_tests_properties(lab.grader_discriminates PROPERTIES TIMEOUT 3000 ENVIRONMENT
-    "GRADE=$<TARGET_FILE:raylab_grade> --quiet;CHECK_CORPUS_BIN=$<TARGET_FILE:check_corpus>")
   # The student handout builds on its own and holds no solution and no hidden tests.
   add_test(NAME lab.handout COMMAND sh tools/test_handout.sh ${CMAKE_BINARY_DIR}/handout-test
            WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})

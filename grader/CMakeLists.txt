@@ -95,6 +95,23 @@ add_subdirectory(imgdiff)
 add_subdirectory(hidden_tests)
 add_subdirectory(grade)
 
+if(RAYLAB_HAVE_SOLUTION AND NOT RAYLAB_SANITIZE)
+  # The corpus of known-wrong and valid submissions (corpus/README.md) is well formed, and
+  # the grader tells every one of them apart. Not in the sanitizer build, where grading 31
+  # submissions compiled with ASan would take most of an hour.
+  raylab_find_nlohmann_json()
+  add_executable(check_corpus corpus/check_corpus.cpp)
+  target_link_libraries(check_corpus PRIVATE nlohmann_json::nlohmann_json)
+  target_compile_options(check_corpus PRIVATE ${RAYLAB_WARNINGS})
+  add_test(NAME lab.corpus_well_formed COMMAND sh corpus/check_corpus.sh --lint
+           WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+  add_test(NAME lab.grader_discriminates COMMAND sh corpus/check_corpus.sh
+           WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+  set_tests_properties(lab.corpus_well_formed PROPERTIES ENVIRONMENT "REGIONS_BIN=$<TARGET_FILE:raylab_regions>")
+  set_tests_properties(lab.grader_discriminates PROPERTIES TIMEOUT 3000 ENVIRONMENT
+    "GRADE=$<TARGET_FILE:raylab_grade> --quiet;CHECK_CORPUS_BIN=$<TARGET_FILE:check_corpus>;REGIONS_BIN=$<TARGET_FILE:raylab_regions>")
+endif()
+
 if(RAYLAB_HAVE_SOLUTION)
   # Purpose-written submissions graded end to end (tests/grade_test.cmake): one whose
   # TriangleMesh::hit never returns, one whose static initializer sleeps, and the

@@ -11,9 +11,12 @@
 #       and must write OUTDIR/results.json (Gradescope's schema) and exit 0.
 #   grader/corpus/check_corpus.sh --lint
 #       checks the corpus itself, without a grader.
+#   grader/corpus/check_corpus.sh --assemble NAME DIR
+#       puts submission NAME together in DIR (a new folder), as it would be graded.
 #
-# Environment: CHECK_CORPUS_BIN  a built check_corpus (else check_corpus.cpp is compiled
-#              with ${CXX:-c++}); KEEP=1 keeps the work folder even when all is well.
+# Environment: REGIONS_BIN  a built raylab_regions (else tools/regions is compiled with
+#              ${CXX:-c++}); CHECK_CORPUS_BIN  a built check_corpus (else check_corpus.cpp
+#              is compiled); KEEP=1 keeps the work folder even when all is well.
 # Exit status: 0 every rule holds, 1 some rule is broken (each one is named), 2 usage or
 # setup error.
 
@@ -23,10 +26,61 @@ ROOT=$(cd "$HERE/../.." && pwd)
 FILES="TriangleMesh.cpp MeshLoader.cpp Triangle.cpp"
 SUITES="hidden_mesh_hit hidden_mesh_shadowHit hidden_smooth_normals hidden_interpolation image"
 
-# The file without the bodies of its assignment regions (marker lines kept).
-outside_regions() {
-    awk '/\/\/ BEGIN ASSIGNMENT /{print; skip=1; next} /\/\/ END ASSIGNMENT /{skip=0} !skip{print}' "$1"
+case "${1:-}" in --lint | --assemble) ;; -h | --help | -*)
+    sed -n '2,21p' "$0" | sed 's/^# \{0,1\}//'
+    [ "${1:-}" = -h ] || [ "${1:-}" = --help ]
+    exit $? ;;
+esac
+if [ "${1:-}" = --assemble ] && [ $# -ne 3 ]; then
+    echo "check_corpus: usage: check_corpus.sh --assemble NAME DIR" >&2
+    exit 2
+fi
+if [ "${1:-}" != --lint ] && [ "${1:-}" != --assemble ] && [ -z "${GRADE:-}" ]; then
+    echo "check_corpus: set GRADE to the grader command (see --help)" >&2
+    exit 2
+fi
+
+WORK=$(mktemp -d "${TMPDIR:-/tmp}/check_corpus.XXXXXX") || exit 2
+
+. "$ROOT/tools/regions/regions.sh"
+regions_tool "$ROOT" "$WORK" || { rm -rf "$WORK"; exit 2; }
+
+# assemble ENTRY SUBMISSION: the solution's files, with ENTRY's region bodies
+# (<file>.regions) spliced in and its whole files (<file>) in place of the solution's.
+assemble() {
+    mkdir -p "$2"
+    for f in $FILES; do
+        if [ -f "$1/$f" ]; then
+            cp "$1/$f" "$2/$f"
+        elif [ -f "$1/$f.regions" ]; then
+            "$REGIONS" splice "$ROOT/solution/$f" "$1/$f.regions" "$2/$f" || return 1
+        else
+            cp "$ROOT/solution/$f" "$2/$f"
+        fi
+    done
 }
+
+# NAME KIND ENTRY, one line per submission (ENTRY as assemble takes it).
+list() {
+    echo "solution full $ROOT/solution"
+    echo "skeleton skeleton $ROOT/student/assignment"
+    for d in "$HERE"/valid/*/; do [ -d "$d" ] && echo "$(basename "$d") full ${d%/}"; done
+    for d in "$HERE"/mutants/*/; do [ -d "$d" ] && echo "$(basename "$d") mutant ${d%/}"; done
+}
+
+# ------------------------------------------------------------------ --assemble
+if [ "${1:-}" = --assemble ]; then
+    entry=$(list | awk -v n="$2" '$1 == n { print $3 }')
+    if [ -z "$entry" ]; then
+        echo "check_corpus: no submission named '$2'" >&2
+        rm -rf "$WORK"
+        exit 2
+    fi
+    assemble "$entry" "$3"
+    rc=$?
+    rm -rf "$WORK"
+    exit $rc
+fi
 
 # ------------------------------------------------------------------ --lint
 if [ "${1:-}" = "--lint" ]; then
@@ -53,61 +107,58 @@ if [ "${1:-}" = "--lint" ]; then
         *)
             [ -z "$suites" ] || problem "$name: a valid alternative lists suites: $suites" ;;
         esac
-        ncpp=0
+        nfiles=0
         for f in "$dir"/*; do
             b=$(basename "$f")
             [ "$b" = expect.txt ] && continue
+            nfiles=$((nfiles + 1))
             case " $FILES " in
-            *" $b "*) ncpp=$((ncpp + 1)) ;;
-            *) problem "$name: $b is not one of $FILES"; continue ;;
+            *" ${b%.regions} "*) ;;
+            *) problem "$name: $b is neither one of $FILES nor <one of them>.regions"; continue ;;
             esac
-            cmp -s "$f" "$ROOT/solution/$b" && problem "$name: $b is the same as solution/$b"
-            # Mutants keep their mistake inside the assignment regions.
-            case $name in mutants/*)
-                outside_regions "$f" >"${TMPDIR:-/tmp}/cc_lint_a.$$"
-                outside_regions "$ROOT/solution/$b" >"${TMPDIR:-/tmp}/cc_lint_b.$$"
-                cmp -s "${TMPDIR:-/tmp}/cc_lint_a.$$" "${TMPDIR:-/tmp}/cc_lint_b.$$" ||
-                    problem "$name: $b differs from solution/$b outside the assignment regions"
-                rm -f "${TMPDIR:-/tmp}/cc_lint_a.$$" "${TMPDIR:-/tmp}/cc_lint_b.$$" ;;
+            case $b in
+            *.regions)
+                # Every region it stores is one of the solution's and changes it.
+                "$REGIONS" splice --only-changes "$ROOT/solution/${b%.regions}" "$f" "$WORK/lint.cpp" \
+                    2>"$WORK/lint.err" || problem "$(cat "$WORK/lint.err")" ;;
+            *)
+                # A whole file: only for a valid alternative that must edit outside the
+                # regions (what changes only inside them is stored as their bodies).
+                case $name in mutants/*) problem "$name: $b: a mutant stores region bodies ($b.regions), not a whole file" ;; esac
+                if cmp -s "$f" "$ROOT/solution/$b"; then
+                    problem "$name: $b is the same as solution/$b"
+                elif "$REGIONS" outside "$f" >"$WORK/lint_a" 2>"$WORK/lint.err" &&
+                    "$REGIONS" outside "$ROOT/solution/$b" >"$WORK/lint_b" 2>>"$WORK/lint.err"; then
+                    cmp -s "$WORK/lint_a" "$WORK/lint_b" &&
+                        problem "$name: $b differs from solution/$b only inside the regions: store it as $b.regions"
+                else
+                    problem "$(cat "$WORK/lint.err")"
+                fi ;;
             esac
+            [ -f "$dir/${b%.regions}" ] && [ -f "$dir/${b%.regions}.regions" ] &&
+                problem "$name: both ${b%.regions} and ${b%.regions}.regions"
         done
-        [ "$ncpp" -gt 0 ] || problem "$name: no .cpp file"
+        [ "$nfiles" -gt 0 ] || problem "$name: stores no file"
     done
     [ "$nmut" -ge 12 ] || problem "only $nmut mutants (at least 12)"
     [ "$nvalid" -ge 3 ] || problem "only $nvalid valid alternatives (at least 3)"
     echo "corpus lint: $nmut mutants, $nvalid valid alternatives, $problems problem(s)"
+    rm -rf "$WORK"
     [ "$problems" -eq 0 ]
     exit $?
 fi
 
 # ------------------------------------------------------------------ grading
-case "${1:-}" in -h | --help | -*)
-    sed -n '2,19p' "$0" | sed 's/^# \{0,1\}//'
-    [ "${1:-}" = -h ] || [ "${1:-}" = --help ]
-    exit $? ;;
-esac
-if [ -z "${GRADE:-}" ]; then
-    echo "check_corpus: set GRADE to the grader command (see --help)" >&2
-    exit 2
-fi
-
 WORK=$(mktemp -d "${TMPDIR:-/tmp}/check_corpus.XXXXXX") || exit 2
 CHECK=${CHECK_CORPUS_BIN:-}
 if [ -z "$CHECK" ]; then
     CHECK=$WORK/check_corpus
     ${CXX:-c++} -std=c++17 -O1 -o "$CHECK" "$HERE/check_corpus.cpp" || {
         echo "check_corpus: cannot compile $HERE/check_corpus.cpp" >&2
+        rm -rf "$WORK"
         exit 2
     }
 fi
-
-# NAME KIND OVERLAY, one line per submission; OVERLAY's .cpp files replace the solution's.
-list() {
-    echo "solution full -"
-    echo "skeleton skeleton $ROOT/student/assignment"
-    for d in "$HERE"/valid/*/; do [ -d "$d" ] && echo "$(basename "$d") full ${d%/}"; done
-    for d in "$HERE"/mutants/*/; do [ -d "$d" ] && echo "$(basename "$d") mutant ${d%/}"; done
-}
 
 run_grade() { # SUBMISSION OUT
     case $GRADE in
@@ -124,15 +175,19 @@ done
 
 printf '%-28s %-8s %7s   %s\n' SUBMISSION KIND SCORE "SUITES THAT LOST POINTS"
 violations=0 graded=0
-while read -r name kind overlay; do
+while read -r name kind entry; do
     if [ $# -gt 0 ]; then
         case " $* " in *" $name "*) ;; *) continue ;; esac
     fi
     sub=$WORK/submissions/$name out=$WORK/results/$name
-    mkdir -p "$sub" "$out"
-    for f in $FILES; do cp "$ROOT/solution/$f" "$sub/"; done
-    [ "$overlay" = - ] || cp "$overlay"/*.cpp "$sub/"
+    mkdir -p "$out"
     graded=$((graded + 1))
+    if ! assemble "$entry" "$sub" 2>"$out/grade.log"; then
+        printf '%-28s %-8s %7s   %s\n' "$name" "$kind" - "(not assembled)"
+        echo "  VIOLATION: $name: cannot be put together, see $out/grade.log"
+        violations=$((violations + 1))
+        continue
+    fi
     if ! run_grade "$sub" "$out" >"$out/grade.log" 2>&1 </dev/null; then
         printf '%-28s %-8s %7s   %s\n' "$name" "$kind" - "(grader failed)"
         echo "  VIOLATION: $name: the grader exited with an error, see $out/grade.log"
@@ -140,7 +195,7 @@ while read -r name kind overlay; do
         continue
     fi
     if [ "$kind" = mutant ]; then
-        "$CHECK" --name "$name" --kind "$kind" --expect "$overlay/expect.txt" "$out/results.json"
+        "$CHECK" --name "$name" --kind "$kind" --expect "$entry/expect.txt" "$out/results.json"
     else
         "$CHECK" --name "$name" --kind "$kind" "$out/results.json"
     fi || violations=$((violations + 1))
