@@ -78,6 +78,10 @@ function(raylab_add_implementation name dir)
   target_compile_definitions(public_tests_${name} PRIVATE
     RAYLAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     RAYLAB_SHARED_MODELS_DIR="${CMAKE_SOURCE_DIR}/../shared/models")
+  # In the lab's own tree the public tests' data must be as shipped (TestSupport.h).
+  if("solution" IN_LIST RAYLAB_IMPLEMENTATIONS)
+    target_compile_definitions(public_tests_${name} PRIVATE RAYLAB_LAB_TREE)
+  endif()
 endfunction()
 
 # The lab's own tree has the reference solution beside the skeleton; the student
@@ -148,6 +152,7 @@ if("solution" IN_LIST RAYLAB_IMPLEMENTATIONS AND TARGET raylab_grade AND NOT RAY
   add_test(NAME lab.gradescope COMMAND sh tools/test_gradescope.sh ${CMAKE_BINARY_DIR}/gradescope-test
            WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
   set_tests_properties(lab.handout lab.gradescope PROPERTIES TIMEOUT 1800)
+  set_tests_properties(lab.handout PROPERTIES ENVIRONMENT "REGIONS_BIN=$<TARGET_FILE:raylab_regions>")
   # `make check` runs the public tests on the student's code, wherever it is run.
   add_test(NAME lab.make_check
            COMMAND sh tools/test_make_check.sh ${CMAKE_BINARY_DIR} ${CMAKE_BINARY_DIR}/make-check-test

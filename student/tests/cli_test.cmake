@@ -192,31 +192,14 @@ if(NOT EXISTS "${WORK_DIR}/日本語/絵.png")
 endif()
 
 # ---------------------------------------------------------------------------
-# The handout's block exactly as SPEC section 4 prints it, alone in a file named as in
-# the handout ("mesh test.cfg", with its space): it must render with the defaults, the
-# mesh bunny_409.obj coming from the lab's models/ folder (SOURCE_DIR/models), and the
-# image named after the scene file.
+# The handout's block (scenes/mesh_test.cfg, as SPEC section 4 prints it), alone in a
+# file named as in the handout ("mesh test.cfg", with its space): it must render with the
+# defaults, the mesh bunny_409.obj coming from the lab's models/ folder
+# (SOURCE_DIR/models), and the image named after the scene file.
 if(NOT EXISTS "${SOURCE_DIR}/models/bunny_409.obj")
   message(FATAL_ERROR "${SOURCE_DIR}/models/bunny_409.obj is missing (the handout's scene names it)")
 endif()
-file(WRITE "${WORK_DIR}/mesh test.cfg" [=[
-triangle_mesh
-{
-pseudo_normal_color_material; // 法線ベクトルを疑似カラーとして表示するマテリアル
-/*
-phong_material {
-ambient = (0,0,0);
-diffuse = (0.5,1,0.5);
-specular = (0,1,0);
-shininess = 32;
-};
-*/
-// シェーディングの方法 … flat または smooth
-shading_type = flat;
-// shading_type = smooth;
-filename = "bunny_409.obj"; // ファイル名 … obj 形式か ply 形式をサポート
-}
-]=])
+configure_file("${SOURCE_DIR}/scenes/mesh_test.cfg" "${WORK_DIR}/mesh test.cfg" COPYONLY)
 set(ENV{RAYLAB_MODELS_DIR} "${SOURCE_DIR}/models")
 run(handout "mesh test.cfg" --width 16 --height 16 -q)
 unset(ENV{RAYLAB_MODELS_DIR})

@@ -5,7 +5,8 @@
 // They look at meshes only through TriangleMesh::m_Triangles (never through
 // TriangleMesh::hit or smooth normals). Each test writes its scene files and a tiny OBJ
 // into a fresh temporary folder, removed at the end. Line and column numbers in the
-// expected errors are counted by hand; the comments show the count.
+// expected errors are counted by hand; the comments show the count (the lines of the
+// handout's block, scenes/mesh_test.cfg: kHandoutBlockLines in TestSupport.h).
 
 #include <gtest/gtest.h>
 
@@ -39,36 +40,6 @@ namespace
 
 constexpr Real kTol = 1e-12;
 
-// The handout's `mesh test.cfg` block, byte for byte as SPEC section 4 prints it,
-// followed by the newline that ends the file.
-//
-// Line numbers (hand-counted):
-//   1 triangle_mesh                 9 shininess = 32;
-//   2 {                            10 };
-//   3 pseudo_normal_color_material 11 */
-//   4 /*                           12 // シェーディングの方法 ...
-//   5 phong_material {             13 shading_type = flat;
-//   6 ambient = (0,0,0);           14 // shading_type = smooth;
-//   7 diffuse = (0.5,1,0.5);       15 filename = "bunny_409.obj"; ...
-//   8 specular = (0,1,0);          16 }
-const std::string kHandoutBlock = R"cfg(triangle_mesh
-{
-pseudo_normal_color_material; // 法線ベクトルを疑似カラーとして表示するマテリアル
-/*
-phong_material {
-ambient = (0,0,0);
-diffuse = (0.5,1,0.5);
-specular = (0,1,0);
-shininess = 32;
-};
-*/
-// シェーディングの方法 … flat または smooth
-shading_type = flat;
-// shading_type = smooth;
-filename = "bunny_409.obj"; // ファイル名 … obj 形式か ply 形式をサポート
-}
-)cfg";
-
 // Our own bunny_409.obj: a tetrahedron with the bounding box x in [2,6], y in [1,3],
 // z in [-1,1] (centre (4,2,0), longest side 4). Normalising maps p to (p - (4,2,0)) / 4:
 //   v1 (2,1,-1) -> (-0.5,-0.25,-0.25)   v2 (6,1,-1) -> ( 0.5,-0.25,-0.25)
@@ -94,10 +65,10 @@ std::string replaceOnce(std::string text, const std::string &from, const std::st
     return text;
 }
 
-// The handout block with extra statements inserted after `shading_type = flat;`.
-std::string handoutWith(const std::string &extra)
+// The handout's block with extra statements inserted after `shading_type = flat;`.
+std::string handoutWith(const std::string &block, const std::string &extra)
 {
-    return replaceOnce(kHandoutBlock, "shading_type = flat;\n", "shading_type = flat;\n" + extra);
+    return replaceOnce(block, "shading_type = flat;\n", "shading_type = flat;\n" + extra);
 }
 
 bool contains(const std::string &text, const std::string &part)
@@ -211,7 +182,10 @@ protected:
 
 TEST_F(framework_scene_builder, HandoutBlockLoadsWithDefaults)
 {
-    const Scene scene = load("mesh test.cfg", kHandoutBlock);
+    std::string block;
+    if (!readHandoutBlock(block))
+        return;
+    const Scene scene = load("mesh test.cfg", block);
     const TriangleMesh *mesh = onlyMesh(scene);
     ASSERT_NE(mesh, nullptr);
     EXPECT_EQ(mesh->m_Triangles.size(), 4u);
@@ -244,7 +218,10 @@ TEST_F(framework_scene_builder, HandoutBlockLoadsWithDefaults)
 
 TEST_F(framework_scene_builder, HandoutBlockIsNormalisedIntoAUnitBoxAtTheOrigin)
 {
-    const Scene scene = load("mesh test.cfg", kHandoutBlock);
+    std::string block;
+    if (!readHandoutBlock(block))
+        return;
+    const Scene scene = load("mesh test.cfg", block);
     const TriangleMesh *mesh = onlyMesh(scene);
     ASSERT_NE(mesh, nullptr);
     ASSERT_EQ(mesh->m_Triangles.size(), 4u);
@@ -272,9 +249,12 @@ TEST_F(framework_scene_builder, HandoutBlockIsNormalisedIntoAUnitBoxAtTheOrigin)
 
 TEST_F(framework_scene_builder, SmoothShadingLoadsTheSameGeometry)
 {
+    std::string block;
+    if (!readHandoutBlock(block))
+        return;
     // `shading_type = smooth;` changes only the normals (the assignment's part, not
     // checked here); the vertices are the same as with flat.
-    const Scene scene = load("smooth.cfg", replaceOnce(kHandoutBlock, "shading_type = flat;",
+    const Scene scene = load("smooth.cfg", replaceOnce(block, "shading_type = flat;",
                                                        "shading_type = smooth;"));
     const TriangleMesh *mesh = onlyMesh(scene);
     ASSERT_NE(mesh, nullptr);
@@ -284,7 +264,10 @@ TEST_F(framework_scene_builder, SmoothShadingLoadsTheSameGeometry)
 
 TEST_F(framework_scene_builder, NormalizeFalseKeepsTheCoordinates)
 {
-    const Scene scene = load("scene.cfg", handoutWith("normalize = false;\n"));
+    std::string block;
+    if (!readHandoutBlock(block))
+        return;
+    const Scene scene = load("scene.cfg", handoutWith(block, "normalize = false;\n"));
     const TriangleMesh *mesh = onlyMesh(scene);
     ASSERT_NE(mesh, nullptr);
     ASSERT_EQ(mesh->m_Triangles.size(), 4u);
@@ -324,6 +307,9 @@ TwoVertices transformed(const Scene &scene)
 
 TEST_F(framework_scene_builder, ScaleRotateTranslate)
 {
+    std::string block;
+    if (!readHandoutBlock(block))
+        return;
     struct Case
     {
         const char *extra;
@@ -350,7 +336,7 @@ TEST_F(framework_scene_builder, ScaleRotateTranslate)
     };
     for (const Case &c : cases) {
         SCOPED_TRACE(c.extra);
-        const Scene scene = load("scene.cfg", handoutWith(std::string("normalize = false;\n") + c.extra + "\n"));
+        const Scene scene = load("scene.cfg", handoutWith(block, std::string("normalize = false;\n") + c.extra + "\n"));
         const TwoVertices t = transformed(scene);
         EXPECT_VEC3_NEAR(c.v1, t.v1, 1e-12);
         EXPECT_VEC3_NEAR(c.v2, t.v2, 1e-12);
@@ -359,10 +345,13 @@ TEST_F(framework_scene_builder, ScaleRotateTranslate)
 
 TEST_F(framework_scene_builder, NormaliseComesBeforeTheTransformAndNormalsFollow)
 {
+    std::string block;
+    if (!readHandoutBlock(block))
+        return;
     // Normalised v1 = (-0.5,-0.25,-0.25); scale 2 -> (-1,-0.5,-0.5); rotate y 90 ->
     // (z, y, -x) = (-0.5,-0.5,1); translate (0,0,-1) -> (-0.5,-0.5,0).
     // The flat normal (0,0,-1) of triangle 0 turns with the mesh to (-1,0,0).
-    const Scene scene = load("scene.cfg", handoutWith("scale = 2;\nrotate = (0,90,0);\ntranslate = (0,0,-1);\n"));
+    const Scene scene = load("scene.cfg", handoutWith(block, "scale = 2;\nrotate = (0,90,0);\ntranslate = (0,0,-1);\n"));
     const TwoVertices t = transformed(scene);
     EXPECT_VEC3_NEAR(vec3(-0.5, -0.5, 0), t.v1, 1e-12);
     EXPECT_VEC3_NEAR(vec3(-0.5, -0.5, -2), t.v2, 1e-12); // (1,-0.5,-0.5) -> (-0.5,-0.5,-1) - z
@@ -488,7 +477,10 @@ sphere { mirror_material; }
 
 TEST_F(framework_scene_builder, SetImageSizeChangesSizeAndAspect)
 {
-    Scene scene = load("mesh test.cfg", kHandoutBlock);
+    std::string block;
+    if (!readHandoutBlock(block))
+        return;
+    Scene scene = load("mesh test.cfg", block);
     setImageSize(scene, 200, 100);
     EXPECT_EQ(scene.m_Image.m_Width, 200);
     EXPECT_EQ(scene.m_Image.m_Height, 100);
@@ -508,27 +500,32 @@ TEST_F(framework_scene_builder, SetImageSizeChangesSizeAndAspect)
 
 TEST_F(framework_scene_builder, MeshPathsResolveRelativeToTheSceneFile)
 {
+    std::string block;
+    if (!readHandoutBlock(block))
+        return;
     // The scene in a sub-folder, the mesh in a folder beside it.
     write("meshes/tiny.obj", kTinyObj);
-    const std::string block = replaceOnce(kHandoutBlock, "\"bunny_409.obj\"", "\"../meshes/tiny.obj\"");
-    const Scene scene = load("scenes/scene.cfg", block);
+    const Scene scene = load("scenes/scene.cfg", replaceOnce(block, "\"bunny_409.obj\"", "\"../meshes/tiny.obj\""));
     const TriangleMesh *mesh = onlyMesh(scene);
     ASSERT_NE(mesh, nullptr);
     EXPECT_EQ(mesh->m_Triangles.size(), 4u);
     // An absolute path works as it is.
     const std::string absolute = platform::pathToUtf8(m_Dir / "meshes" / "tiny.obj");
     const Scene scene2 = load("elsewhere/scene.cfg",
-                              replaceOnce(kHandoutBlock, "\"bunny_409.obj\"", "\"" + absolute + "\""));
+                              replaceOnce(block, "\"bunny_409.obj\"", "\"" + absolute + "\""));
     ASSERT_NE(onlyMesh(scene2), nullptr);
 }
 
 TEST_F(framework_scene_builder, MeshPathsFallBackToTheModelsFolder)
 {
+    std::string block;
+    if (!readHandoutBlock(block))
+        return;
     // Not beside the scene, but in the folder named by RAYLAB_MODELS_DIR.
     write("models_here/only_in_models.obj", kTinyObj);
     const EnvironmentVariable models("RAYLAB_MODELS_DIR", platform::pathToUtf8(m_Dir / "models_here"));
     try {
-        const Scene scene = load("scenes/scene.cfg", replaceOnce(kHandoutBlock, "bunny_409.obj",
+        const Scene scene = load("scenes/scene.cfg", replaceOnce(block, "bunny_409.obj",
                                                                  "only_in_models.obj"));
         const TriangleMesh *mesh = onlyMesh(scene);
         ASSERT_NE(mesh, nullptr);
@@ -543,10 +540,13 @@ TEST_F(framework_scene_builder, MeshPathsFallBackToTheModelsFolder)
 // an escaped one: both name the same file.
 TEST_F(framework_scene_builder, BackslashesInAMeshPathSeparateFolders)
 {
+    std::string block;
+    if (!readHandoutBlock(block))
+        return;
     write("sub/box.obj", kTinyObj);
     for (const std::string written : {R"(sub\box.obj)", R"(sub\\box.obj)", "sub/box.obj"}) {
         try {
-            const Scene scene = load("scene.cfg", replaceOnce(kHandoutBlock, "bunny_409.obj", written));
+            const Scene scene = load("scene.cfg", replaceOnce(block, "bunny_409.obj", written));
             const TriangleMesh *mesh = onlyMesh(scene);
             ASSERT_NE(mesh, nullptr) << written;
             EXPECT_EQ(mesh->m_Triangles.size(), 4u) << written;
@@ -555,7 +555,7 @@ TEST_F(framework_scene_builder, BackslashesInAMeshPathSeparateFolders)
         }
     }
     // Also relative to the scene's own folder, and up from it.
-    write("scenes/deeper/scene.cfg", replaceOnce(kHandoutBlock, "bunny_409.obj", R"(..\..\sub\box.obj)"));
+    write("scenes/deeper/scene.cfg", replaceOnce(block, "bunny_409.obj", R"(..\..\sub\box.obj)"));
     EXPECT_NE(onlyMesh(loadScene(platform::pathToUtf8(m_Dir / "scenes" / "deeper" / "scene.cfg"))), nullptr);
 }
 
@@ -569,8 +569,11 @@ TEST_F(framework_scene_builder, BackslashesInTheOutputPathSeparateFolders)
 // the system's own file names are UTF-16 (Windows).
 TEST_F(framework_scene_builder, NonAsciiFolderAndFileNames)
 {
+    std::string block;
+    if (!readHandoutBlock(block))
+        return;
     write("日本語/うさぎ.obj", kTinyObj);
-    const std::string path = write("日本語/シーン.cfg", replaceOnce(kHandoutBlock, "bunny_409.obj", "うさぎ.obj"));
+    const std::string path = write("日本語/シーン.cfg", replaceOnce(block, "bunny_409.obj", "うさぎ.obj"));
     const Scene scene = loadScene(path);
     const TriangleMesh *mesh = onlyMesh(scene);
     ASSERT_NE(mesh, nullptr);
@@ -578,7 +581,7 @@ TEST_F(framework_scene_builder, NonAsciiFolderAndFileNames)
     EXPECT_EQ(scene.m_Image.m_Output, "シーン.png"); // the scene file's name
     // A missing one is named as written.
     try {
-        loadScene(write("日本語/b.cfg", replaceOnce(kHandoutBlock, "bunny_409.obj", "かめ.obj")));
+        loadScene(write("日本語/b.cfg", replaceOnce(block, "bunny_409.obj", "かめ.obj")));
         ADD_FAILURE() << "expected an InputError";
     } catch (const InputError &e) {
         EXPECT_TRUE(contains(e.what(), "file 'かめ.obj' not found")) << e.what();
@@ -589,11 +592,14 @@ TEST_F(framework_scene_builder, NonAsciiFolderAndFileNames)
 
 TEST_F(framework_scene_builder, UnknownKeySuggestsTheNearestName)
 {
+    std::string block;
+    if (!readHandoutBlock(block))
+        return;
     // Line 13 of the block, column 1.
-    expectError(replaceOnce(kHandoutBlock, "shading_type = flat;", "shadng_type = flat;"), 13, 1,
+    expectError(replaceOnce(block, "shading_type = flat;", "shadng_type = flat;"), 13, 1,
                 {"unknown key 'shadng_type' in triangle_mesh; did you mean 'shading_type'?"});
     // Indented by 4: column 5.
-    expectError(replaceOnce(kHandoutBlock, "shading_type = flat;", "    shadng_type = flat;"), 13, 5,
+    expectError(replaceOnce(block, "shading_type = flat;", "    shadng_type = flat;"), 13, 5,
                 {"did you mean 'shading_type'"});
     // At the top level: "sphere" misspelt on line 1.
     expectError("spher { radius = 1; }\n", 1, 1, {"unknown key 'spher'", "did you mean 'sphere'"});
@@ -603,19 +609,25 @@ TEST_F(framework_scene_builder, UnknownKeySuggestsTheNearestName)
 
 TEST_F(framework_scene_builder, MisspeltChoiceSuggestsTheValue)
 {
+    std::string block;
+    if (!readHandoutBlock(block))
+        return;
     // "shading_type = " is 15 characters: the value starts at column 16 of line 13.
-    expectError(replaceOnce(kHandoutBlock, "shading_type = flat;", "shading_type = smoth;"), 13, 16,
+    expectError(replaceOnce(block, "shading_type = flat;", "shading_type = smoth;"), 13, 16,
                 {"'smoth'", "did you mean 'smooth'"});
-    expectError(handoutWith("normalize = yes;\n"), 14, 13, {"expected true or false for 'normalize'"});
+    expectError(handoutWith(block, "normalize = yes;\n"), 14, 13, {"expected true or false for 'normalize'"});
 }
 
 TEST_F(framework_scene_builder, MissingMeshFileIsReportedAtTheFilename)
 {
+    std::string block;
+    if (!readHandoutBlock(block))
+        return;
     // "filename = " is 11 characters: the value starts at column 12 of line 15.
-    expectError(replaceOnce(kHandoutBlock, "bunny_409.obj", "no_such_mesh.obj"), 15, 12,
+    expectError(replaceOnce(block, "bunny_409.obj", "no_such_mesh.obj"), 15, 12,
                 {"no_such_mesh.obj", "not found"});
     // A missing absolute path: same place.
-    expectError(replaceOnce(kHandoutBlock, "\"bunny_409.obj\"", "\"/no/such/dir/mesh.obj\""), 15, 12,
+    expectError(replaceOnce(block, "\"bunny_409.obj\"", "\"/no/such/dir/mesh.obj\""), 15, 12,
                 {"not found"});
 }
 
@@ -645,28 +657,37 @@ TEST_F(framework_scene_builder, ValuesOutOfRange)
 
 TEST_F(framework_scene_builder, SameKeyTwice)
 {
+    std::string block;
+    if (!readHandoutBlock(block))
+        return;
     // The second radius, line 3 column 3; the first was on line 2.
     expectError("sphere {\n  radius = 1;\n  radius = 2;\n}\n", 3, 3,
                 {"'radius' is given twice in sphere", "line 2"});
     // Repeated top-level blocks are fine (several spheres), repeated keys in a mesh are not.
-    expectError(handoutWith("shading_type = smooth;\n"), 14, 1, {"given twice"});
+    expectError(handoutWith(block, "shading_type = smooth;\n"), 14, 1, {"given twice"});
 }
 
 TEST_F(framework_scene_builder, TwoMaterialsInOneObject)
 {
+    std::string block;
+    if (!readHandoutBlock(block))
+        return;
     expectError("sphere {\n  pseudo_normal_color_material;\n  mirror_material;\n}\n", 3, 3,
                 {"one material", "line 2"});
     // The handout block with its phong_material un-commented: lines 4 ("/*") and 11
     // ("*/") become empty, so phong_material on line 5 is the second material.
-    std::string both = replaceOnce(kHandoutBlock, "/*\n", "\n");
+    std::string both = replaceOnce(block, "/*\n", "\n");
     both = replaceOnce(both, "*/\n", "\n");
     expectError(both, 5, 1, {"one material", "line 3"});
 }
 
 TEST_F(framework_scene_builder, MeshWithoutFilename)
 {
+    std::string block;
+    if (!readHandoutBlock(block))
+        return;
     // The error points at the block's name, line 1 column 1.
-    expectError(replaceOnce(kHandoutBlock, "filename = \"bunny_409.obj\";", ""), 1, 1,
+    expectError(replaceOnce(block, "filename = \"bunny_409.obj\";", ""), 1, 1,
                 {"needs a mesh file"});
 }
 
@@ -678,9 +699,12 @@ TEST_F(framework_scene_builder, BadCameraIsRefused)
 
 TEST_F(framework_scene_builder, MeshErrorsNameTheObjFile)
 {
+    std::string block;
+    if (!readHandoutBlock(block))
+        return;
     // Line 2 of the OBJ: "v 1 abc 0": the bad number starts at column 5.
     write("bunny_409.obj", "v 0 0 0\nv 1 abc 0\nv 0 1 0\nf 1 2 3\n");
-    const std::string path = write("scene.cfg", kHandoutBlock);
+    const std::string path = write("scene.cfg", block);
     try {
         loadScene(path);
         ADD_FAILURE() << "expected an InputError";
@@ -707,8 +731,11 @@ TEST_F(framework_scene_builder, MeshErrorsNameTheObjFile)
 
 TEST_F(framework_scene_builder, UnsupportedMeshFormat)
 {
+    std::string block;
+    if (!readHandoutBlock(block))
+        return;
     write("mesh.stl", "solid nothing\nendsolid nothing\n");
-    const std::string path = write("scene.cfg", replaceOnce(kHandoutBlock, "bunny_409.obj", "mesh.stl"));
+    const std::string path = write("scene.cfg", replaceOnce(block, "bunny_409.obj", "mesh.stl"));
     try {
         loadScene(path);
         ADD_FAILURE() << "expected an InputError";
@@ -723,9 +750,12 @@ TEST_F(framework_scene_builder, UnsupportedMeshFormat)
 
 TEST_F(framework_scene_builder, MeshPathThatIsAFolderIsAnError)
 {
+    std::string block;
+    if (!readHandoutBlock(block))
+        return;
     // A folder named like a mesh, given by absolute path: an InputError, not a crash.
     fs::create_directory(m_Dir / "d.obj");
-    const std::string path = write("scene.cfg", replaceOnce(kHandoutBlock, "bunny_409.obj",
+    const std::string path = write("scene.cfg", replaceOnce(block, "bunny_409.obj",
                                                             platform::pathToUtf8(m_Dir / "d.obj")));
     EXPECT_THROW(loadScene(path), InputError);
 }

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include "TestSupport.h"
+
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -21,36 +23,6 @@ namespace
 
 using Kind = SceneStatement::Kind;
 using ValueKind = SceneValue::Kind;
-
-// The handout's `mesh test.cfg` block, byte for byte as SPEC section 4 prints it,
-// followed by the newline that ends the file.
-//
-// Line numbers (hand-counted):
-//   1 triangle_mesh                 9 shininess = 32;
-//   2 {                            10 };
-//   3 pseudo_normal_color_material 11 */
-//   4 /*                           12 // シェーディングの方法 ...
-//   5 phong_material {             13 shading_type = flat;
-//   6 ambient = (0,0,0);           14 // shading_type = smooth;
-//   7 diffuse = (0.5,1,0.5);       15 filename = "bunny_409.obj"; ...
-//   8 specular = (0,1,0);          16 }
-const std::string kHandoutBlock = R"cfg(triangle_mesh
-{
-pseudo_normal_color_material; // 法線ベクトルを疑似カラーとして表示するマテリアル
-/*
-phong_material {
-ambient = (0,0,0);
-diffuse = (0.5,1,0.5);
-specular = (0,1,0);
-shininess = 32;
-};
-*/
-// シェーディングの方法 … flat または smooth
-shading_type = flat;
-// shading_type = smooth;
-filename = "bunny_409.obj"; // ファイル名 … obj 形式か ply 形式をサポート
-}
-)cfg";
 
 const std::string kFile = "test.cfg";
 
@@ -103,8 +75,9 @@ void expectPos(const SourcePos &pos, long line, long column)
 }
 
 // The handout block must give exactly one top-level block with three children.
-// lineOf maps a line number of kHandoutBlock as printed to the line expected in
-// the variant being checked (the identity, except for the blank-line variant).
+// lineOf maps a line number of the block as printed (kHandoutBlockLines, TestSupport.h)
+// to the line expected in the variant being checked (the identity, except for the
+// blank-line variant).
 void expectHandoutTree(const SceneSyntax &syntax, const std::function<long(long)> &lineOf)
 {
     EXPECT_EQ(syntax.m_File, kFile);
@@ -147,29 +120,41 @@ long sameLine(long line) { return line; }
 
 TEST(framework_scene_parser, handout_block)
 {
-    expectHandoutTree(parse(kHandoutBlock), sameLine);
+    std::string block;
+    if (!readHandoutBlock(block))
+        return;
+    expectHandoutTree(parse(block), sameLine);
 }
 
 // Windows line ends must not change the tree or any line number, and columns
 // must not count the '\r'.
 TEST(framework_scene_parser, handout_block_crlf)
 {
-    const std::string crlf = replaceAll(kHandoutBlock, "\n", "\r\n");
-    ASSERT_NE(crlf, kHandoutBlock);
+    std::string block;
+    if (!readHandoutBlock(block))
+        return;
+    const std::string crlf = replaceAll(block, "\n", "\r\n");
+    ASSERT_NE(crlf, block);
     expectHandoutTree(parse(crlf), sameLine);
 }
 
 // Old Mac line ends (a lone CR) are line ends too.
 TEST(framework_scene_parser, handout_block_cr)
 {
-    expectHandoutTree(parse(replaceAll(kHandoutBlock, "\n", "\r")), sameLine);
+    std::string block;
+    if (!readHandoutBlock(block))
+        return;
+    expectHandoutTree(parse(replaceAll(block, "\n", "\r")), sameLine);
 }
 
 // The handout's text file shows the block with a blank line after every line:
 // line L of the block becomes line 2L-1.
 TEST(framework_scene_parser, handout_block_with_blank_lines)
 {
-    const std::string spaced = replaceAll(kHandoutBlock, "\n", "\n\n");
+    std::string block;
+    if (!readHandoutBlock(block))
+        return;
+    const std::string spaced = replaceAll(block, "\n", "\n\n");
     expectHandoutTree(parse(spaced), [](long line) { return 2 * line - 1; });
 }
 
@@ -177,15 +162,21 @@ TEST(framework_scene_parser, handout_block_with_blank_lines)
 // does not count as a column.
 TEST(framework_scene_parser, handout_block_with_bom)
 {
-    expectHandoutTree(parse("\xEF\xBB\xBF" + kHandoutBlock), sameLine);
+    std::string block;
+    if (!readHandoutBlock(block))
+        return;
+    expectHandoutTree(parse("\xEF\xBB\xBF" + block), sameLine);
 }
 
 TEST(framework_scene_parser, parse_scene_file_reads_binary_and_names_the_file)
 {
+    std::string block;
+    if (!readHandoutBlock(block))
+        return;
     const std::string path = tempFolder() + "framework_scene_parser_test.cfg";
     {
         std::ofstream out(platform::pathFromUtf8(path), std::ios::binary);
-        out << replaceAll(kHandoutBlock, "\n", "\r\n"); // binary: the CRs reach the parser
+        out << replaceAll(block, "\n", "\r\n"); // binary: the CRs reach the parser
     }
     const SceneSyntax syntax = parseSceneFile(path);
     std::error_code ignored;
@@ -433,7 +424,10 @@ TEST(framework_scene_parser, depth_limit_allows_64)
 // just after the 't'.
 TEST(framework_scene_parser, error_missing_semicolon_after_value)
 {
-    const std::string text = replaceOnce(kHandoutBlock, "shading_type = flat;", "shading_type = flat");
+    std::string block;
+    if (!readHandoutBlock(block))
+        return;
+    const std::string text = replaceOnce(block, "shading_type = flat;", "shading_type = flat");
     EXPECT_EQ(errorOf(text), "test.cfg:13:20: error: expected ';' after the value of 'shading_type', "
                              "found 'filename'");
 }
@@ -510,7 +504,10 @@ TEST(framework_scene_parser, error_unmatched_closing_brace)
 // so the end of the file is line 16, column 1. The block's '{' is on line 2.
 TEST(framework_scene_parser, error_unclosed_block)
 {
-    std::string text = kHandoutBlock;
+    std::string block;
+    if (!readHandoutBlock(block))
+        return;
+    std::string text = block;
     ASSERT_EQ(text.substr(text.size() - 2), "}\n");
     text.erase(text.size() - 2);
     EXPECT_EQ(errorOf(text), "test.cfg:16:1: error: expected '}' to close block 'triangle_mesh' "
