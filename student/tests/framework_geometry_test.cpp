@@ -1,4 +1,4 @@
-// Tests of the framework's geometry: the ray-triangle test (TriangleIntersection.cpp),
+// Tests of the framework's geometry: the ray-triangle test (TriangleIntersection.h),
 // flat Triangle objects (Triangle.cpp) and spheres (Sphere.cpp).
 //
 // These are framework tests: they pass with the skeleton as well as with the solution,

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "accel/Bits.h"
+#include "geometry/TriangleIntersection.h"
 
 #if defined(__SSE2__) || defined(_M_X64)
 #include <emmintrin.h>
@@ -102,48 +103,27 @@ struct StackEntry
     Real m_Entry; // where the ray enters its box
 };
 
-// The ray-triangle test of intersectTriangle (TriangleIntersection.cpp), step for
-// step with the same operations, so that it accepts and rejects exactly the same
-// rays and gives bit-identical t. Only the edges are precomputed (the same
-// subtractions intersectTriangle does). Returns t, or NaN on a miss.
-inline Real intersectTest(const Ray &r, const vec3 &v0, const vec3 &e1, const vec3 &e2,
-                        Real tmin, Real tmax)
-{
-    constexpr Real kMiss = std::numeric_limits<Real>::quiet_NaN();
-    const vec3 p = glm::cross(r.m_Direction, e2);
-    const Real det = glm::dot(e1, p);
-    if (det == 0 || !std::isfinite(det))
-        return kMiss;
-    const Real invDet = 1 / det;
-    const vec3 s = r.m_Origin - v0;
-    const Real beta = glm::dot(s, p) * invDet;
-    if (beta < 0 || beta > 1)
-        return kMiss;
-    const vec3 q = glm::cross(s, e1);
-    const Real gamma = glm::dot(r.m_Direction, q) * invDet;
-    if (gamma < 0 || beta + gamma > 1)
-        return kMiss;
-    const Real t = glm::dot(e2, q) * invDet;
-    return t > tmin && t < tmax ? t : kMiss;
-}
+constexpr Real kMiss = std::numeric_limits<Real>::quiet_NaN();
 
 } // namespace
 
-// Triangle k of the leaf order against the ray: t, or NaN on a miss. The edges are
-// the same subtractions of the same vertices as in intersectTriangle.
-inline Real BvhMesh::test(std::uint32_t k, const Ray &r, Real tmin, Real tmax) const
+// Triangle k of the leaf order against the ray: t, or NaN on a miss. intersectTriangle's
+// own test, on the same subtractions of the same vertices.
+inline Real BvhMesh::hitT(std::uint32_t k, const Ray &r, Real tmin, Real tmax) const
 {
-    const TestTriangle &tri = m_TestTriangles[k];
+    const TriangleCorners &tri = m_Corners[k];
     const vec3 &v0 = m_Vertices[tri.m_V[0]];
-    return intersectTest(r, v0, m_Vertices[tri.m_V[1]] - v0, m_Vertices[tri.m_V[2]] - v0, tmin, tmax);
+    TriangleIntersection hit;
+    return intersectTriangleEdges(r, v0, m_Vertices[tri.m_V[1]] - v0, m_Vertices[tri.m_V[2]] - v0, tmin, tmax, hit)
+               ? hit.m_ParamT
+               : kMiss;
 }
 
-// Tests triangles [first, end) in leaf order, keeping the nearest (bestT, best).
-void BvhMesh::testTriangles(std::uint32_t first, std::uint32_t end, const Ray &r, Real tmin, Real tmax,
-                            Real &bestT, std::uint32_t &best) const
+void BvhMesh::nearestIn(std::uint32_t first, std::uint32_t end, const Ray &r, Real tmin, Real tmax, Real &bestT,
+                        std::uint32_t &best) const
 {
     for (std::uint32_t k = first; k < end; k++) {
-        const Real t = test(k, r, tmin, tmax);
+        const Real t = hitT(k, r, tmin, tmax);
         // A tie goes to the lower triangle index, as in brute force.
         if (t < bestT || (t == bestT && best != kNoTriangle && m_TriangleIndex[k] < m_TriangleIndex[best])) {
             bestT = t;
@@ -152,10 +132,10 @@ void BvhMesh::testTriangles(std::uint32_t first, std::uint32_t end, const Ray &r
     }
 }
 
-bool BvhMesh::blocks(std::uint32_t first, std::uint32_t end, const Ray &r, Real tmin, Real tmax) const
+bool BvhMesh::blockedIn(std::uint32_t first, std::uint32_t end, const Ray &r, Real tmin, Real tmax) const
 {
     for (std::uint32_t k = first; k < end; k++) {
-        if (!std::isnan(test(k, r, tmin, tmax)))
+        if (!std::isnan(hitT(k, r, tmin, tmax)))
             return true;
     }
     return false;
@@ -191,10 +171,10 @@ bool BvhMesh::traverse(const Ray &r, Real tmin, Real tmax, Real &bestT, std::uin
                 continue;
             const std::uint32_t first = n.m_First[c], end = first + n.m_Count[c];
             if constexpr (kAnyHit) {
-                if (blocks(first, end, r, tmin, tmax))
+                if (blockedIn(first, end, r, tmin, tmax))
                     return true;
             } else {
-                testTriangles(first, end, r, tmin, tmax, bestT, best);
+                nearestIn(first, end, r, tmin, tmax, bestT, best);
             }
         }
         for (int i = count - 1; i >= 0; i--)
@@ -214,7 +194,7 @@ bool BvhMesh::nearestHit(const Ray &r, Real tmin, Real tmax, MeshHit &hit) const
 {
     Real bestT = tmax;
     std::uint32_t best = kNoTriangle; // in leaf order
-    testTriangles(m_FirstThin, static_cast<std::uint32_t>(m_TestTriangles.size()), r, tmin, tmax, bestT, best);
+    nearestIn(m_FirstThin, static_cast<std::uint32_t>(m_Corners.size()), r, tmin, tmax, bestT, best);
     traverse<false>(r, tmin, tmax, bestT, best);
     if (best == kNoTriangle)
         return false;
@@ -225,7 +205,7 @@ bool BvhMesh::nearestHit(const Ray &r, Real tmin, Real tmax, MeshHit &hit) const
 
 bool BvhMesh::shadowHit(const Ray &r, Real tmin, Real tmax) const
 {
-    if (blocks(m_FirstThin, static_cast<std::uint32_t>(m_TestTriangles.size()), r, tmin, tmax))
+    if (blockedIn(m_FirstThin, static_cast<std::uint32_t>(m_Corners.size()), r, tmin, tmax))
         return true;
     Real bestT = tmax;
     std::uint32_t unused = kNoTriangle;

@@ -8,7 +8,7 @@
 // the others on a stack, and a child skipped once the nearest hit so far lies in
 // front of it (Bvh.cpp).
 //
-// Exactness: triangles are tested with the very arithmetic of intersectTriangle,
+// Exactness: triangles are tested with intersectTriangle's own test (intersectTriangleEdges),
 // node boxes are widened a little so that rounding never loses a triangle, and ties
 // (a ray through a shared edge or vertex) go to the lowest triangle index, as they
 // do in a front-to-back loop that only accepts strictly nearer hits. So hit() finds
@@ -70,7 +70,7 @@ public:
     std::size_t numNodes() const { return m_Nodes.size(); }
     // Triangles in the leaves, and thin ones tested on every ray (see above).
     std::size_t numTreeTriangles() const { return m_FirstThin; }
-    std::size_t numThinTriangles() const { return m_TestTriangles.size() - m_FirstThin; }
+    std::size_t numThinTriangles() const { return m_Corners.size() - m_FirstThin; }
     // Which of triangles() sits at position k of the leaf order.
     std::size_t leafTriangle(std::size_t k) const { return m_TriangleIndex[k]; }
 
@@ -83,17 +83,20 @@ private:
     // as indices into m_Vertices. Each distinct vertex is stored once, in the order
     // the leaves first use it: a third of the memory of three corners per triangle,
     // so more of the tree stays in the processor's caches.
-    struct TestTriangle
+    struct TriangleCorners
     {
         std::uint32_t m_V[3];
     };
 
     friend class BvhBuilder;
 
-    Real test(std::uint32_t k, const Ray &r, Real tmin, Real tmax) const;
-    void testTriangles(std::uint32_t first, std::uint32_t end, const Ray &r, Real tmin, Real tmax,
-                       Real &bestT, std::uint32_t &best) const;
-    bool blocks(std::uint32_t first, std::uint32_t end, const Ray &r, Real tmin, Real tmax) const;
+    // Triangle k of the leaf order against r: its t in (tmin, tmax), or NaN.
+    Real hitT(std::uint32_t k, const Ray &r, Real tmin, Real tmax) const;
+    // Triangles first .. end-1 of the leaf order: the nearest hit before bestT (kept in
+    // bestT, best), and whether any of them blocks the ray.
+    void nearestIn(std::uint32_t first, std::uint32_t end, const Ray &r, Real tmin, Real tmax, Real &bestT,
+                   std::uint32_t &best) const;
+    bool blockedIn(std::uint32_t first, std::uint32_t end, const Ray &r, Real tmin, Real tmax) const;
     // The walk through the tree shared by nearestHit (kAnyHit false: keeps the nearest
     // hit with tmin < t < tmax in bestT, best) and shadowHit (kAnyHit true: returns
     // true at the first blocker).
@@ -103,7 +106,7 @@ private:
     // m_Nodes[0] is the root (empty when no triangle is in the tree).
     CacheAlignedVector<BvhNode> m_Nodes;
     // Leaf order, then the thin triangles from m_FirstThin on (tested on every ray).
-    CacheAlignedVector<TestTriangle> m_TestTriangles;
+    CacheAlignedVector<TriangleCorners> m_Corners;
     std::uint32_t m_FirstThin = 0;
     CacheAlignedVector<vec3> m_Vertices;
     CacheAlignedVector<std::uint32_t> m_TriangleIndex; // leaf order -> index in m_Triangles

@@ -446,7 +446,7 @@ private:
     {
         m_Mesh.m_FirstThin = static_cast<std::uint32_t>(m_Index.size());
         m_Index.insert(m_Index.end(), m_Thin.begin(), m_Thin.end());
-        m_Mesh.m_TestTriangles.resize(m_Index.size());
+        m_Mesh.m_Corners.resize(m_Index.size());
         m_Mesh.m_TriangleIndex.assign(m_Index.begin(), m_Index.end());
         CacheAlignedVector<vec3> &vertices = m_Mesh.m_Vertices;
         vertices.clear();
@@ -467,7 +467,7 @@ private:
                     vertices.push_back(v);
                     slot = static_cast<std::uint32_t>(vertices.size());
                 }
-                m_Mesh.m_TestTriangles[k].m_V[c] = slot - 1;
+                m_Mesh.m_Corners[k].m_V[c] = slot - 1;
             }
         }
     }
@@ -496,6 +496,6 @@ BvhMesh::BvhMesh(std::vector<Triangle> triangles) : AcceleratedMesh(std::move(tr
 
 std::size_t BvhMesh::memoryBytes() const
 {
-    return m_Nodes.size() * sizeof(BvhNode) + m_TestTriangles.size() * sizeof(TestTriangle) +
+    return m_Nodes.size() * sizeof(BvhNode) + m_Corners.size() * sizeof(TriangleCorners) +
            m_Vertices.size() * sizeof(vec3) + m_TriangleIndex.size() * sizeof(std::uint32_t);
 }
