@@ -6,8 +6,9 @@ add_library(raylab_sandbox STATIC sandbox/Sandbox.cpp sandbox/SandboxChild.cpp)
 target_include_directories(raylab_sandbox PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(raylab_sandbox PRIVATE ${RAYLAB_WARNINGS})
 
-# The request/answer encoding, shared by the client and every probe.
-add_library(raylab_probe_protocol STATIC probe/ProbeProtocol.cpp)
+# The values a probe is asked about and answers (ProbeTypes.h) and their encoding,
+# shared by the client and every probe.
+add_library(raylab_probe_protocol STATIC probe/ProbeTypes.cpp probe/ProbeProtocol.cpp)
 target_include_directories(raylab_probe_protocol PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(raylab_probe_protocol PUBLIC raylab_framework)
 target_compile_options(raylab_probe_protocol PRIVATE ${RAYLAB_WARNINGS})

@@ -9,48 +9,7 @@
 #include <utility>
 #include <vector>
 
-#include "core/Ray.h"
-
-// One triangle as the probe builds it (a Triangle with these members set).
-struct TriangleSpec
-{
-    vec3 m_Vertices[3]{vec3(0), vec3(0), vec3(0)};
-    vec3 m_Normals[3]{vec3(0), vec3(0), vec3(0)};
-    vec2 m_Texcoords[3]{vec2(0), vec2(0), vec2(0)};
-    int m_Material = 0; // the probe gives each distinct id >= 0 its own Material object;
-                        // HitAnswer::kNullMaterial (-1): m_pMaterial = nullptr
-
-    // A flat triangle (face normal at every vertex, texcoords (0,0),(1,0),(0,1)).
-    static TriangleSpec flat(const vec3 &v0, const vec3 &v1, const vec3 &v2, int material = 0);
-};
-
-struct RayQuery
-{
-    Ray m_Ray;
-    Real m_Tmin = 0;
-    Real m_Tmax = 1e30;
-};
-
-// What a hit function returned, with the record's material pointer mapped back to
-// the id of the TriangleSpec it came from.
-struct HitAnswer
-{
-    static constexpr int kNullMaterial = -1;    // record.m_pMaterial was nullptr
-    static constexpr int kForeignMaterial = -2; // a pointer the probe never handed out
-    static constexpr int kUnsetMaterial = -3;   // still the probe's placeholder from before the call
-
-    // Before each call the probe fills every field of the HitRecord it passes with this
-    // value (and m_pMaterial with a placeholder): a field that still holds it afterwards
-    // was not written by the submission.
-    static constexpr Real kUnsetValue = -7777.0;
-
-    bool m_Hit = false;
-    Real m_ParamT = 0;
-    vec3 m_HitPos{0};
-    vec3 m_Normal{0};
-    vec2 m_Texcoord{0};
-    int m_Material = kNullMaterial;
-};
+#include "probe/ProbeTypes.h"
 
 // The submission's process did not answer: it crashed, ran out of time or memory,
 // printed too much, or sent something that is not an answer.
@@ -88,7 +47,7 @@ struct ProbeLimits
 // Seconds on the monotonic clock that RAYLAB_PROBE_DEADLINE counts in.
 double monotonicSeconds();
 
-struct ProbeRequest; // ProbeProtocol.h
+struct ProbeRequest; // the encoding of a call, ProbeProtocol.h (used only inside ProbeClient.cpp)
 struct ProbeAnswer;
 
 class ProbeClient

@@ -24,7 +24,7 @@
 #include <string>
 #include <vector>
 
-#include "probe/ProbeClient.h"
+#include "probe/ProbeTypes.h"
 
 constexpr uint32_t kProbeProtocolVersion = 1;
 
