@@ -129,11 +129,11 @@ foreach(impl ${RAYLAB_IMPLEMENTATIONS})
                    -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
                    -P ${CMAKE_SOURCE_DIR}/student/tests/cli_test.cmake)
 endforeach()
-# The grader; the handout carries only its image comparison (for the self-check).
+# The students' self-check (`make check`) and the image comparison it shares with the grader.
+add_subdirectory(student/tools/check)
+# The grader (not in the handout).
 if(EXISTS ${CMAKE_SOURCE_DIR}/grader/CMakeLists.txt)
   add_subdirectory(grader)
-elseif(EXISTS ${CMAKE_SOURCE_DIR}/grader/imgdiff/CMakeLists.txt)
-  add_subdirectory(grader/imgdiff)
 endif()
 
 # The instructors' side, checked end to end (only where the solution is at hand; not

@@ -1,14 +1,5 @@
-# Image comparison (idiff's rules plus silhouette tolerance), the grader's HTML report,
-# the standalone imgdiff command and their tests.
-
-# The student handout carries this folder for raylab_check, without the tests.
-
-# Built on the framework: its core/ (Platform, AtomicWrite) and PNG encoding.
-add_library(raylab_imgdiff STATIC ImageDiff.cpp ZoomRegion.cpp Report.cpp)
-target_include_directories(raylab_imgdiff PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_features(raylab_imgdiff PUBLIC cxx_std_17)
-target_compile_options(raylab_imgdiff PRIVATE ${RAYLAB_WARNINGS})
-target_link_libraries(raylab_imgdiff PUBLIC raylab_framework)
+# The standalone imgdiff command and the tests of the image comparison and the HTML
+# report, which live with the students' self-check (student/tools/check: raylab_imgdiff).
 
 add_executable(imgdiff imgdiff_main.cpp)
 target_link_libraries(imgdiff PRIVATE raylab_imgdiff)
@@ -24,11 +15,6 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/imgdiff_test.cpp)
   include(GoogleTest)
   gtest_discover_tests(imgdiff_tests TEST_PREFIX "grader." DISCOVERY_TIMEOUT 60)
 endif()
-
-# raylab_check: the students' self-check (`make check`).
-add_executable(raylab_check check_main.cpp)
-target_link_libraries(raylab_check PRIVATE raylab_imgdiff)
-target_compile_options(raylab_check PRIVATE ${RAYLAB_WARNINGS})
 
 # The report in headless Chromium at 1280 px (report_in_browser.cmake): a graded mutant's
 # report must show feedback full-width, each scene's images on one row and Japanese in a
