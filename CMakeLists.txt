@@ -78,6 +78,10 @@ function(raylab_add_implementation name dir)
   target_compile_definitions(public_tests_${name} PRIVATE
     RAYLAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     RAYLAB_SHARED_MODELS_DIR="${CMAKE_SOURCE_DIR}/../shared/models")
+  # In the lab's own tree the public tests' data must be as shipped (TestSupport.h).
+  if("solution" IN_LIST RAYLAB_IMPLEMENTATIONS)
+    target_compile_definitions(public_tests_${name} PRIVATE RAYLAB_LAB_TREE)
+  endif()
 endfunction()
 
 # The lab's own tree has the reference solution beside the skeleton; the student
@@ -110,6 +114,8 @@ if("solution" IN_LIST RAYLAB_IMPLEMENTATIONS)
                    -P ${CMAKE_SOURCE_DIR}/tools/check_skeleton.cmake)
   # No operating-system header outside core/Platform.cpp; no CMake newer than stated.
   add_test(NAME lab.portable COMMAND sh tools/check_portable.sh WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  # The assignment regions: their parser and command, and the skeleton's drift from the solution.
+  add_subdirectory(tools/regions)
 else()
   # In the handout: the public tests against the student's own code.
   gtest_discover_tests(public_tests_student TEST_PREFIX "student." DISCOVERY_TIMEOUT 60)
@@ -123,11 +129,11 @@ foreach(impl ${RAYLAB_IMPLEMENTATIONS})
                    -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
                    -P ${CMAKE_SOURCE_DIR}/student/tests/cli_test.cmake)
 endforeach()
-# The grader; the handout carries only its image comparison (for the self-check).
+# The students' self-check (`make check`) and the image comparison it shares with the grader.
+add_subdirectory(student/tools/check)
+# The grader (not in the handout).
 if(EXISTS ${CMAKE_SOURCE_DIR}/grader/CMakeLists.txt)
   add_subdirectory(grader)
-elseif(EXISTS ${CMAKE_SOURCE_DIR}/grader/imgdiff/CMakeLists.txt)
-  add_subdirectory(grader/imgdiff)
 endif()
 
 # The instructors' side, checked end to end (only where the solution is at hand; not
@@ -139,18 +145,6 @@ if("solution" IN_LIST RAYLAB_IMPLEMENTATIONS AND TARGET raylab_grade AND NOT RAY
            COMMAND sh tools/check_references.sh $<TARGET_FILE:raytracer_solution>
                    ${CMAKE_BINARY_DIR}/references-check
            WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
-  # The corpus of known-wrong and valid submissions is well formed, and the grader
-  # tells every one of them apart.
-  raylab_find_nlohmann_json()
-  add_executable(check_corpus grader/corpus/check_corpus.cpp)
-  target_link_libraries(check_corpus PRIVATE nlohmann_json::nlohmann_json)
-  target_compile_options(check_corpus PRIVATE ${RAYLAB_WARNINGS})
-  add_test(NAME lab.corpus_well_formed COMMAND sh grader/corpus/check_corpus.sh --lint
-           WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
-  add_test(NAME lab.grader_discriminates COMMAND sh grader/corpus/check_corpus.sh
-           WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
-  set_tests_properties(lab.grader_discriminates PROPERTIES TIMEOUT 3000 ENVIRONMENT
-    "GRADE=$<TARGET_FILE:raylab_grade> --quiet;CHECK_CORPUS_BIN=$<TARGET_FILE:check_corpus>")
   # The student handout builds on its own and holds no solution and no hidden tests.
   add_test(NAME lab.handout COMMAND sh tools/test_handout.sh ${CMAKE_BINARY_DIR}/handout-test
            WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
@@ -168,6 +162,7 @@ if("solution" IN_LIST RAYLAB_IMPLEMENTATIONS AND TARGET raylab_grade AND NOT RAY
     set_tests_properties(lab.${platform} PROPERTIES FIXTURES_REQUIRED raylab_grader_package TIMEOUT 1800)
   endforeach()
   set_tests_properties(lab.handout lab.grader_package_build PROPERTIES TIMEOUT 1800)
+  set_tests_properties(lab.handout PROPERTIES ENVIRONMENT "REGIONS_BIN=$<TARGET_FILE:raylab_regions>")
   # `make check` runs the public tests on the student's code, wherever it is run.
   add_test(NAME lab.make_check
            COMMAND sh tools/test_make_check.sh ${CMAKE_BINARY_DIR} ${CMAKE_BINARY_DIR}/make-check-test

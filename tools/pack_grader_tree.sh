@@ -1,7 +1,7 @@
 #!/bin/sh
 # Assembles the grader tree that every grading package carries (Gradescope, PrairieLearn,
-# Autolab): what goes into a grader package is listed here and only here. The lab's tree
-# without the reference solution, copies of the third-party sources (third_party/) for
+# Autolab): the [grader] section of tools/package-files.txt (the lab's tree without the
+# reference solution), copies of the third-party sources (third_party/) for
 # whatever the grading image's distribution lacks (Ubuntu 22.04 has no libfast-float-dev),
 # the results each platform gets when the grader cannot run at all
 # (grader/package/failed/, written by this lab's raylab_grade --failed-with), and
@@ -15,12 +15,9 @@ grade=${RAYLAB_GRADE:-build/release/bin/raylab_grade}
 [ ! -e "$dest" ] || { echo "pack_grader_tree: $dest exists" >&2; exit 1; }
 [ -x "$grade" ] || { echo "pack_grader_tree: $grade is not built (make build)" >&2; exit 1; }
 mkdir -p "$dest"
-for f in CMakeLists.txt CMakePresets.json Makefile README.md cmake student scenes models docs tools grader bench; do
-    cp -R "$f" "$dest/"
-done
-[ -d tests ] && cp -R tests "$dest/"
+. tools/package-files.sh
+package_copy grader "$dest"
 sh tools/bundle-third-party.sh "$dest/third_party" --grader
-find "$dest" -name '__pycache__' -prune -exec rm -rf {} +
 [ ! -e "$dest/solution" ] || { echo "pack_grader_tree: the tree holds the solution" >&2; exit 1; }
 
 failed="$dest/grader/package/failed"

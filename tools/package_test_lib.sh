@@ -6,7 +6,8 @@
 PKG_MUTANT=clockwise
 
 # pkg_submission solution|skeleton|mutant DEST: a folder holding that submission's three
-# files (a mutant's files over the solution's, as the corpus check grades it).
+# files (a mutant: the solution with its region bodies spliced in, as the corpus check
+# grades it).
 pkg_submission() {
     rm -rf "$2"
     mkdir -p "$2"
@@ -14,8 +15,7 @@ pkg_submission() {
         solution) cp solution/TriangleMesh.cpp solution/MeshLoader.cpp solution/Triangle.cpp "$2/" ;;
         skeleton) cp student/assignment/TriangleMesh.cpp student/assignment/MeshLoader.cpp \
                      student/assignment/Triangle.cpp "$2/" ;;
-        mutant)   cp solution/TriangleMesh.cpp solution/MeshLoader.cpp solution/Triangle.cpp "$2/"
-                  cp grader/corpus/mutants/$PKG_MUTANT/*.cpp "$2/" ;;
+        mutant)   sh grader/corpus/check_corpus.sh --assemble "$PKG_MUTANT" "$2" ;;
     esac
 }
 

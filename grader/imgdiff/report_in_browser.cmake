@@ -23,9 +23,12 @@ if(NOT PAGE)
   if(NOT MUTANT)
     set(MUTANT unweighted_average)
   endif()
-  file(MAKE_DIRECTORY ${WORK}/submission)
-  file(GLOB files ${SOURCE}/solution/*.cpp ${SOURCE}/grader/corpus/mutants/${MUTANT}/*.cpp)
-  file(COPY ${files} DESTINATION ${WORK}/submission) # the mutant's files over the solution's
+  # The solution with the mutant's region bodies spliced in, as the corpus check grades it.
+  execute_process(COMMAND sh ${SOURCE}/grader/corpus/check_corpus.sh --assemble ${MUTANT} ${WORK}/submission
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE output ERROR_VARIABLE output)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "cannot put mutant ${MUTANT} together (${rc}):\n${output}")
+  endif()
   execute_process(COMMAND ${GRADE} --submission ${WORK}/submission --out ${WORK}/out --lang ja --quiet
                   RESULT_VARIABLE rc OUTPUT_VARIABLE output ERROR_VARIABLE output)
   if(NOT rc EQUAL 0 OR NOT EXISTS ${WORK}/out/report.html)
