@@ -134,25 +134,6 @@ Rgb8 mix(Rgb8 a, Rgb8 b, double t)
     return {channel(a.r, b.r), channel(a.g, b.g), channel(a.b, b.b)};
 }
 
-std::string formatNumber(const char *format, double value)
-{
-    char buffer[64];
-    std::snprintf(buffer, sizeof buffer, format, value);
-    return buffer;
-}
-
-std::string describe(const DiffResult &r, const DiffOptions &options)
-{
-    std::string text = std::to_string(r.m_FailingPixels) + " pixels (" +
-                       formatNumber("%.3g", r.m_FailingPercent) + "%) differ by more than " +
-                       formatNumber("%g", options.m_Fail);
-    if (options.m_TolerateNeighbours > 0)
-        text += ", " + std::to_string(r.m_ForgivenPixels) + " forgiven as silhouette pixels";
-    text += "; max error " + formatNumber("%g", r.m_MaxError) + " at (" + std::to_string(r.m_MaxX) + ", " +
-            std::to_string(r.m_MaxY) + ")";
-    return text;
-}
-
 } // namespace
 
 DiffResult compareImages(const RgbImage &ref, const RgbImage &test, const DiffOptions &options, RgbImage *heatMap)
@@ -162,14 +143,13 @@ DiffResult compareImages(const RgbImage &ref, const RgbImage &test, const DiffOp
     result.m_Height = ref.h;
     if (!isWellFormed(ref) || !isWellFormed(test)) {
         result.m_Verdict = DiffResult::Verdict::FileError;
-        result.m_Message = "image data is malformed (size does not match width and height)";
+        result.m_Error = "image data is malformed (size does not match width and height)";
         return result;
     }
     if (ref.w != test.w || ref.h != test.h) {
         result.m_Verdict = DiffResult::Verdict::SizeMismatch;
-        result.m_Message = "images differ in size: reference " + std::to_string(ref.w) + "x" +
-                           std::to_string(ref.h) + ", test " + std::to_string(test.w) + "x" +
-                           std::to_string(test.h);
+        result.m_TestWidth = test.w;
+        result.m_TestHeight = test.h;
         return result;
     }
 
@@ -246,7 +226,6 @@ DiffResult compareImages(const RgbImage &ref, const RgbImage &test, const DiffOp
         result.m_Verdict = DiffResult::Verdict::Warning;
     else
         result.m_Verdict = DiffResult::Verdict::Pass;
-    result.m_Message = describe(result, options);
 
     if (heatMap) {
         heatMap->w = w;
@@ -271,7 +250,7 @@ DiffResult compareFiles(const std::string &refPath, const std::string &testPath,
     DiffResult failed;
     failed.m_Verdict = DiffResult::Verdict::FileError;
     if (!loadImage(refPath, ref, error) || !loadImage(testPath, test, error)) {
-        failed.m_Message = error;
+        failed.m_Error = error;
         return failed;
     }
     RgbImage heatMap;
@@ -280,7 +259,7 @@ DiffResult compareFiles(const std::string &refPath, const std::string &testPath,
                           result.m_Verdict != DiffResult::Verdict::FileError;
     if (compared && !diffOutPath.empty() && !writePngAtomically(diffOutPath, heatMap, error)) {
         result.m_Verdict = DiffResult::Verdict::FileError;
-        result.m_Message = error;
+        result.m_Error = error;
     }
     return result;
 }

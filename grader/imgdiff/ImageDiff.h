@@ -59,8 +59,10 @@ struct DiffResult
     enum class Verdict { Pass, Warning, Fail, SizeMismatch, FileError };
 
     Verdict m_Verdict = Verdict::FileError;
-    int m_Width = 0;  // of the reference; on a size mismatch also see m_Message
+    int m_Width = 0;  // of the reference
     int m_Height = 0;
+    int m_TestWidth = 0; // of the test image (on a size mismatch)
+    int m_TestHeight = 0;
     long m_FailingPixels = 0;   // difference > fail and not forgiven
     long m_ForgivenPixels = 0;  // difference > fail but forgiven (see above)
     long m_WarningPixels = 0;   // difference > warn and not forgiven
@@ -72,8 +74,9 @@ struct DiffResult
     int m_MaxY = 0;
     int m_MaxChannel = 0;       // 0 = R, 1 = G, 2 = B
     double m_MaxUnforgivenError = 0; // the largest difference of the pixels not forgiven
-    std::string m_Message;      // one line for people: what was found, or what went wrong
+    std::string m_Error;        // FileError: what could not be read or written, and why
 };
+// In words, in the reader's language: diffMessage (Phrases.h).
 
 // Compares test with ref. When heatMap is given, it receives the difference heat map
 // (see heatMapColour), unless the sizes differ.

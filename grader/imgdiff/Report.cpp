@@ -7,6 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "Phrases.h"
 #include "core/AtomicWrite.h"
 
 namespace {
@@ -51,15 +52,15 @@ size_t validSequenceLength(const std::string &text, size_t i)
 }
 
 // Cuts text to at most maxBytes without splitting a UTF-8 sequence, and says so.
-std::string truncated(const std::string &text, size_t maxBytes)
+std::string truncated(const std::string &text, size_t maxBytes, Lang lang)
 {
     if (text.size() <= maxBytes)
         return text;
     size_t cut = maxBytes;
     while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0) == 0x80)
         cut--;
-    return text.substr(0, cut) + "\n… (" + std::to_string(text.size() - cut) +
-           " more bytes not shown / 以下省略)";
+    return text.substr(0, cut) + "\n" +
+           phrase(Phrase::MoreBytes, lang, {{"count", std::to_string(text.size() - cut)}});
 }
 
 // A score or percentage for people: up to two decimals, no trailing zeros.
@@ -119,11 +120,6 @@ std::string urlPath(const std::string &path)
     return url;
 }
 
-// "English / 日本語", the Japanese marked as such.
-std::string bilingual(const char *english, const char *japanese)
-{
-    return std::string(english) + " / <span lang=\"ja\">" + japanese + "</span>";
-}
 
 // Text without line breaks for a table cell or a heading.
 std::string oneLine(std::string text)
@@ -211,11 +207,12 @@ std::string style()
     return css;
 }
 
-void appendFigure(std::string &html, const std::string &path, const std::string &caption, const ZoomRegion &zoom)
+void appendFigure(std::string &html, const std::string &path, const std::string &caption, const ZoomRegion &zoom,
+                  Lang lang)
 {
     html += "<figure>";
     if (path.empty()) {
-        html += "<div class=\"noimage\">" + bilingual("no image", "画像なし") + "</div>";
+        html += "<div class=\"noimage\">" + phrase(Phrase::NoImage, lang) + "</div>";
     } else {
         html += "<div class=\"frame\"><img class=\"full\" src=\"" + htmlEscape(urlPath(path)) + "\" alt=\"" +
                 htmlEscape(path) + "\">";
@@ -265,12 +262,13 @@ std::vector<SuiteTally> suites(const std::vector<ReportTestRow> &tests)
     return out;
 }
 
-void appendSummary(std::string &html, const std::vector<SuiteTally> &all)
+void appendSummary(std::string &html, const std::vector<SuiteTally> &all, Lang lang)
 {
-    html += "<h2>" + bilingual("Summary", "概要") + "</h2>\n<table class=\"suites\">\n<tr><th>" +
-            bilingual("Suite", "スイート") + "</th><th class=\"num\">" + bilingual("Tests", "テスト数") +
-            "</th><th class=\"num\">" + bilingual("Passed", "成功") + "</th><th class=\"num\">" +
-            bilingual("Failed", "失敗") + "</th><th class=\"num\">" + bilingual("Score", "得点") + "</th></tr>\n";
+    html += "<h2>" + phrase(Phrase::SummaryHeading, lang) + "</h2>\n<table class=\"suites\">\n<tr><th>" +
+            phrase(Phrase::SuiteColumn, lang) + "</th><th class=\"num\">" + phrase(Phrase::TestsColumn, lang) +
+            "</th><th class=\"num\">" + phrase(Phrase::PassedColumn, lang) + "</th><th class=\"num\">" +
+            phrase(Phrase::FailedColumn, lang) + "</th><th class=\"num\">" + phrase(Phrase::ScoreLabel, lang) +
+            "</th></tr>\n";
     for (const SuiteTally &s : all) {
         if (s.m_Passed + s.m_Failed == 0)
             continue; // only information, nothing graded
@@ -283,7 +281,7 @@ void appendSummary(std::string &html, const std::vector<SuiteTally> &all)
     html += "</table>\n";
 }
 
-void appendTest(std::string &html, const ReportTestRow &t, const std::string &suite)
+void appendTest(std::string &html, const ReportTestRow &t, const std::string &suite, Lang lang)
 {
     const std::string c = statusClass(t.m_Status);
     const bool inSuite = t.m_Name.size() > suite.size() && t.m_Name.compare(0, suite.size() + 1, suite + "/") == 0;
@@ -295,17 +293,17 @@ void appendTest(std::string &html, const ReportTestRow &t, const std::string &su
     html += "</span></summary>";
     const std::string text = withoutAssertionText(t.m_Output);
     if (text.empty())
-        html += "<p class=\"nooutput\">" + bilingual("No output.", "出力はありません。") + "</p>";
+        html += "<p class=\"nooutput\">" + phrase(Phrase::NoOutput, lang) + "</p>";
     else
-        html += "<pre class=\"feedback\">" + htmlEscape(truncated(text, kMaxOutputBytes)) + "</pre>";
+        html += "<pre class=\"feedback\">" + htmlEscape(truncated(text, kMaxOutputBytes, lang)) + "</pre>";
     html += "</details>\n";
 }
 
-void appendTests(std::string &html, const std::vector<ReportTestRow> &tests)
+void appendTests(std::string &html, const std::vector<ReportTestRow> &tests, Lang lang)
 {
-    html += "<h2>" + bilingual("Tests", "テスト") + "</h2>\n";
+    html += "<h2>" + phrase(Phrase::TestsHeading, lang) + "</h2>\n";
     if (tests.empty()) {
-        html += "<p>" + bilingual("No tests.", "テストはありません。") + "</p>\n";
+        html += "<p>" + phrase(Phrase::NoTests, lang) + "</p>\n";
         return;
     }
     for (const SuiteTally &s : suites(tests)) {
@@ -315,56 +313,57 @@ void appendTests(std::string &html, const std::vector<ReportTestRow> &tests)
         html += "</h3>\n";
         for (const ReportTestRow &t : tests)
             if (suiteOf(t.m_Name) == s.m_Name)
-                appendTest(html, t, s.m_Name);
+                appendTest(html, t, s.m_Name, lang);
         html += "</section>\n";
     }
 }
 
-void appendImages(std::string &html, const std::vector<ReportImageRow> &images)
+void appendImages(std::string &html, const std::vector<ReportImageRow> &images, Lang lang)
 {
-    html += "<h2>" + bilingual("Images", "画像の比較") + "</h2>\n";
+    html += "<h2>" + phrase(Phrase::ImagesHeading, lang) + "</h2>\n";
     if (images.empty()) {
-        html += "<p>" + bilingual("No images.", "画像はありません。") + "</p>\n";
+        html += "<p>" + phrase(Phrase::NoImages, lang) + "</p>\n";
         return;
     }
-    html += "<p class=\"legend\">" + bilingual("Heat map", "ヒートマップ") + ": " +
-            "<span class=\"swatch\" style=\"background:#000\"></span> " + bilingual("equal", "一致") +
+    html += "<p class=\"legend\">" + phrase(Phrase::HeatMap, lang) + ": " +
+            "<span class=\"swatch\" style=\"background:#000\"></span> " + phrase(Phrase::HeatMapEqual, lang) +
             " &nbsp; <span class=\"swatch\" style=\"background:#0000ff\"></span> " +
             "<span class=\"swatch\" style=\"background:#ffff00\"></span> " +
             "<span class=\"swatch\" style=\"background:#ff0000\"></span> " +
-            bilingual("difference 1 %, 11 %, 44 %, 100 %", "差 1 %・11 %・44 %・100 %") +
+            phrase(Phrase::HeatMapSteps, lang) +
             " &nbsp; <span class=\"swatch\" style=\"background:#606060\"></span> " +
-            bilingual("forgiven silhouette pixel", "許容した輪郭の画素") + "</p>\n";
+            phrase(Phrase::HeatMapForgiven, lang) + "</p>\n";
     for (const ReportImageRow &img : images) {
         const ZoomRegion &zoom = img.m_Zoom;
         html += "<section class=\"scene\" id=\"" + anchor("scene-", img.m_Scene) + "\">\n<h3>" +
                 htmlEscape(img.m_Scene) + " — <span class=\"" + statusClass(img.m_Verdict) + "\">" +
                 htmlEscape(oneLine(img.m_Verdict)) + "</span></h3>\n";
         html += "<div class=\"images\">\n";
-        appendFigure(html, img.m_RefPng, bilingual("Reference", "参照画像"), zoom);
-        appendFigure(html, img.m_TestPng, bilingual("Submission", "提出された画像"), zoom);
-        appendFigure(html, img.m_DiffPng, bilingual("Difference", "差分"), zoom);
+        appendFigure(html, img.m_RefPng, phrase(Phrase::ReferenceCaption, lang), zoom, lang);
+        appendFigure(html, img.m_TestPng, phrase(Phrase::SubmissionCaption, lang), zoom, lang);
+        appendFigure(html, img.m_DiffPng, phrase(Phrase::DifferenceCaption, lang), zoom, lang);
         html += "</div>\n";
         if (zoom.valid()) {
             const std::string where = std::to_string(zoom.m_Width) + "×" + std::to_string(zoom.m_Height) + " px (" +
                                       std::to_string(zoom.m_X) + ", " + std::to_string(zoom.m_Y) + ")";
-            html += "<p class=\"zoomnote\">" + std::string("Enlarged: the ") + where +
-                    " with the most difference, framed above / <span lang=\"ja\">拡大: 差が最も大きい " + where +
-                    " の領域 (上の枠)</span></p>\n<div class=\"zooms\">\n";
+            html += "<p class=\"zoomnote\">" + phrase(Phrase::Enlarged, lang, {{"where", where}}) +
+                    "</p>\n<div class=\"zooms\">\n";
             for (const std::string *path : {&img.m_RefPng, &img.m_TestPng, &img.m_DiffPng})
                 appendZoom(html, *path, zoom);
             html += "</div>\n";
         }
-        html += "<table class=\"numbers\">\n<tr><th>" + bilingual("Failing pixels", "不一致の画素") + "</th><th>" +
-                bilingual("Forgiven pixels", "許容した画素") + "</th><th>" + bilingual("Max error", "最大誤差") +
-                "</th><th>" + bilingual("Verdict", "判定") + "</th><th>" + bilingual("Score", "得点") + "</th></tr>\n";
+        html += "<table class=\"numbers\">\n<tr><th>" + phrase(Phrase::FailingPixelsColumn, lang) + "</th><th>" +
+                phrase(Phrase::ForgivenPixelsColumn, lang) + "</th><th>" + phrase(Phrase::MaxErrorColumn, lang) +
+                "</th><th>" + phrase(Phrase::VerdictColumn, lang) + "</th><th>" + phrase(Phrase::ScoreLabel, lang) +
+                "</th></tr>\n";
         html += "<tr><td class=\"num\">" + percent(img.m_FailingPercent) + "</td><td class=\"num\">" +
                 std::to_string(img.m_ForgivenPixels) + "</td><td class=\"num\">" + number(img.m_MaxError * 100) +
                 " %</td><td class=\"" + statusClass(img.m_Verdict) + "\">" + htmlEscape(oneLine(img.m_Verdict)) +
                 "</td><td class=\"num\">" + number(img.m_Score) + " / " + number(img.m_MaxScore) + "</td></tr>\n";
         html += "</table>\n";
         if (!img.m_Message.empty())
-            html += "<pre class=\"feedback\">" + htmlEscape(truncated(img.m_Message, kMaxOutputBytes)) + "</pre>\n";
+            html += "<pre class=\"feedback\">" + htmlEscape(truncated(img.m_Message, kMaxOutputBytes, lang)) +
+                    "</pre>\n";
         html += "</section>\n";
     }
 }
@@ -476,20 +475,21 @@ std::string withoutAssertionText(const std::string &output)
 std::string renderHtmlReport(const ReportData &data)
 {
     std::string html;
-    html += "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n";
+    const Lang lang = data.m_Lang;
+    html += "<!DOCTYPE html>\n<html lang=\"" + std::string(langCode(lang)) + "\">\n<head>\n<meta charset=\"utf-8\">\n";
     html += "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n";
-    html += "<title>Grading report / 採点レポート: " + htmlEscape(data.m_Submission) + "</title>\n";
+    html += "<title>" + phrase(Phrase::ReportTitle, lang) + ": " + htmlEscape(data.m_Submission) + "</title>\n";
     html += "<style>" + style() + "</style>\n</head>\n<body>\n";
-    html += "<h1>" + bilingual("Grading report", "採点レポート") + "</h1>\n";
-    html += "<p class=\"summary\">" + bilingual("Submission", "提出物") + ": <b>" + htmlEscape(data.m_Submission) +
-            "</b> &nbsp; " + bilingual("Score", "得点") + ": <b>" + number(data.m_Score) + " / " +
+    html += "<h1>" + phrase(Phrase::ReportTitle, lang) + "</h1>\n";
+    html += "<p class=\"summary\">" + phrase(Phrase::SubmissionLabel, lang) + ": <b>" + htmlEscape(data.m_Submission) +
+            "</b> &nbsp; " + phrase(Phrase::ScoreLabel, lang) + ": <b>" + number(data.m_Score) + " / " +
             number(data.m_MaxScore) + "</b></p>\n";
     if (!data.m_Sandbox.empty())
-        html += "<p class=\"sandbox\">" + bilingual("Sandbox", "サンドボックス") + ": " +
+        html += "<p class=\"sandbox\">" + phrase(Phrase::SandboxLabel, lang) + ": " +
                 htmlEscape(data.m_Sandbox) + "</p>\n";
-    appendSummary(html, suites(data.m_Tests));
-    appendTests(html, data.m_Tests);
-    appendImages(html, data.m_Images);
+    appendSummary(html, suites(data.m_Tests), lang);
+    appendTests(html, data.m_Tests, lang);
+    appendImages(html, data.m_Images, lang);
     html += "</body>\n</html>\n";
     return html;
 }

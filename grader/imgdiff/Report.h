@@ -3,14 +3,16 @@
 // status, score) with its feedback full-width under it, open for a failure and folded for
 // a pass; then per grading scene the reference, the submission's image and the
 // difference heat map side by side on one row, with the region of the most difference
-// enlarged under them. Headings are in English with Japanese alongside; the fonts named
-// first cover Japanese on Windows, macOS and Linux (kJapaneseFonts).
+// enlarged under them. Its words are in the report's language (ReportData::m_Lang,
+// Phrases.h); the fonts named first cover Japanese on Windows, macOS and Linux
+// (kJapaneseFonts).
 // grader/imgdiff/report_in_browser.cmake checks the layout in headless Chromium.
 #pragma once
 
 #include <string>
 #include <vector>
 
+#include "Language.h"
 #include "ZoomRegion.h"
 
 struct ReportTestRow
@@ -43,6 +45,7 @@ struct ReportImageRow
 
 struct ReportData
 {
+    Lang m_Lang = Lang::En; // the language of the report's own words
     std::string m_Submission;
     double m_Score = 0;
     double m_MaxScore = 0;

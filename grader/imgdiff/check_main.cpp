@@ -2,7 +2,10 @@
 // compares it with the scene's reference image the way the grader does, and writes
 // an HTML report.
 //
-//   raylab_check --raytracer PATH --out DIR SCENE.cfg...
+//   raylab_check --raytracer PATH --out DIR [--lang en|ja] SCENE.cfg...
+//
+// The language of what it prints and of the report is --lang, else the environment's
+// (RAYLAB_LANG, else LANG, see Language.h).
 //
 // Paths are UTF-8 throughout (core/Platform.h), so folders named in Japanese work on
 // Windows too.
@@ -13,6 +16,8 @@
 #include <vector>
 
 #include "ImageDiff.h"
+#include "Language.h"
+#include "Phrases.h"
 #include "RenderThresholds.h"
 #include "Report.h"
 #include "core/Platform.h"
@@ -23,30 +28,49 @@ using platform::pathToUtf8;
 
 namespace {
 
+struct Arguments
+{
+    std::string m_Raytracer, m_OutDir;
+    std::vector<std::string> m_Scenes;
+    Lang m_Lang = langFromEnvironment();
+};
+
+// False (after printing the usage) when the command line is not one raylab_check takes.
+bool parseArguments(const std::vector<std::string> &args, Arguments &a)
+{
+    bool badLang = false;
+    for (std::size_t i = 1; i < args.size(); i++) {
+        const bool valued = i + 1 < args.size();
+        if (args[i] == "--raytracer" && valued)
+            a.m_Raytracer = args[++i];
+        else if (args[i] == "--out" && valued)
+            a.m_OutDir = args[++i];
+        else if (args[i] == "--lang" && valued)
+            badLang = !parseLang(args[++i], a.m_Lang) || badLang;
+        else
+            a.m_Scenes.push_back(args[i]);
+    }
+    if (!a.m_Raytracer.empty() && !a.m_OutDir.empty() && !a.m_Scenes.empty() && !badLang)
+        return true;
+    std::fprintf(stderr, "usage: raylab_check --raytracer PATH --out DIR [--lang en|ja] SCENE.cfg...\n");
+    return false;
+}
+
 int check(const std::vector<std::string> &args)
 {
-    std::string raytracer, outDir;
-    std::vector<std::string> scenes;
-    for (std::size_t i = 1; i < args.size(); i++) {
-        const std::string &a = args[i];
-        if (a == "--raytracer" && i + 1 < args.size())
-            raytracer = args[++i];
-        else if (a == "--out" && i + 1 < args.size())
-            outDir = args[++i];
-        else
-            scenes.push_back(a);
-    }
-    if (raytracer.empty() || outDir.empty() || scenes.empty()) {
-        std::fprintf(stderr, "usage: raylab_check --raytracer PATH --out DIR SCENE.cfg...\n");
+    Arguments a;
+    if (!parseArguments(args, a))
         return 2;
-    }
-    const fs::path out = fs::absolute(pathFromUtf8(outDir));
+    const std::string &raytracer = a.m_Raytracer;
+    const Lang lang = a.m_Lang;
+    const fs::path out = fs::absolute(pathFromUtf8(a.m_OutDir));
     fs::create_directories(out / "images");
     const DiffOptions options = renderThresholds();
     ReportData report;
-    report.m_Submission = "self-check / 自己チェック";
+    report.m_Lang = lang;
+    report.m_Submission = phrase(Phrase::SelfCheckName, lang);
     int passed = 0, compared = 0;
-    for (const std::string &scene : scenes) {
+    for (const std::string &scene : a.m_Scenes) {
         const fs::path s = pathFromUtf8(scene);
         const std::string name = pathToUtf8(s.stem());
         const fs::path reference = s.parent_path() / "references" / pathFromUtf8(name + ".png");
@@ -60,7 +84,7 @@ int check(const std::vector<std::string> &args)
         fs::remove(ref);
         fs::copy_file(reference, ref);
         fs::remove(img);
-        std::printf("rendering %s ...\n", scene.c_str());
+        std::printf("%s\n", phrase(Phrase::Rendering, lang, {{"scene", scene}}).c_str());
         std::fflush(stdout);
         ReportImageRow row;
         row.m_Scene = name;
@@ -68,7 +92,7 @@ int check(const std::vector<std::string> &args)
         row.m_RefPng = "images/" + pathToUtf8(ref.filename());
         if (platform::runProgram({raytracer, scene, "-o", pathToUtf8(img), "-q"}) != 0 || !fs::exists(img)) {
             row.m_Verdict = "NO IMAGE";
-            row.m_Message = "the raytracer failed on this scene / このシーンでレイトレーサが失敗しました";
+            row.m_Message = phrase(Phrase::RaytracerFailed, lang);
         } else {
             const DiffResult d = compareFiles(pathToUtf8(ref), pathToUtf8(img), options, pathToUtf8(diff));
             row.m_TestPng = "images/" + pathToUtf8(img.filename());
@@ -78,21 +102,26 @@ int check(const std::vector<std::string> &args)
             row.m_ForgivenPixels = d.m_ForgivenPixels;
             row.m_MaxError = d.m_MaxError;
             row.m_Verdict = verdictName(d.m_Verdict);
-            row.m_Message = d.m_Message;
+            row.m_Message = diffMessage(d, options, lang);
             row.m_Score = partialCredit(d, options);
             if (d.m_Verdict == DiffResult::Verdict::Pass || d.m_Verdict == DiffResult::Verdict::Warning)
                 passed++;
         }
         compared++;
-        std::printf("  %-22s %s (%.3f%% of pixels differ)\n", name.c_str(), row.m_Verdict.c_str(),
-                    row.m_FailingPercent);
+        char percent[32];
+        std::snprintf(percent, sizeof percent, "%.3f", row.m_FailingPercent);
+        std::printf("  %-22s %s (%s)\n", name.c_str(), row.m_Verdict.c_str(),
+                    phrase(Phrase::PixelsDiffer, lang, {{"percent", percent}}).c_str());
         report.m_Score += row.m_Score;
         report.m_MaxScore += 1;
         report.m_Images.push_back(row);
     }
     const std::string reportPath = pathToUtf8(out / "report.html");
     writeHtmlReport(reportPath, report);
-    std::printf("%d of %d images match their references; report: %s\n", passed, compared, reportPath.c_str());
+    std::printf("%s\n", phrase(Phrase::ImagesMatch, lang,
+                               {{"passed", std::to_string(passed)}, {"compared", std::to_string(compared)},
+                                {"report", reportPath}})
+                            .c_str());
     return passed == compared ? 0 : 1;
 }
 

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "ImageDiff.h"
+#include "Phrases.h"
 
 namespace {
 
@@ -171,16 +172,18 @@ int main(int argc, char **argv)
     }
     const std::string &refPath = cl.m_Files[0], &testPath = cl.m_Files[1];
     const DiffResult result = compareFiles(refPath, testPath, cl.m_Options, cl.m_DiffOut);
+    // In English, as idiff, whose output this follows.
+    const std::string message = diffMessage(result, cl.m_Options, Lang::En);
 
     if (!cl.m_Quiet)
         std::printf("Comparing \"%s\" and \"%s\"\n", refPath.c_str(), testPath.c_str());
     switch (result.m_Verdict) {
     case DiffResult::Verdict::FileError:
-        std::fprintf(stderr, "imgdiff: %s\n", result.m_Message.c_str());
+        std::fprintf(stderr, "imgdiff: %s\n", message.c_str());
         break;
     case DiffResult::Verdict::SizeMismatch:
         if (!cl.m_Quiet)
-            std::printf("  %s\n", result.m_Message.c_str());
+            std::printf("  %s\n", message.c_str());
         break;
     default:
         if (!cl.m_Quiet)

@@ -16,6 +16,7 @@
 #include <unistd.h>
 
 #include "ImageDiff.h"
+#include "Phrases.h"
 #include "Report.h"
 
 namespace fs = std::filesystem;
@@ -313,8 +314,10 @@ TEST(IdiffRules, SizesMustMatch)
 {
     const DiffResult r = compareImages(solid(8, 8, kGrey), solid(8, 9, kGrey), DiffOptions{});
     EXPECT_EQ(r.m_Verdict, DiffResult::Verdict::SizeMismatch);
-    EXPECT_NE(r.m_Message.find("8x8"), std::string::npos) << r.m_Message;
-    EXPECT_NE(r.m_Message.find("8x9"), std::string::npos) << r.m_Message;
+    EXPECT_EQ(r.m_TestWidth, 8);
+    EXPECT_EQ(r.m_TestHeight, 9);
+    EXPECT_EQ(diffMessage(r, DiffOptions{}, Lang::En), "images differ in size: reference 8x8, test 8x9");
+    EXPECT_EQ(diffMessage(r, DiffOptions{}, Lang::Ja), "画像の大きさが違います: 参照画像 8x8、テスト画像 8x9");
     EXPECT_EQ(exitCode(r.m_Verdict), 3);
 }
 
@@ -649,7 +652,7 @@ TEST(RealMistakes, ADifferentButCorrectSilhouetteStillPasses)
     plain.m_TolerateNeighbours = 0;
     EXPECT_EQ(compareImages(ref, test, plain).m_Verdict, DiffResult::Verdict::Fail);
     const DiffResult r = compareImages(ref, test, gradingOptions());
-    EXPECT_EQ(r.m_Verdict, DiffResult::Verdict::Pass) << r.m_Message;
+    EXPECT_EQ(r.m_Verdict, DiffResult::Verdict::Pass) << diffMessage(r, gradingOptions(), Lang::En);
     EXPECT_EQ(r.m_ForgivenPixels + r.m_FailingPixels, 72);
     EXPECT_GE(r.m_ForgivenPixels, 30);
     EXPECT_EQ(partialCredit(r, gradingOptions()), 1.0);
@@ -820,12 +823,14 @@ TEST(ImageFiles, FileErrors)
     writeOrFail(dir.path("ref.png"), solid(8, 8, kGrey));
     DiffResult r = compareFiles(dir.path("ref.png"), dir.path("missing.png"), DiffOptions{});
     EXPECT_EQ(r.m_Verdict, DiffResult::Verdict::FileError);
-    EXPECT_NE(r.m_Message.find("missing.png"), std::string::npos) << r.m_Message;
-    EXPECT_NE(r.m_Message.find("No such file"), std::string::npos) << r.m_Message;
+    EXPECT_NE(r.m_Error.find("missing.png"), std::string::npos) << r.m_Error;
+    EXPECT_NE(r.m_Error.find("No such file"), std::string::npos) << r.m_Error;
+    EXPECT_EQ(diffMessage(r, DiffOptions{}, Lang::En), r.m_Error);
+    EXPECT_EQ(diffMessage(r, DiffOptions{}, Lang::Ja), "画像ファイルを扱えませんでした: " + r.m_Error);
     std::ofstream(dir.path("garbage.png")) << "this is not a PNG";
     r = compareFiles(dir.path("garbage.png"), dir.path("ref.png"), DiffOptions{});
     EXPECT_EQ(r.m_Verdict, DiffResult::Verdict::FileError);
-    EXPECT_NE(r.m_Message.find("garbage.png"), std::string::npos) << r.m_Message;
+    EXPECT_NE(r.m_Error.find("garbage.png"), std::string::npos) << r.m_Error;
     // A heat map that cannot be written is a file error too, and leaves nothing behind.
     r = compareFiles(dir.path("ref.png"), dir.path("ref.png"), DiffOptions{}, dir.path("no/such/dir/diff.png"));
     EXPECT_EQ(r.m_Verdict, DiffResult::Verdict::FileError);
@@ -1037,16 +1042,72 @@ TEST(HtmlReport, ShowsImagesSideBySideWithTheirNumbers)
     EXPECT_EQ(html.rfind("<!DOCTYPE html>", 0), 0u);
     EXPECT_NE(html.find("<html lang=\"en\">"), std::string::npos);
     EXPECT_NE(html.find("<meta charset=\"utf-8\">"), std::string::npos);
-    EXPECT_NE(html.find("lang=\"ja\""), std::string::npos);
-    for (const char *text : {"Reference / <span lang=\"ja\">参照画像</span>", "Submission", "提出された画像",
-                             "Difference", "差分", "採点レポート", "87.5 / 100", "2.5 / 5", "0.25 %", ">17<",
-                             "50 %", "src=\"images/bunny_smooth.ref.png\"", "src=\"images/bunny_smooth.test.png\"",
-                             "src=\"images/bunny_smooth.diff.png\"", "bubblewrap: no network", "hit.nearest",
-                             "許容した画素"})
+    for (const char *text : {"<figcaption>Reference</figcaption>", "<figcaption>Submission</figcaption>",
+                             "<figcaption>Difference</figcaption>", "Grading report", "87.5 / 100", "2.5 / 5",
+                             "0.25 %", ">17<", "50 %", "src=\"images/bunny_smooth.ref.png\"",
+                             "src=\"images/bunny_smooth.test.png\"", "src=\"images/bunny_smooth.diff.png\"",
+                             "bubblewrap: no network", "hit.nearest", "Forgiven pixels"})
         EXPECT_NE(html.find(text), std::string::npos) << text;
     // The reference comes first, then the submission, then the difference.
     EXPECT_LT(html.find("bunny_smooth.ref.png"), html.find("bunny_smooth.test.png"));
     EXPECT_LT(html.find("bunny_smooth.test.png"), html.find("bunny_smooth.diff.png"));
+}
+
+TEST(HtmlReport, SpeaksOneLanguage)
+{
+    ReportData d = sampleReport();
+    const std::string en = renderHtmlReport(d);
+    for (const char *ja : {"参照画像", "採点レポート", "許容した画素", "lang=\"ja\""})
+        EXPECT_EQ(en.find(ja), std::string::npos) << ja;
+    d.m_Lang = Lang::Ja;
+    const std::string ja = renderHtmlReport(d);
+    EXPECT_NE(ja.find("<html lang=\"ja\">"), std::string::npos);
+    for (const char *text : {"<figcaption>参照画像</figcaption>", "<figcaption>提出された画像</figcaption>",
+                             "<figcaption>差分</figcaption>", "<h1>採点レポート</h1>", "<th>許容した画素</th>",
+                             "<h2>概要</h2>", "87.5 / 100"})
+        EXPECT_NE(ja.find(text), std::string::npos) << text;
+    for (const char *english : {"Reference", "Grading report", "Forgiven pixels", "Summary", "Heat map"})
+        EXPECT_EQ(ja.find(english), std::string::npos) << english;
+}
+
+TEST(Phrases, EveryPhraseInBothLanguagesWithTheSameValues)
+{
+    const auto names = [](const std::string &pattern) {
+        std::vector<std::string> found;
+        for (size_t open = pattern.find('{'); open != std::string::npos; open = pattern.find('{', open + 1))
+            found.push_back(pattern.substr(open + 1, pattern.find('}', open) - open - 1));
+        std::sort(found.begin(), found.end());
+        return found;
+    };
+    for (int k = 0; k < int(Phrase::Count); k++) {
+        const char *en = phrasePattern(Phrase(k), Lang::En), *ja = phrasePattern(Phrase(k), Lang::Ja);
+        ASSERT_TRUE(en && ja) << "phrase " << k << " is missing in a language";
+        EXPECT_NE(std::string(en), "") << k;
+        EXPECT_EQ(names(en), names(ja)) << en;
+        // Japanese text holds Japanese characters (their UTF-8 lead bytes: E3 to E9, EF).
+        const std::string text = ja;
+        EXPECT_TRUE(std::any_of(text.begin(), text.end(), [](char c) {
+            const unsigned char u = static_cast<unsigned char>(c);
+            return (u >= 0xE3 && u <= 0xE9) || u == 0xEF;
+        })) << ja;
+    }
+}
+
+TEST(Phrases, TheVerdictInEachLanguageWithItsNumbers)
+{
+    RgbImage ref = solid(10, 10, kBlack), test = ref;
+    set(test, 3, 4, {255, 0, 0});
+    DiffOptions o;
+    o.m_TolerateNeighbours = 1;
+    const DiffResult r = compareImages(ref, test, o);
+    // One pixel of 100 fails (1 %), by 1.0 at (3, 4); a lone pixel is no silhouette line.
+    EXPECT_EQ(diffMessage(r, o, Lang::En),
+              "1 pixels (1%) differ by more than 1e-06, 0 forgiven as silhouette pixels; max error 1 at (3, 4)");
+    EXPECT_EQ(diffMessage(r, o, Lang::Ja), "1 画素 (1%) の差が 1e-06 を超えています (ほかに 0 画素を輪郭の画素として"
+                                           "許容)。最大誤差 1 (位置 (3, 4))");
+    EXPECT_EQ(diffSummary(r, o, Lang::En), "FAILURE: 1.000% of pixels differ by more than 0.000 (0 isolated "
+                                           "silhouette pixels forgiven); max difference 1.000 at (3, 4).");
+    EXPECT_NE(diffSummary(r, o, Lang::Ja).find("FAILURE: 画素の 1.000% の差が 0.000 を超えています"), std::string::npos);
 }
 
 TEST(HtmlReport, ImagePathsAreUrlEncoded)
