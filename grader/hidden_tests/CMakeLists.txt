@@ -3,24 +3,36 @@
 # gives points per suite). They run in the grader's process and judge what a
 # submission's probe (grader/probe) answers; the submission's code never runs here.
 # The probe is the program named by the environment variable RAYLAB_PROBE; messages
-# are in Japanese when RAYLAB_LANG=ja. Never shipped to students.
+# are in the language of RAYLAB_LANG (en or ja, see grader/imgdiff/Language.h), worded
+# by the tables of Messages.cpp. Never shipped to students.
 
 if(NOT DEFINED RAYLAB_WARNINGS)
   set(RAYLAB_WARNINGS -Wall -Wextra -Wpedantic -Werror=return-type)
 endif()
 
 set(dir ${CMAKE_CURRENT_LIST_DIR})
+# Judging (Support.cpp: answers -> diagnoses) and wording (Messages.cpp: diagnoses -> text).
+add_library(raylab_hidden_support STATIC ${dir}/Support.cpp ${dir}/Messages.cpp)
+target_include_directories(raylab_hidden_support PUBLIC ${dir})
+target_link_libraries(raylab_hidden_support PUBLIC raylab_probe_client raylab_language raylab_framework GTest::gtest)
+target_compile_options(raylab_hidden_support PRIVATE ${RAYLAB_WARNINGS})
+
 add_executable(hidden_tests
-  ${dir}/Support.cpp
   ${dir}/mesh_hit_test.cpp
   ${dir}/mesh_shadow_hit_test.cpp
   ${dir}/smooth_normals_test.cpp
   ${dir}/interpolation_test.cpp)
-target_link_libraries(hidden_tests PRIVATE raylab_probe_client raylab_framework GTest::gtest GTest::gtest_main)
+target_link_libraries(hidden_tests PRIVATE raylab_hidden_support GTest::gtest GTest::gtest_main)
 target_compile_options(hidden_tests PRIVATE ${RAYLAB_WARNINGS})
 if(NOT RAYLAB_HAVE_SOLUTION)
   return() # a deployed grader: no solution to check the hidden tests against
 endif()
+
+# The judging and the message tables on hand-made answers, without a probe.
+add_executable(hidden_support_tests ${dir}/judging_test.cpp ${dir}/messages_test.cpp)
+target_link_libraries(hidden_support_tests PRIVATE raylab_hidden_support GTest::gtest GTest::gtest_main)
+target_compile_options(hidden_support_tests PRIVATE ${RAYLAB_WARNINGS})
+gtest_discover_tests(hidden_support_tests TEST_PREFIX "grader.hidden_support." DISCOVERY_TIMEOUT 60)
 # The CTest runs below need both probes built.
 add_dependencies(hidden_tests probe_solution probe_student)
 

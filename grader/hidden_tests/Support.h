@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "Diagnosis.h"
 #include "Feedback.h"
 #include "Oracle.h"
 #include "probe/ProbeClient.h"
@@ -30,6 +31,9 @@ namespace hidden
 constexpr Real kInf = 1e30; // "no upper bound" (what the framework's renderer passes is similar)
 constexpr Real kNormalTol = 1e-4;
 constexpr Real kTexTol = 1e-4;
+
+// A diagnosis as text in the student's language (Messages.h).
+std::string text(const Diagnosis &d);
 
 // ---------------------------------------------------------------------------
 // Running the submission. Each returns false (after recording a failed assertion that
@@ -58,10 +62,6 @@ vec2 tagOf(int id);
 // TriangleMesh.cpp.
 TriangleSpec meshTri(const vec3 &v0, const vec3 &v1, const vec3 &v2, int id);
 
-// Ids travel with the triangles when a mesh is shuffled: where triangle `id` sits in
-// m_Triangles (or -1).
-int positionOf(const std::vector<TriangleSpec> &mesh, int id);
-
 RayQuery query(const vec3 &origin, const vec3 &direction, Real tmin = 0, Real tmax = kInf);
 
 // A large meshTri in the plane z = z0 + a (x - cx) + b (y - cy) whose footprint seen
@@ -75,7 +75,7 @@ TriangleSpec slab(Real cx, Real cy, Real s, Real z0, Real a, Real b, bool down, 
 // exact, in double and in float, for rays from (0.25, 0.25, 0) along z with
 // power-of-two lengths and z a small integer: t comes out exactly, so tests that put
 // tmin or tmax exactly on a hit are exact too.
-TriangleSpec exactSquare(Real z, int id, bool down = false);
+TriangleSpec horizontalTri(Real z, int id, bool down = false);
 
 // The ids of a mesh in list order, for the messages ("3, 1, 2").
 std::string idList(const std::vector<TriangleSpec> &mesh, size_t max = 12);
@@ -97,9 +97,9 @@ Acceptable noHit();
 // both ways).
 Acceptable oracleAcceptable(const std::vector<TriangleSpec> &mesh, const RayQuery &q);
 
-// "" when the answer is acceptable; otherwise what was expected, what came back, and
-// a hint at the likely mistake, in the student's language.
-std::string judgeMeshHit(const std::vector<TriangleSpec> &mesh, const RayQuery &q, const HitAnswer &got,
+// Correct when the answer is acceptable; otherwise what was expected, what came back,
+// and the mistake it looks like.
+Diagnosis judgeMeshHit(const std::vector<TriangleSpec> &mesh, const RayQuery &q, const HitAnswer &got,
                          const Acceptable &want);
 
 // Runs every query of one mesh, judges each answer, and records one failure per mesh
@@ -115,6 +115,11 @@ int checkMeshHits(const std::vector<TriangleSpec> &mesh, const std::vector<RayQu
 // The oracle's answer: 1 blocked, 0 not blocked, -1 either is right (near an edge).
 int oracleBlocked(const std::vector<TriangleSpec> &mesh, const RayQuery &q);
 
+// Correct when got is right for want (1 must be blocked, 0 must not, -1 either);
+// otherwise why not. why: the test's own words for the expected answer ("" for none).
+Diagnosis judgeShadowHit(const std::vector<TriangleSpec> &mesh, const RayQuery &q, int want, bool got,
+                         const std::string &why);
+
 // Runs the queries and records one failure quoting the first wrong answers.
 // wants[i]: 1 must be blocked, 0 must not, -1 either. why[i] (optional) says why in
 // the student's language.
@@ -124,6 +129,25 @@ int checkShadowHits(const std::vector<TriangleSpec> &mesh, const std::vector<Ray
 
 // ---------------------------------------------------------------------------
 // Judging computeSmoothNormals.
+
+// What the oracle knows about the vertex normals of a mesh.
+struct NormalFacts
+{
+    std::vector<vec3> m_Expected;     // area-weighted and normalised ((0,0,0) where the sum is 0)
+    std::vector<Real> m_LengthOfSum;  // |sum of the face normals| per vertex
+    std::vector<Real> m_SumOfLengths; // sum of their lengths (to tell where they cancel)
+    std::vector<vec3> m_Plain;        // the plain average of the unit face normals (a mistake)
+};
+NormalFacts normalFacts(const std::vector<vec3> &verts, const std::vector<unsigned int> &tris);
+
+// Whether got is right for vertex v, whose normal should be expected (within kNormalTol;
+// where the faces cancel, any finite normal of length 0 or 1).
+bool normalAccepted(const NormalFacts &facts, size_t v, const vec3 &got, const vec3 &expected);
+
+// Correct when normalAccepted; otherwise what was expected, what came back, and the
+// mistake it looks like.
+Diagnosis judgeVertexNormal(const std::vector<vec3> &verts, const std::vector<unsigned int> &tris,
+                            const NormalFacts &facts, size_t v, const vec3 &got, const vec3 &expected);
 
 // Compares got with expected vertex by vertex (expected: hand-worked, or from the
 // oracle when empty) and records one failure quoting the first wrong vertices with a
@@ -136,9 +160,9 @@ int checkNormals(const std::vector<vec3> &verts, const std::vector<unsigned int>
 // ---------------------------------------------------------------------------
 // Judging Triangle::hit's interpolation.
 
-// "" when the answer is right for this triangle and query (expected values from the
-// oracle's barycentric coordinates), otherwise the explanation.
-std::string judgeTriangleHit(const TriangleSpec &tri, const RayQuery &q, const HitAnswer &got);
+// Correct when the answer is right for this triangle and query (expected values from
+// the oracle's barycentric coordinates), otherwise what is wrong and why.
+Diagnosis judgeTriangleHit(const TriangleSpec &tri, const RayQuery &q, const HitAnswer &got);
 
 int checkTriangleHits(const TriangleSpec &tri, const std::vector<RayQuery> &queries, const std::string &what,
                       int maxReported = 3);

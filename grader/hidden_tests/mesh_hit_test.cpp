@@ -278,12 +278,12 @@ TEST(hidden_mesh_hit, ties_at_equal_t_give_one_consistent_record)
 }
 
 // tmin and tmax are open bounds: a hit exactly at t == tmin or t == tmax does not
-// count. Triangles at z = -1, -2, -3 (ids 1, 2, 3; exact arithmetic, see exactSquare)
+// count. Triangles at z = -1, -2, -3 (ids 1, 2, 3; exact arithmetic, see horizontalTri)
 // and the ray from (0.25, 0.25, 0) down: t = 1, 2, 3 exactly (with direction
 // (0, 0, -0.5): t = 2, 4, 6; with (0, 0, -2): t = 0.5, 1, 1.5).
 TEST(hidden_mesh_hit, tmin_and_tmax_exactly_at_a_hit_are_excluded)
 {
-    const std::vector<TriangleSpec> mesh{exactSquare(-3, 3), exactSquare(-1, 1), exactSquare(-2, 2, true)};
+    const std::vector<TriangleSpec> mesh{horizontalTri(-3, 3), horizontalTri(-1, 1), horizontalTri(-2, 2, true)};
     const vec3 o(0.25, 0.25, 0);
     struct Case
     {
@@ -331,7 +331,7 @@ TEST(hidden_mesh_hit, tmin_and_tmax_exactly_at_a_hit_are_excluded)
 // hit just after tmin and returns a farther one.
 TEST(hidden_mesh_hit, hits_just_inside_tmin_or_tmax_count)
 {
-    const std::vector<TriangleSpec> mesh{exactSquare(-3, 3), exactSquare(-1, 1), exactSquare(-2, 2, true)};
+    const std::vector<TriangleSpec> mesh{horizontalTri(-3, 3), horizontalTri(-1, 1), horizontalTri(-2, 2, true)};
     const vec3 o(0.25, 0.25, 0);
     const Real d = 1e-4;
     std::vector<RayQuery> queries;
@@ -405,7 +405,7 @@ TEST(hidden_mesh_hit, ray_starting_on_a_surface_with_tmin_1e6_skips_that_surface
 {
     const Real eps = 1e-6;
     {
-        const std::vector<TriangleSpec> mesh{exactSquare(-2, 0), exactSquare(-3, 1), exactSquare(0, 2, true)};
+        const std::vector<TriangleSpec> mesh{horizontalTri(-2, 0), horizontalTri(-3, 1), horizontalTri(0, 2, true)};
         const vec3 o(0.25, 0.25, -2);
         checkMeshHits(mesh,
                       {query(o, kDown, eps), query(o, kUp, eps), query(o, vec3(0.1, 0.05, -1), eps),
@@ -465,7 +465,7 @@ TEST(hidden_mesh_hit, degenerate_triangles_are_never_hit_and_give_no_nan)
     const TriangleSpec d1 = meshTri(vec3(0.25, 0.25, -1.5), vec3(0.25, 0.25, -1.5), vec3(1, 0, -1.5), 1);
     const TriangleSpec d2 = meshTri(vec3(0.25, 0.25, -0.5), vec3(0.25, 0.25, -0.5), vec3(0.25, 0.25, -0.5), 2);
     const TriangleSpec d3 = meshTri(vec3(0.25, 0.25, -0.2), vec3(0.25, 0.25, -0.4), vec3(0.25, 0.25, -0.6), 3);
-    const TriangleSpec real = exactSquare(-2, 4);
+    const TriangleSpec real = horizontalTri(-2, 4);
     const std::vector<RayQuery> queries{query(vec3(0.25, 0.25, 0), kDown), query(vec3(0.5, 0.5, 0), kDown),
                                         query(vec3(0, 0, 0), vec3(0.25, 0.25, -1)),
                                         query(vec3(1.25, 0.25, -1.5), vec3(-1, 0, 0))};
@@ -489,7 +489,7 @@ TEST(hidden_mesh_hit, huge_triangles_of_size_1e6)
 {
     const TriangleSpec h = meshTri(vec3(-1e6, -1e6, -5), vec3(2e6, -1e6, -5), vec3(-1e6, 2e6, -5), 0);
     const TriangleSpec v = meshTri(vec3(7, -1e6, -1e6), vec3(7, 2e6, -1e6), vec3(7, -1e6, 2e6), 1);
-    const TriangleSpec s = exactSquare(-2, 2);
+    const TriangleSpec s = horizontalTri(-2, 2);
     const std::vector<RayQuery> queries{
         query(vec3(0.25, 0.25, 0), kDown),               // id 2 (t = 2) before id 0 (t = 5)
         query(vec3(10, 20, 0), kDown),                   // beside id 2: id 0 at t = 5
@@ -559,7 +559,7 @@ TEST(hidden_mesh_hit, empty_mesh_hits_nothing_one_triangle_does)
                                         query(vec3(0.25, 0.25, -5), kUp)};
     checkMeshHits({}, queries, {noHit(), noHit(), noHit()},
                   say("an empty mesh (m_Triangles has no triangles)", "空のメッシュ (m_Triangles に三角形がない)"));
-    checkMeshHits({exactSquare(-2, 0)}, queries, {hitOf({0}), hitOf({0}), hitOf({0})},
+    checkMeshHits({horizontalTri(-2, 0)}, queries, {hitOf({0}), hitOf({0}), hitOf({0})},
                   say("a mesh of one triangle at z = -2", "z = -2 の三角形 1 枚だけのメッシュ"));
 }
 
@@ -568,7 +568,7 @@ TEST(hidden_mesh_hit, empty_mesh_hits_nothing_one_triangle_does)
 // (0, 0, -4) at t = 0.25, 0.5, 0.75; tmin and tmax are in the same units.
 TEST(hidden_mesh_hit, direction_not_of_unit_length_t_is_the_ray_parameter)
 {
-    const std::vector<TriangleSpec> mesh{exactSquare(-2, 2), exactSquare(-3, 3), exactSquare(-1, 1)};
+    const std::vector<TriangleSpec> mesh{horizontalTri(-2, 2), horizontalTri(-3, 3), horizontalTri(-1, 1)};
     const vec3 o(0.25, 0.25, 0);
     const std::vector<RayQuery> queries{
         query(o, vec3(0, 0, -0.01)),             // t = 100: id 1
@@ -592,7 +592,7 @@ TEST(hidden_mesh_hit, direction_not_of_unit_length_t_is_the_ray_parameter)
 // turn on the same mesh (no state kept between calls, e.g. in a static variable).
 TEST(hidden_mesh_hit, successive_queries_do_not_influence_each_other)
 {
-    const std::vector<TriangleSpec> mesh{exactSquare(-3, 3), exactSquare(-1, 1), exactSquare(-2, 2)};
+    const std::vector<TriangleSpec> mesh{horizontalTri(-3, 3), horizontalTri(-1, 1), horizontalTri(-2, 2)};
     const vec3 o(0.25, 0.25, 0);
     const std::vector<RayQuery> queries{
         query(o, kDown),           query(vec3(5, 5, 0), kDown),   query(o, kDown, 1.5),

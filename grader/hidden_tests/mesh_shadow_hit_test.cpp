@@ -4,7 +4,7 @@
 // The standard shadow ray: from the surface point p = (0.25, 0.25, 0) towards a light
 // at L = (0.25, 0.25, -4), direction d = L - p = (0, 0, -4) (not of unit length: t = 1
 // is the light), tmin = 1e-6, tmax = 1. It meets the plane z = -c at t = c / 4, exactly
-// for the exactSquare triangles (Support.h). Expected answers are hand-worked (which
+// for the horizontalTri triangles (Support.h). Expected answers are hand-worked (which
 // triangles lie between p and the light); the oracle double-checks each.
 
 #include <gtest/gtest.h>
@@ -29,7 +29,7 @@ RayQuery shadowRay(const vec3 &from, const vec3 &light, Real tmin = kEps, Real t
 }
 
 // A few shadow rays near the standard one: all cross the planes z = -c (c in 0..4) at
-// t = c / 4 within |x|, |y| <= 0.6, i.e. inside every exactSquare.
+// t = c / 4 within |x|, |y| <= 0.6, i.e. inside every horizontalTri.
 std::vector<RayQuery> shadowRays()
 {
     return {
@@ -56,10 +56,10 @@ TEST(hidden_mesh_shadowHit, blocker_anywhere_in_a_long_list_is_found)
     std::vector<TriangleSpec> others;
     for (int i = 0; i < 10; i++) {
         others.push_back(slab(3 + i, 2.5, 0.4, -2, 0.05, 0, i % 2 == 0, 10 + i)); // beside: x >= 1.8
-        others.push_back(exactSquare(-5 - i, 20 + i, i % 2 == 1));               // beyond: t >= 1.25
-        others.push_back(exactSquare(1 + i, 30 + i, i % 2 == 0));                // behind: t <= -0.25
+        others.push_back(horizontalTri(-5 - i, 20 + i, i % 2 == 1));               // beyond: t >= 1.25
+        others.push_back(horizontalTri(1 + i, 30 + i, i % 2 == 0));                // behind: t <= -0.25
     }
-    const TriangleSpec blocker = exactSquare(-2, 0);
+    const TriangleSpec blocker = horizontalTri(-2, 0);
     const std::vector<RayQuery> queries = shadowRays();
     for (size_t pos : {size_t(0), size_t(15), size_t(30)}) {
         const std::vector<TriangleSpec> mesh = with(others, blocker, pos);
@@ -97,7 +97,7 @@ TEST(hidden_mesh_shadowHit, blocker_anywhere_in_a_long_list_is_found)
 TEST(hidden_mesh_shadowHit, triangles_beyond_the_light_cast_no_shadow)
 {
     const std::vector<TriangleSpec> beyond{
-        exactSquare(-5, 1), exactSquare(-6, 2, true), exactSquare(-8, 3), exactSquare(-40, 4, true),
+        horizontalTri(-5, 1), horizontalTri(-6, 2, true), horizontalTri(-8, 3), horizontalTri(-40, 4, true),
         slab(0.25, 0.25, 1, -4.5, 0.1, 0.2, false, 5), slab(0.25, 0.25, 1, -7, -0.2, 0.1, true, 6),
     };
     std::vector<RayQuery> queries;
@@ -126,11 +126,11 @@ TEST(hidden_mesh_shadowHit, triangles_beyond_the_light_cast_no_shadow)
 }
 
 // The interval is open: a triangle exactly at the light (t == tmax) or exactly at tmin
-// does not block (exact arithmetic: exactSquare). z = -4 is at t = 1, z = -1 at
+// does not block (exact arithmetic: horizontalTri). z = -4 is at t = 1, z = -1 at
 // t = 0.25.
 TEST(hidden_mesh_shadowHit, blockers_exactly_at_tmin_or_tmax_do_not_count)
 {
-    const std::vector<TriangleSpec> mesh{exactSquare(-4, 4), exactSquare(-1, 1, true)};
+    const std::vector<TriangleSpec> mesh{horizontalTri(-4, 4), horizontalTri(-1, 1, true)};
     const std::vector<RayQuery> queries{
         query(kP, kToLight, 0.25, 1),    // t = 0.25 == tmin, t = 1 == tmax
         query(kP, kToLight, kEps, 1),    // t = 0.25 blocks
@@ -178,7 +178,7 @@ TEST(hidden_mesh_shadowHit, blockers_just_inside_tmin_or_tmax_count)
             say("the blocker is at t = " + num(t0) + ", inside (" + num(before) + ", " + num(after) + ")",
                 "遮蔽物は t = " + num(t0) + " にあり、(" + num(before) + ", " + num(after) + ") の内側です"),
         };
-        checkShadowHits({exactSquare(z, 0)}, queries, {1, 1, 1, 0, 0}, why,
+        checkShadowHits({horizontalTri(z, 0)}, queries, {1, 1, 1, 0, 0}, why,
                         say("one blocker at z = " + num(z) + " (t = " + num(t0) + "), with tmin or tmax 1e-4 t = " +
                                 num(d * t0) + " before or after it. Do not shrink (tmin, tmax) by an epsilon of your "
                                 "own: the caller's tmin already keeps a surface from shadowing itself",
@@ -193,7 +193,7 @@ TEST(hidden_mesh_shadowHit, blockers_just_inside_tmin_or_tmax_count)
 // 0.1), z = 1 at t = -0.25 (behind); the blocker at z = -3 (t = 0.75) does block.
 TEST(hidden_mesh_shadowHit, triangles_before_tmin_or_behind_the_point_cast_no_shadow)
 {
-    const std::vector<TriangleSpec> notBlocking{exactSquare(-0.2, 1), exactSquare(1, 2, true),
+    const std::vector<TriangleSpec> notBlocking{horizontalTri(-0.2, 1), horizontalTri(1, 2, true),
                                                 slab(0.25, 0.25, 1, 0.5, 0.1, 0.1, false, 3)};
     std::vector<RayQuery> queries;
     for (RayQuery q : shadowRays()) {
@@ -204,7 +204,7 @@ TEST(hidden_mesh_shadowHit, triangles_before_tmin_or_behind_the_point_cast_no_sh
                     say("three triangles before tmin = 0.1 (z = -0.2, t = 0.05) or behind the point (z = 1 and "
                         "z = 0.5)",
                         "tmin = 0.1 より手前 (z = -0.2、t = 0.05) や点の後ろ (z = 1 と z = 0.5) にある 3 枚の三角形"));
-    checkShadowHits(with(notBlocking, exactSquare(-3, 0), 1), queries, std::vector<int>(queries.size(), 1), {},
+    checkShadowHits(with(notBlocking, horizontalTri(-3, 0), 1), queries, std::vector<int>(queries.size(), 1), {},
                     say("the same three triangles and a blocker at z = -3 (t = 0.75)",
                         "同じ 3 枚の三角形と z = -3 (t = 0.75) の遮蔽物"));
 }
@@ -215,7 +215,7 @@ TEST(hidden_mesh_shadowHit, triangles_before_tmin_or_behind_the_point_cast_no_sh
 // sides. With a blocker in between, the point is in shadow.
 TEST(hidden_mesh_shadowHit, a_surface_does_not_shadow_its_own_point)
 {
-    const TriangleSpec floor = exactSquare(0, 0);
+    const TriangleSpec floor = horizontalTri(0, 0);
     const std::vector<RayQuery> fromFloor{
         query(kP, kToLight, kEps, 1),
         shadowRay(kP, vec3(0.25, 0.25, 4)),
@@ -225,7 +225,7 @@ TEST(hidden_mesh_shadowHit, a_surface_does_not_shadow_its_own_point)
     checkShadowHits({floor}, fromFloor, {0, 0, 0, 0}, {},
                     say("shadow rays with tmin = 1e-6 from (0.25, 0.25, 0), a point on the only triangle (z = 0)",
                         "ただ 1 つの三角形 (z = 0) 上の点 (0.25, 0.25, 0) から出る tmin = 1e-6 のシャドウレイ"));
-    checkShadowHits({floor, exactSquare(-2, 1), exactSquare(1, 2, true)}, fromFloor, {1, 1, 1, 1}, {},
+    checkShadowHits({floor, horizontalTri(-2, 1), horizontalTri(1, 2, true)}, fromFloor, {1, 1, 1, 1}, {},
                     say("the same shadow rays from the triangle at z = 0, with blockers at z = -2 and z = 1 between "
                         "the point and the lights",
                         "同じく z = 0 の三角形上からのシャドウレイ。点と光源の間 z = -2 と z = 1 に遮蔽物がある"));
@@ -260,7 +260,7 @@ TEST(hidden_mesh_shadowHit, a_surface_does_not_shadow_its_own_point)
 TEST(hidden_mesh_shadowHit, back_facing_blockers_cast_shadows)
 {
     for (bool down : {false, true}) {
-        checkShadowHits({exactSquare(-2, 0, down)}, shadowRays(), {1, 1, 1, 1}, {},
+        checkShadowHits({horizontalTri(-2, 0, down)}, shadowRays(), {1, 1, 1, 1}, {},
                         down ? say("one blocker at z = -2 facing away from the point (its back is seen)",
                                    "点から見て裏向きの遮蔽物 1 枚 (z = -2)")
                              : say("one blocker at z = -2 facing the point", "点の方を向いた遮蔽物 1 枚 (z = -2)"));
@@ -285,7 +285,7 @@ TEST(hidden_mesh_shadowHit, degenerate_triangles_cast_no_shadow)
     const std::vector<RayQuery> queries{query(kP, kToLight, kEps, 1), shadowRay(vec3(0.5, 0.5, 0), vec3(0.5, 0.5, -4))};
     checkShadowHits(degenerate, queries, {0, 0}, {},
                     say("four zero-area triangles lying on the shadow rays", "シャドウレイ上にある面積 0 の三角形 4 つ"));
-    checkShadowHits(with(degenerate, exactSquare(-3, 4), 2), queries, {1, 1}, {},
+    checkShadowHits(with(degenerate, horizontalTri(-3, 4), 2), queries, {1, 1}, {},
                     say("the four zero-area triangles and a real blocker at z = -3 (id 4)",
                         "面積 0 の三角形 4 つと z = -3 の本物の遮蔽物 (id 4)"));
 }
@@ -324,7 +324,7 @@ TEST(hidden_mesh_shadowHit, empty_mesh_casts_no_shadow_one_triangle_does)
 {
     checkShadowHits({}, shadowRays(), {0, 0, 0, 0}, {},
                     say("an empty mesh (m_Triangles has no triangles)", "空のメッシュ (m_Triangles に三角形がない)"));
-    checkShadowHits({exactSquare(-1, 0)}, shadowRays(), {1, 1, 1, 1}, {},
+    checkShadowHits({horizontalTri(-1, 0)}, shadowRays(), {1, 1, 1, 1}, {},
                     say("a mesh of one triangle at z = -1, between the points and the lights",
                         "点と光源の間 z = -1 にある三角形 1 枚だけのメッシュ"));
 }
