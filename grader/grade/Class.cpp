@@ -85,8 +85,8 @@ int gradeClass(const std::string &classDir, const GradeOptions &options, int job
             for (size_t i; (i = next.fetch_add(1)) < subs.size();) {
                 const fs::path dir = out / stem(subs[i]);
                 std::vector<std::string> argv = {self, "--submission", subs[i].string(), "--out", dir.string(),
-                                                 "--lang", options.m_Lang, "--threads", std::to_string(threads),
-                                                 "--quiet"};
+                                                 "--lang", langCode(options.m_Lang), "--threads",
+                                                 std::to_string(threads), "--quiet"};
                 argv.insert(argv.end(), extra.begin(), extra.end());
                 results[i] = runTrusted(argv, {}, 3600);
                 std::printf("%-32s %s\n", stem(subs[i]).c_str(),

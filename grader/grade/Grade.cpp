@@ -22,6 +22,7 @@
 #include "ImageDiff.h"
 #include "Isolation.h"
 #include "Limits.h"
+#include "Phrases.h"
 #include "Report.h"
 #include "Rubric.h"
 #include "Submission.h"
@@ -177,7 +178,7 @@ public:
 private:
     std::string say(const std::string &en, const std::string &ja) const
     {
-        return m_O.m_Lang == "ja" ? ja : en;
+        return inLang(m_O.m_Lang, en, ja);
     }
     std::string notRunBudget() const
     {
@@ -263,7 +264,7 @@ TestResult Grading::runHiddenTest(const std::string &suite, const std::string &t
     char numbers[160];
     std::snprintf(numbers, sizeof numbers, "RAYLAB_PROBE_WALL_SECONDS=%.3f|RAYLAB_PROBE_CPU_SECONDS=%.3f|"
                   "RAYLAB_PROBE_DEADLINE=%.3f", query.m_Wall, query.m_Cpu, monotonicSeconds() + wall);
-    std::vector<std::string> env = {"RAYLAB_PROBE=" + probe, "RAYLAB_LANG=" + m_O.m_Lang,
+    std::vector<std::string> env = {"RAYLAB_PROBE=" + probe, "RAYLAB_LANG=" + std::string(langCode(m_O.m_Lang)),
                                     "RAYLAB_PROBE_LOG=" + calls.string(), sandboxGroupEnvironment()};
     std::stringstream split(numbers);
     for (std::string entry; std::getline(split, entry, '|');)
@@ -448,15 +449,10 @@ Grading::ImageOutcome Grading::gradeImage(const RubricImage &img, const Rubric &
     row.m_MaxError = d.m_MaxError;
     row.m_Verdict = verdictName(d.m_Verdict);
     row.m_Score = out.m_Test.m_Score = img.m_Points * credit;
-    row.m_Message = d.m_Message;
+    row.m_Message = diffMessage(d, rubric.m_Diff, m_O.m_Lang);
     out.m_Test.m_Passed = d.m_Verdict == DiffResult::Verdict::Pass ||
                           d.m_Verdict == DiffResult::Verdict::Warning;
-    char numbers[256];
-    std::snprintf(numbers, sizeof numbers, "%s: %.3f%% of pixels differ by more than %.3f "
-                  "(%ld isolated silhouette pixels forgiven); max difference %.3f at (%d, %d).",
-                  verdictName(d.m_Verdict), d.m_FailingPercent, rubric.m_Diff.m_Fail,
-                  d.m_ForgivenPixels, d.m_MaxError, d.m_MaxX, d.m_MaxY);
-    out.m_Test.m_Output = std::string(numbers) + "\n" + d.m_Message + "\n" +
+    out.m_Test.m_Output = diffSummary(d, rubric.m_Diff, m_O.m_Lang) + "\n" + row.m_Message + "\n" +
                           say("See report.html for the reference, your image and their difference.",
                               "参照画像・あなたの画像・差分は report.html で見られます。");
     return out;
@@ -736,6 +732,7 @@ double Grading::run()
     writeAtomically(m_OutDir / "results.json",
                     resultsJson(tests, score, seconds, summary, {{"limits", limitsJson()}, {"isolation", sandbox}})
                             .dump(2) + "\n");
+    report.m_Lang = m_O.m_Lang;
     report.m_Submission = sub.m_Name;
     report.m_Score = score;
     report.m_MaxScore = 100;

@@ -4,13 +4,14 @@
 
 #include <string>
 
+#include "Language.h"
 #include "Limits.h"
 
 struct GradeOptions
 {
     std::string m_Submission; // a folder or an archive
     std::string m_OutDir;     // results.json, report.html, images/ and work/ go here
-    std::string m_Lang = "en"; // "en" or "ja": the language of the feedback
+    Lang m_Lang = Lang::En;   // the language of the feedback and the report
     int m_RenderThreads = 0;  // threads per render; 0: all cores
     bool m_Quiet = false;     // no terminal summary
     double m_DeadlineSeconds = 0; // the whole grading's time budget (see Schedule); 0: none

@@ -5,7 +5,6 @@
 //   raylab_grade --calibrate
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
 #include <exception>
 #include <string>
 
@@ -35,7 +34,8 @@ const char *kUsage =
     "unless --unsafe-no-isolation is given; the results then say so.\n"
     "\n"
     "Exit status: 0 when grading completed (whatever the score), 1 when the grader failed,\n"
-    "2 for bad arguments. The feedback language is --lang, else 'ja' when LANG starts with ja.\n";
+    "2 for bad arguments. The feedback language is --lang, else RAYLAB_LANG (en or ja), else ja\n"
+    "when LANG starts with ja, else en.\n";
 
 [[noreturn]] void usage(const std::string &message)
 {
@@ -51,9 +51,7 @@ int main(int argc, char **argv)
     std::string classDir;
     int jobs = 1;
     bool calibrate = false;
-    const char *lang = std::getenv("LANG");
-    if (lang && std::strncmp(lang, "ja", 2) == 0)
-        o.m_Lang = "ja";
+    o.m_Lang = langFromEnvironment();
     for (int i = 1; i < argc; i++) {
         const std::string a = argv[i];
         auto next = [&]() -> std::string {
@@ -67,8 +65,10 @@ int main(int argc, char **argv)
             classDir = next();
         else if (a == "--out")
             o.m_OutDir = next();
-        else if (a == "--lang")
-            o.m_Lang = next();
+        else if (a == "--lang") {
+            if (!parseLang(next(), o.m_Lang))
+                usage("--lang must be en or ja");
+        }
         else if (a == "--jobs")
             jobs = std::atoi(next().c_str());
         else if (a == "--threads")
@@ -91,8 +91,6 @@ int main(int argc, char **argv)
         } else
             usage("unknown argument '" + a + "'");
     }
-    if (o.m_Lang != "en" && o.m_Lang != "ja")
-        usage("--lang must be en or ja");
     if (calibrate) {
         try {
             const ReferenceTimes t = referenceTimes(o, true);
