@@ -1,6 +1,7 @@
 // What the four hidden test files share: running the submission through the probe (a
 // ProbeFailure becomes a failed test with a clear message, never an uncaught
-// exception), building triangles and rays, and judging answers against the oracle.
+// exception), building triangles and rays, and judging answers against the oracle. A
+// judgement is a Diagnosis (Diagnosis.h); Messages.h words it in the student's language.
 //
 // Tolerances. The submission may compute in double or in float, with Moller-Trumbore
 // or with a plane-and-inside test: all of these are correct. So
