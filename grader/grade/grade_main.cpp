@@ -6,7 +6,6 @@
 //   raylab_grade --calibrate
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
 #include <exception>
 #include <filesystem>
 #include <fstream>
@@ -46,7 +45,8 @@ const char *kUsage =
     "unless --unsafe-no-isolation is given; the results then say so.\n"
     "\n"
     "Exit status: 0 when grading completed (whatever the score), 1 when the grader failed,\n"
-    "2 for bad arguments. The feedback language is --lang, else 'ja' when LANG starts with ja.\n";
+    "2 for bad arguments. The feedback language is --lang, else RAYLAB_LANG (en or ja), else ja\n"
+    "when LANG starts with ja, else en.\n";
 
 [[noreturn]] void usage(const std::string &message)
 {
@@ -87,9 +87,7 @@ int main(int argc, char **argv)
     bool formatGiven = false;
     int jobs = 1;
     bool calibrate = false;
-    const char *lang = std::getenv("LANG");
-    if (lang && std::strncmp(lang, "ja", 2) == 0)
-        o.m_Lang = "ja";
+    o.m_Lang = langFromEnvironment();
     for (int i = 1; i < argc; i++) {
         const std::string a = argv[i];
         auto next = [&]() -> std::string {
@@ -103,9 +101,10 @@ int main(int argc, char **argv)
             classDir = next();
         else if (a == "--out")
             o.m_OutDir = next();
-        else if (a == "--lang")
-            o.m_Lang = next();
-        else if (a == "--format") {
+        else if (a == "--lang") {
+            if (!parseLang(next(), o.m_Lang))
+                usage("--lang must be en or ja");
+        } else if (a == "--format") {
             if (!parseResultFormat(next(), o.m_Format))
                 usage("--format must be gradescope, prairielearn or autolab");
             formatGiven = true;
@@ -133,8 +132,6 @@ int main(int argc, char **argv)
         } else
             usage("unknown argument '" + a + "'");
     }
-    if (o.m_Lang != "en" && o.m_Lang != "ja")
-        usage("--lang must be en or ja");
     if (calibrate) {
         try {
             const ReferenceTimes t = referenceTimes(o, true);

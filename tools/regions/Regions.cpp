@@ -84,7 +84,7 @@ bool readMarker(const std::string &line, const std::string &path, long lineNumbe
                              "expected a region marker alone on its line, found code before it");
     }
     marker.m_Begin = first == kBegin;
-    marker.m_Column = pos.column;
+    marker.m_Column = pos.m_Column;
     const std::string keyword = (marker.m_Begin ? kBegin : kEnd) + " " + kAssignment;
     const std::string prefix = "// " + keyword;
     const std::size_t nameStart = slashes + prefix.size();

@@ -4,7 +4,7 @@
 
 #include "Rubric.h"
 
-ResultModel failedGrading(const std::string &reason, const std::string &lang, const std::string &rubricPath)
+ResultModel failedGrading(const std::string &reason, Lang lang, const std::string &rubricPath)
 {
     ResultModel m;
     m.m_Outcome = ResultModel::Outcome::GraderFailed;

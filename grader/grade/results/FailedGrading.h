@@ -7,4 +7,4 @@
 
 // Score 0, the reason as the output; the rubric's parts as tests scoring 0 when the
 // rubric at rubricPath can be read (no tests when it cannot).
-ResultModel failedGrading(const std::string &reason, const std::string &lang, const std::string &rubricPath);
+ResultModel failedGrading(const std::string &reason, Lang lang, const std::string &rubricPath);

@@ -7,5 +7,5 @@ std::string testGroup(const TestResult &test)
 
 std::string say(const ResultModel &model, const std::string &en, const std::string &ja)
 {
-    return model.m_Lang == "ja" ? ja : en;
+    return inLang(model.m_Lang, en, ja);
 }

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "Language.h"
+
 // One picture that goes with a test: a path relative to the results' folder.
 struct ResultImage
 {
@@ -35,7 +37,7 @@ struct ResultModel
         GraderFailed // the grader itself could not grade; m_Output says why
     };
     Outcome m_Outcome = Outcome::Graded;
-    std::string m_Lang = "en";  // "en" or "ja": the language of the feedback
+    Lang m_Lang = Lang::En;     // the language of the feedback
     std::string m_Submission;   // its name
     double m_Score = 0;
     double m_MaxScore = 100;

@@ -248,7 +248,7 @@ TEST_F(Results, TheFilesGoWhereEachPlatformReadsThem)
 
 TEST(FailedGrading, ScoresZeroForEveryPartOfTheRubricAndSaysWhy)
 {
-    const ResultModel m = failedGrading("cannot list the hidden tests", "en", RAYLAB_RUBRIC);
+    const ResultModel m = failedGrading("cannot list the hidden tests", Lang::En, RAYLAB_RUBRIC);
     // The lab's rubric: four suites and seven scenes.
     ASSERT_EQ(m.m_Tests.size(), 11u);
     const std::string autolab = autolabOutput(m);
@@ -265,7 +265,7 @@ TEST(FailedGrading, ScoresZeroForEveryPartOfTheRubricAndSaysWhy)
 
 TEST(FailedGrading, WithoutARubricHasNoPartsButStillAReason)
 {
-    const ResultModel m = failedGrading("rubric.json: no such file", "ja", "/nonexistent/rubric.json");
+    const ResultModel m = failedGrading("rubric.json: no such file", Lang::Ja, "/nonexistent/rubric.json");
     EXPECT_TRUE(m.m_Tests.empty());
     const std::string autolab = autolabOutput(m);
     EXPECT_EQ(autolab.substr(autolab.rfind('\n', autolab.size() - 2) + 1), "{\"scores\":{}}\n");
