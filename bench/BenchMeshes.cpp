@@ -35,8 +35,8 @@ MeshData makeBumpyTorus(int rings, int sides)
         for (int j = 0; j < sides; j++) {
             const Real v = 2 * kPi * j / sides;
             // Ripples of several sizes, so that the BVH sees detail at every scale.
-            const Real bump = 0.12 * std::sin(7 * u) * std::sin(5 * v) +
-                              0.04 * std::sin(41 * u + 3 * v) + 0.015 * std::sin(173 * u) * std::cos(97 * v);
+            const Real bump = 0.12 * std::sin(7 * u) * std::sin(5 * v) + 0.04 * std::sin(41 * u + 3 * v) +
+                              0.015 * std::sin(173 * u) * std::cos(97 * v);
             const Real r = minor * (1 + bump);
             mesh.m_Positions.emplace_back((major + r * std::cos(v)) * std::cos(u), r * std::sin(v),
                                           (major + r * std::cos(v)) * std::sin(u));

@@ -10,10 +10,10 @@
 
 struct BenchMesh
 {
-    std::string m_Name;              // short name for the tables: bunny, dragon, ...
-    MeshData m_Data;                 // positions fitted into the unit box at the origin
+    std::string m_Name;                // short name for the tables: bunny, dragon, ...
+    MeshData m_Data;                   // positions fitted into the unit box at the origin
     std::vector<Triangle> m_Triangles; // flat triangles made from m_Data, same order
-    bool m_Small = false;            // small enough for brute force
+    bool m_Small = false;              // small enough for brute force
 };
 
 // Centres the mesh's box at the origin and scales its longest side to 1 (what the

@@ -68,8 +68,8 @@ EmbreeMesh::EmbreeMesh(const MeshData &mesh) : m_Impl(std::make_unique<Impl>())
     const long long before = e.m_Allocated.load();
     e.m_Scene = rtcNewScene(e.m_Device);
     RTCGeometry geom = rtcNewGeometry(e.m_Device, RTC_GEOMETRY_TYPE_TRIANGLE);
-    rtcSetSharedGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, e.m_Vertices.data(),
-                               0, 3 * sizeof(float), mesh.m_Positions.size());
+    rtcSetSharedGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, e.m_Vertices.data(), 0,
+                               3 * sizeof(float), mesh.m_Positions.size());
     rtcSetSharedGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, e.m_Indices.data(), 0,
                                3 * sizeof(unsigned), mesh.numTriangles());
     rtcCommitGeometry(geom);
@@ -118,8 +118,7 @@ bool EmbreeMesh::occluded(const BenchRay &ray) const
 #else // no Embree: a stand-in that says so
 
 struct EmbreeMesh::Impl
-{
-};
+{};
 
 bool EmbreeMesh::available() { return false; }
 EmbreeMesh::EmbreeMesh(const MeshData &) {}

@@ -95,32 +95,44 @@ void report(const std::string &path, const char *impl, double seconds, size_t tr
 void benchObj(const std::string &path, int trials)
 {
     size_t tris = 0;
-    const double ours = bestSeconds([&] { tris = readObj(path).numTriangles(); return tris; }, trials);
+    const double ours = bestSeconds(
+        [&] {
+            tris = readObj(path).numTriangles();
+            return tris;
+        },
+        trials);
     report(path, "raylab.readObj", ours, tris);
 #ifdef RAYLAB_HAVE_TINYOBJLOADER
     size_t tinyTris = 0;
-    const double tiny = bestSeconds([&] {
-        tinyobj::attrib_t attrib;
-        std::vector<tinyobj::shape_t> shapes;
-        std::vector<tinyobj::material_t> materials;
-        std::string warn, err;
-        tinyobj::LoadObj(&attrib, &shapes, &materials, &warn, &err, path.c_str());
-        tinyTris = 0;
-        for (const auto &s : shapes)
-            tinyTris += s.mesh.num_face_vertices.size();
-        return tinyTris;
-    }, trials);
+    const double tiny = bestSeconds(
+        [&] {
+            tinyobj::attrib_t attrib;
+            std::vector<tinyobj::shape_t> shapes;
+            std::vector<tinyobj::material_t> materials;
+            std::string warn, err;
+            tinyobj::LoadObj(&attrib, &shapes, &materials, &warn, &err, path.c_str());
+            tinyTris = 0;
+            for (const auto &s : shapes)
+                tinyTris += s.mesh.num_face_vertices.size();
+            return tinyTris;
+        },
+        trials);
     report(path, "tinyobjloader", tiny, tinyTris);
     std::printf("%-28s readObj is x%.2f tinyobjloader's MB/s\n", "", tiny / ours);
-    std::printf("bench: loader file=%s impl=readObj vs_tinyobjloader=%.2f\n", fs::path(path).filename().string().c_str(),
-                tiny / ours);
+    std::printf("bench: loader file=%s impl=readObj vs_tinyobjloader=%.2f\n",
+                fs::path(path).filename().string().c_str(), tiny / ours);
 #endif
 }
 
 void benchPly(const std::string &path, int trials)
 {
     size_t tris = 0;
-    const double secs = bestSeconds([&] { tris = readPly(path).numTriangles(); return tris; }, trials);
+    const double secs = bestSeconds(
+        [&] {
+            tris = readPly(path).numTriangles();
+            return tris;
+        },
+        trials);
     report(path, "raylab.readPly", secs, tris);
 }
 

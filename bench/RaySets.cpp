@@ -22,8 +22,8 @@ RaySet primaryRays(int width, int height)
     set.m_Rays.reserve(size_t(width) * height);
     for (int y = 0; y < height; y++)
         for (int x = 0; x < width; x++)
-            set.m_Rays.push_back({camera.ray((x + 0.5) / width, (y + 0.5) / height), 0,
-                                  std::numeric_limits<Real>::infinity()});
+            set.m_Rays.push_back(
+                {camera.ray((x + 0.5) / width, (y + 0.5) / height), 0, std::numeric_limits<Real>::infinity()});
     return set;
 }
 
@@ -58,8 +58,8 @@ RaySet incoherentRays(const MeshData &mesh, size_t count, unsigned seed)
             b = 1 - b;
             c = 1 - c;
         }
-        const vec3 from = (1 - b - c) * mesh.m_Positions[idx[0]] + b * mesh.m_Positions[idx[1]] +
-                          c * mesh.m_Positions[idx[2]];
+        const vec3 from =
+            (1 - b - c) * mesh.m_Positions[idx[0]] + b * mesh.m_Positions[idx[1]] + c * mesh.m_Positions[idx[2]];
         // A uniformly random unit direction.
         const Real z = 2 * uniform(rng) - 1;
         const Real phi = 2 * 3.14159265358979323846 * uniform(rng);

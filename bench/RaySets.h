@@ -18,7 +18,7 @@ struct BenchRay
 
 struct RaySet
 {
-    std::string m_Name; // primary, shadow, incoherent
+    std::string m_Name;    // primary, shadow, incoherent
     bool m_AnyHit = false; // shadow rays ask only whether anything blocks them
     std::vector<BenchRay> m_Rays;
 };

@@ -46,10 +46,7 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double secondsSince(Clock::time_point start)
-{
-    return std::chrono::duration<double>(Clock::now() - start).count();
-}
+double secondsSince(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
 // Processor milliseconds of work, on all threads (Embree's builder may use helpers).
 double millisecondsOf(const std::function<void()> &work)
@@ -92,8 +89,8 @@ struct Settings
 {
     int m_Width = 512, m_Height = 512; // primary rays: one per pixel
     size_t m_Incoherent = 512 * 512;
-    size_t m_BruteForceRays = 2000;    // brute force only gets the first this many rays
-    double m_MinSeconds = 0.1;         // per timing trial
+    size_t m_BruteForceRays = 2000; // brute force only gets the first this many rays
+    double m_MinSeconds = 0.1;      // per timing trial
     int m_Trials = 5;
     int m_RenderTrials = 15; // each of one and two threads
 };
@@ -133,8 +130,8 @@ void compare(const Answer &a, const Answer &b, const BenchRay &ray, Agreement &o
         return x.m_Hit && (std::fabs(x.m_ParamT - ray.m_TMin) <= kEdge * std::max(Real(1), ray.m_TMin) ||
                            std::fabs(x.m_ParamT - ray.m_TMax) <= kEdge * std::max(Real(1), ray.m_TMax));
     };
-    const bool edgy = (a.m_Hit && a.m_EdgeDistance < kEdge) || (b.m_Hit && b.m_EdgeDistance < kEdge) ||
-                      nearEnd(a) || nearEnd(b);
+    const bool edgy =
+        (a.m_Hit && a.m_EdgeDistance < kEdge) || (b.m_Hit && b.m_EdgeDistance < kEdge) || nearEnd(a) || nearEnd(b);
     (edgy ? out.m_EdgeCases : out.m_Disagree)++;
 }
 
@@ -148,8 +145,7 @@ Answer bvhAnswer(const BvhMesh &bvh, const BenchRay &ray)
     if (a.m_Hit) {
         const Triangle &t = bvh.triangles()[hit.m_Triangle];
         TriangleIntersection isect;
-        intersectTriangle(ray.m_Ray, t.m_Vertices[0], t.m_Vertices[1], t.m_Vertices[2], ray.m_TMin,
-                          ray.m_TMax, isect);
+        intersectTriangle(ray.m_Ray, t.m_Vertices[0], t.m_Vertices[1], t.m_Vertices[2], ray.m_TMin, ray.m_TMax, isect);
         a.m_Triangle = hit.m_Triangle;
         a.m_ParamT = hit.m_ParamT;
         a.m_EdgeDistance = std::min({isect.m_Alpha, isect.m_Beta, isect.m_Gamma});
@@ -192,8 +188,7 @@ Agreement compareWithEmbree(const RaySet &set, const BvhMesh &bvh, const EmbreeM
 
 // Brute force must give exactly what the BVH gives: the same t and the same triangle
 // (the hit record of the same Triangle::hit call, so the same position and normal).
-Agreement compareWithBruteForce(const RaySet &set, size_t count, const BvhMesh &bvh,
-                                const TriangleMesh &brute)
+Agreement compareWithBruteForce(const RaySet &set, size_t count, const BvhMesh &bvh, const TriangleMesh &brute)
 {
     Agreement agreement;
     for (size_t i = 0; i < count; i++) {
@@ -201,14 +196,14 @@ Agreement compareWithBruteForce(const RaySet &set, size_t count, const BvhMesh &
         agreement.m_Rays++;
         bool same;
         if (set.m_AnyHit) {
-            same = bvh.shadowHit(ray.m_Ray, ray.m_TMin, ray.m_TMax) ==
-                   brute.shadowHit(ray.m_Ray, ray.m_TMin, ray.m_TMax);
+            same =
+                bvh.shadowHit(ray.m_Ray, ray.m_TMin, ray.m_TMax) == brute.shadowHit(ray.m_Ray, ray.m_TMin, ray.m_TMax);
         } else {
             HitRecord a, b;
             const bool ha = bvh.hit(ray.m_Ray, ray.m_TMin, ray.m_TMax, a);
             const bool hb = brute.hit(ray.m_Ray, ray.m_TMin, ray.m_TMax, b);
-            same = ha == hb && (!ha || (a.m_ParamT == b.m_ParamT && a.m_HitPos == b.m_HitPos &&
-                                        a.m_Normal == b.m_Normal));
+            same =
+                ha == hb && (!ha || (a.m_ParamT == b.m_ParamT && a.m_HitPos == b.m_HitPos && a.m_Normal == b.m_Normal));
         }
         if (!same)
             agreement.m_Disagree++;
@@ -225,7 +220,8 @@ Agreement compareGridWithBvh(const RaySet &set, const GridMesh &grid, const BvhM
         agreement.m_Rays++;
         bool same;
         if (set.m_AnyHit) {
-            same = grid.shadowHit(ray.m_Ray, ray.m_TMin, ray.m_TMax) == bvh.shadowHit(ray.m_Ray, ray.m_TMin, ray.m_TMax);
+            same =
+                grid.shadowHit(ray.m_Ray, ray.m_TMin, ray.m_TMax) == bvh.shadowHit(ray.m_Ray, ray.m_TMin, ray.m_TMax);
         } else {
             MeshHit a, b;
             const bool ha = grid.nearestHit(ray.m_Ray, ray.m_TMin, ray.m_TMax, a);
@@ -246,41 +242,47 @@ volatile size_t g_Sink; // keeps the compiler from dropping the work
 template <class Structure>
 double structureMrays(const RaySet &set, const Structure &structure, const Settings &s)
 {
-    const double secs = bestSecondsPerPass([&] {
-        size_t hits = 0;
-        MeshHit hit;
-        for (const BenchRay &r : set.m_Rays)
-            hits += set.m_AnyHit ? structure.shadowHit(r.m_Ray, r.m_TMin, r.m_TMax)
-                                 : structure.nearestHit(r.m_Ray, r.m_TMin, r.m_TMax, hit);
-        g_Sink = hits;
-    }, s.m_MinSeconds, s.m_Trials);
+    const double secs = bestSecondsPerPass(
+        [&] {
+            size_t hits = 0;
+            MeshHit hit;
+            for (const BenchRay &r : set.m_Rays)
+                hits += set.m_AnyHit ? structure.shadowHit(r.m_Ray, r.m_TMin, r.m_TMax)
+                                     : structure.nearestHit(r.m_Ray, r.m_TMin, r.m_TMax, hit);
+            g_Sink = hits;
+        },
+        s.m_MinSeconds, s.m_Trials);
     return set.m_Rays.size() / secs / 1e6;
 }
 
 double embreeMrays(const RaySet &set, const EmbreeMesh &embree, const Settings &s)
 {
-    const double secs = bestSecondsPerPass([&] {
-        size_t hits = 0;
-        EmbreeHit hit;
-        for (const BenchRay &r : set.m_Rays)
-            hits += set.m_AnyHit ? embree.occluded(r) : embree.nearestHit(r, hit);
-        g_Sink = hits;
-    }, s.m_MinSeconds, s.m_Trials);
+    const double secs = bestSecondsPerPass(
+        [&] {
+            size_t hits = 0;
+            EmbreeHit hit;
+            for (const BenchRay &r : set.m_Rays)
+                hits += set.m_AnyHit ? embree.occluded(r) : embree.nearestHit(r, hit);
+            g_Sink = hits;
+        },
+        s.m_MinSeconds, s.m_Trials);
     return set.m_Rays.size() / secs / 1e6;
 }
 
 double bruteMrays(const RaySet &set, size_t count, const TriangleMesh &brute)
 {
-    const double secs = bestSecondsPerPass([&] {
-        size_t hits = 0;
-        HitRecord rec;
-        for (size_t i = 0; i < count; i++) {
-            const BenchRay &r = set.m_Rays[i];
-            hits += set.m_AnyHit ? brute.shadowHit(r.m_Ray, r.m_TMin, r.m_TMax)
-                                 : brute.hit(r.m_Ray, r.m_TMin, r.m_TMax, rec);
-        }
-        g_Sink = hits;
-    }, 0, 1);
+    const double secs = bestSecondsPerPass(
+        [&] {
+            size_t hits = 0;
+            HitRecord rec;
+            for (size_t i = 0; i < count; i++) {
+                const BenchRay &r = set.m_Rays[i];
+                hits += set.m_AnyHit ? brute.shadowHit(r.m_Ray, r.m_TMin, r.m_TMax)
+                                     : brute.hit(r.m_Ray, r.m_TMin, r.m_TMax, rec);
+            }
+            g_Sink = hits;
+        },
+        0, 1);
     return count / secs / 1e6;
 }
 
@@ -290,8 +292,7 @@ struct Row
 {
     Row(std::string mesh, std::string rays, std::string impl)
         : m_Mesh(std::move(mesh)), m_Rays(std::move(rays)), m_Impl(std::move(impl))
-    {
-    }
+    {}
 
     std::string m_Mesh, m_Rays, m_Impl;
     size_t m_NumRays = 0;
@@ -314,8 +315,8 @@ std::string fixed(double x, int decimals)
 
 void printTableHeader()
 {
-    std::printf("\n%-8s %-10s %-6s %8s %9s %9s %9s %8s %-6s %s\n", "mesh", "rays", "impl", "rays#",
-                "Mrays/s", "vs_embree", "build_ms", "B/tri", "agree", "note");
+    std::printf("\n%-8s %-10s %-6s %8s %9s %9s %9s %8s %-6s %s\n", "mesh", "rays", "impl", "rays#", "Mrays/s",
+                "vs_embree", "build_ms", "B/tri", "agree", "note");
 }
 
 // Mrays/s with three significant digits at least (brute force is far below 1).
@@ -323,17 +324,17 @@ std::string mrays(double x) { return fixed(x, x >= 1 ? 3 : x >= 0.01 ? 4 : 6); }
 
 void printRow(const Row &r)
 {
-    std::printf("%-8s %-10s %-6s %8zu %9s %9s %9s %8s %-6s %s\n", r.m_Mesh.c_str(), r.m_Rays.c_str(),
-                r.m_Impl.c_str(), r.m_NumRays, mrays(r.m_Mrays).c_str(), fixed(r.m_VsEmbree, 4).c_str(),
-                fixed(r.m_BuildMs, 1).c_str(), fixed(r.m_BytesPerTriangle, 1).c_str(),
-                r.m_Agreement.ok() ? "yes" : "NO", r.m_Note.c_str());
+    std::printf("%-8s %-10s %-6s %8zu %9s %9s %9s %8s %-6s %s\n", r.m_Mesh.c_str(), r.m_Rays.c_str(), r.m_Impl.c_str(),
+                r.m_NumRays, mrays(r.m_Mrays).c_str(), fixed(r.m_VsEmbree, 4).c_str(), fixed(r.m_BuildMs, 1).c_str(),
+                fixed(r.m_BytesPerTriangle, 1).c_str(), r.m_Agreement.ok() ? "yes" : "NO", r.m_Note.c_str());
 }
 
 void printScriptLine(const Row &r)
 {
-    std::printf("bench: mesh=%s rays=%s impl=%s mrays=%s vs_embree=%s build_ms=%s agree=%d\n",
-                r.m_Mesh.c_str(), r.m_Rays.c_str(), r.m_Impl.c_str(), mrays(r.m_Mrays).c_str(),
-                fixed(r.m_VsEmbree, r.m_VsEmbree < 0.01 ? 6 : 2).c_str(), fixed(r.m_BuildMs, 1).c_str(), r.m_Agreement.ok() ? 1 : 0);
+    std::printf("bench: mesh=%s rays=%s impl=%s mrays=%s vs_embree=%s build_ms=%s agree=%d\n", r.m_Mesh.c_str(),
+                r.m_Rays.c_str(), r.m_Impl.c_str(), mrays(r.m_Mrays).c_str(),
+                fixed(r.m_VsEmbree, r.m_VsEmbree < 0.01 ? 6 : 2).c_str(), fixed(r.m_BuildMs, 1).c_str(),
+                r.m_Agreement.ok() ? 1 : 0);
 }
 
 std::string agreementNote(const Agreement &a, const char *against)
@@ -356,12 +357,11 @@ std::vector<Row> benchMesh(const BenchMesh &mesh, const Settings &s)
 
     std::unique_ptr<BvhMesh> bvh;
     double bvhBuildMs = INFINITY;
-    for (int i = 0; i < 3; i++) { // the best of three builds
+    for (int i = 0; i < 3; i++) {                           // the best of three builds
         std::vector<Triangle> triangles = mesh.m_Triangles; // the scene builder moves them in too
         bvh.reset();
-        bvhBuildMs = std::min(bvhBuildMs, millisecondsOf([&] {
-            bvh = std::make_unique<BvhMesh>(std::move(triangles));
-        }));
+        bvhBuildMs =
+            std::min(bvhBuildMs, millisecondsOf([&] { bvh = std::make_unique<BvhMesh>(std::move(triangles)); }));
     }
     std::unique_ptr<EmbreeMesh> embree;
     double embreeBuildMs = NAN;
@@ -378,7 +378,8 @@ std::vector<Row> benchMesh(const BenchMesh &mesh, const Settings &s)
     for (int i = 0; i < 3; i++) {
         std::vector<Triangle> triangles = mesh.m_Triangles;
         grid.reset();
-        gridBuildMs = std::min(gridBuildMs, millisecondsOf([&] { grid = std::make_unique<GridMesh>(std::move(triangles)); }));
+        gridBuildMs =
+            std::min(gridBuildMs, millisecondsOf([&] { grid = std::make_unique<GridMesh>(std::move(triangles)); }));
     }
     std::unique_ptr<TriangleMesh> brute;
     if (mesh.m_Small)
@@ -423,8 +424,7 @@ std::vector<Row> benchMesh(const BenchMesh &mesh, const Settings &s)
             f.m_BuildMs = 0;
             f.m_BytesPerTriangle = 0;
             f.m_Agreement = compareWithBruteForce(set, count, *bvh, *brute);
-            f.m_Note = "bvh is x" + fixed(b.m_Mrays / f.m_Mrays, 0) + " faster; " +
-                       agreementNote(f.m_Agreement, "bvh");
+            f.m_Note = "bvh is x" + fixed(b.m_Mrays / f.m_Mrays, 0) + " faster; " + agreementNote(f.m_Agreement, "bvh");
             rows.push_back(f);
         }
         Row g(mesh.m_Name, set.m_Name, "grid");
@@ -455,13 +455,18 @@ std::string writeRenderScene(const std::string &meshPath)
          "image { width = 960; height = 720; }\n"
          "point_light { position = (-2, 3, 2); intensity = (0.9, 0.9, 0.9); }\n"
          "triangle_mesh {\n"
-         "  phong_material { ambient = (0.2, 0.4, 0.2); diffuse = (0.5, 1, 0.5); specular = (0, 1, 0); shininess = 32; };\n"
+         "  phong_material { ambient = (0.2, 0.4, 0.2); diffuse = (0.5, 1, 0.5); specular = (0, 1, 0); shininess = 32; "
+         "};\n"
          "  shading_type = smooth;\n"
          "  accelerator = bvh;\n"
-         "  filename = \"" << meshPath << "\";\n"
+         "  filename = \""
+      << meshPath
+      << "\";\n"
          "}\n"
-         "triangle { v0 = (-3, -0.5, -3); v1 = (-3, -0.5, 3); v2 = (3, -0.5, 3); phong_material { diffuse = (0.7, 0.7, 0.7); }; }\n"
-         "triangle { v0 = (-3, -0.5, -3); v1 = (3, -0.5, 3); v2 = (3, -0.5, -3); phong_material { diffuse = (0.7, 0.7, 0.7); }; }\n";
+         "triangle { v0 = (-3, -0.5, -3); v1 = (-3, -0.5, 3); v2 = (3, -0.5, 3); phong_material { diffuse = (0.7, 0.7, "
+         "0.7); }; }\n"
+         "triangle { v0 = (-3, -0.5, -3); v1 = (3, -0.5, 3); v2 = (3, -0.5, -3); phong_material { diffuse = (0.7, 0.7, "
+         "0.7); }; }\n";
     return path;
 }
 
@@ -539,10 +544,11 @@ void benchRenderScaling(const std::string &meshPath, const Settings &s)
             RenderOptions options;
             options.m_Threads = threads;
             options.m_ShowProgress = false;
-            secs[threads - 1] = std::min(secs[threads - 1],
-                                         bestWallSeconds([&] { images[threads - 1] = render(scene, options); }, 1));
+            secs[threads - 1] =
+                std::min(secs[threads - 1], bestWallSeconds([&] { images[threads - 1] = render(scene, options); }, 1));
             control[threads - 1] = std::min(control[threads - 1], bestWallSeconds([&] { controlWork(threads); }, 1));
-            memory[threads - 1] = std::min(memory[threads - 1], bestWallSeconds([&] { controlMemory(table, threads); }, 1));
+            memory[threads - 1] =
+                std::min(memory[threads - 1], bestWallSeconds([&] { controlMemory(table, threads); }, 1));
         }
     }
     const double ceiling = control[0] / control[1];
@@ -557,8 +563,8 @@ void benchRenderScaling(const std::string &meshPath, const Settings &s)
     std::printf("controls, in the same turns: arithmetic 1 thread %.1f ms, 2 threads %.1f ms: x%.2f; "
                 "random reads over 16 MB 1 thread %.1f ms, 2 threads %.1f ms: x%.2f\n",
                 1e3 * control[0], 1e3 * control[1], ceiling, 1e3 * memory[0], 1e3 * memory[1], memoryCeiling);
-    std::printf("bench: render threads=2 speedup=%.2f control_arith=%.2f control_memory=%.2f identical=%d\n",
-                speedup, ceiling, memoryCeiling, identical ? 1 : 0);
+    std::printf("bench: render threads=2 speedup=%.2f control_arith=%.2f control_memory=%.2f identical=%d\n", speedup,
+                ceiling, memoryCeiling, identical ? 1 : 0);
 }
 
 // The first three fields of /proc/loadavg (Linux), or "unknown": how busy the
@@ -577,7 +583,7 @@ std::string loadAverage()
 int main(int argc, char **argv)
 {
     Settings s;
-    std::string only;          // --mesh NAME: only that mesh in the tracing part
+    std::string only;            // --mesh NAME: only that mesh in the tracing part
     std::set<std::string> parts; // --part NAME (repeatable): only those parts
     for (int i = 1; i < argc; i++) {
         if (std::strcmp(argv[i], "--quick") == 0) {
@@ -597,8 +603,8 @@ int main(int argc, char **argv)
     std::printf("raylab_bench: one thread for rays and builds; same rays for every implementation\n");
     std::printf("embree: %s\n", EmbreeMesh::available() ? "Embree 3, threads=1" : "not installed, skipped");
     std::printf("tinyobjloader: %s\n", tinyObjAvailable() ? "installed" : "not installed, skipped");
-    std::printf("machine: %u hardware threads; load average (1, 5, 15 min): %s\n",
-                std::thread::hardware_concurrency(), loadAverage().c_str());
+    std::printf("machine: %u hardware threads; load average (1, 5, 15 min): %s\n", std::thread::hardware_concurrency(),
+                loadAverage().c_str());
     std::printf("models: %s%s\n", shared.c_str(),
                 std::filesystem::exists(shared) ? "" : " (not found: the scanned meshes are skipped)");
 
@@ -617,7 +623,8 @@ int main(int argc, char **argv)
 
     if (wanted("render")) {
         const std::string bunny = (std::filesystem::path(shared) / "stanford-bunny.obj").string();
-        benchRenderScaling(std::filesystem::exists(bunny) ? bunny : std::string(RAYLAB_SOURCE_DIR) + "/models/bunny.obj", s);
+        benchRenderScaling(
+            std::filesystem::exists(bunny) ? bunny : std::string(RAYLAB_SOURCE_DIR) + "/models/bunny.obj", s);
     }
     if (wanted("loaders"))
         benchLoaders(shared, s.m_Trials);

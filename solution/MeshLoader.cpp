@@ -6,18 +6,17 @@
 
 using std::vector;
 
-void MeshLoader::computeSmoothNormals(int nVerts, const vec3 *verts,
-    vec3 *normals, int nTris, const unsigned int *tris) const
+void MeshLoader::computeSmoothNormals(int nVerts, const vec3 *verts, vec3 *normals, int nTris,
+                                      const unsigned int *tris) const
 {
-    vec3 *faceNormals = new vec3[ nTris ]; // 各三角形の面法線ベクトルを格納
+    vec3 *faceNormals = new vec3[nTris]; // 各三角形の面法線ベクトルを格納
     // 各頂点について、その頂点を含む三角形のインデックスを格納
-    vector<int> *vertexFace = new vector<int>[ nVerts ];
+    vector<int> *vertexFace = new vector<int>[nVerts];
 
     // computing face normals and areas
-    for (int tri=0; tri<nTris; tri++)
-    {
+    for (int tri = 0; tri < nTris; tri++) {
         // BEGIN ASSIGNMENT face-normals
-        const unsigned int i0 = tris[3*tri], i1 = tris[3*tri+1], i2 = tris[3*tri+2];
+        const unsigned int i0 = tris[3 * tri], i1 = tris[3 * tri + 1], i2 = tris[3 * tri + 2];
         // 正規化しない外積: 長さが面積の 2 倍なので、和が面積の重み付き平均になる (式 5)。
         // The unnormalised cross product: its length is twice the area, so the sum
         // below is the area-weighted average of eq. (5). Zero-area triangles add 0.
@@ -29,8 +28,7 @@ void MeshLoader::computeSmoothNormals(int nVerts, const vec3 *verts,
     }
 
     // computing vertex normals by averaging face normals
-    for (int v=0; v<nVerts; v++)
-    {
+    for (int v = 0; v < nVerts; v++) {
         // BEGIN ASSIGNMENT vertex-normals
         vec3 sum(0);
         for (int tri : vertexFace[v])
@@ -42,6 +40,6 @@ void MeshLoader::computeSmoothNormals(int nVerts, const vec3 *verts,
         // END ASSIGNMENT vertex-normals
     }
 
-    delete [] faceNormals;
-    delete [] vertexFace;
+    delete[] faceNormals;
+    delete[] vertexFace;
 }

@@ -26,8 +26,7 @@
 
 #include <nlohmann/json.hpp>
 
-namespace
-{
+namespace {
 
 const double kFull = 100;
 const double kSkeletonMax = 10;
@@ -85,8 +84,7 @@ int main(int argc, char **argv)
             return usage();
         }
     }
-    if (name.empty() || resultsPath.empty() ||
-        (kind != "full" && kind != "mutant" && kind != "skeleton"))
+    if (name.empty() || resultsPath.empty() || (kind != "full" && kind != "mutant" && kind != "skeleton"))
         return usage();
 
     // The suites the mutant must lose points in.
@@ -151,8 +149,7 @@ int main(int argc, char **argv)
     if (kind == "full" && score < kFull - kEps)
         violations.push_back("scores " + fmt(score) + ", must score " + fmt(kFull));
     if (kind == "skeleton" && score > kSkeletonMax + kEps)
-        violations.push_back("the skeleton scores " + fmt(score) + ", must score at most " +
-                             fmt(kSkeletonMax));
+        violations.push_back("the skeleton scores " + fmt(score) + ", must score at most " + fmt(kSkeletonMax));
     if (kind == "mutant") {
         if (score >= kFull - kEps)
             violations.push_back("mutant scores " + fmt(score) + ", must score below " + fmt(kFull));

@@ -32,8 +32,7 @@ std::string stagedLib(const std::string &entry, const std::string &inputsDir)
 
 // Runs one compiler command in the sandbox; appends its output to log.
 bool runCompiler(const std::string &job, std::vector<std::string> argv, const std::string &srcDir,
-                 const std::string &buildDir, const std::string &inputsDir, const JobRunner &run,
-                 BuildResult &result)
+                 const std::string &buildDir, const std::string &inputsDir, const JobRunner &run, BuildResult &result)
 {
     SandboxSpec spec;
     spec.m_Argv = std::move(argv);
@@ -104,8 +103,9 @@ std::string checkSource(const std::string &fileName, const std::string &text)
         const size_t close = open == std::string::npos ? open : line.find_first_of(">\"", open + 1);
         const std::string path = close == std::string::npos ? "" : line.substr(open + 1, close - open - 1);
         if (!path.empty() && (path[0] == '/' || path.find("..") != std::string::npos))
-            return where + "#include \"" + path + "\" is not allowed: include framework "
-                           "headers such as \"geometry/TriangleMesh.h\" or standard headers only";
+            return where + "#include \"" + path +
+                   "\" is not allowed: include framework "
+                   "headers such as \"geometry/TriangleMesh.h\" or standard headers only";
     }
     return "";
 }
@@ -133,8 +133,8 @@ void stageBuildInputs(const std::string &inputsDir)
                 fs::copy_file(entry, stagedLib(entry, inputsDir), fs::copy_options::overwrite_existing);
 }
 
-BuildResult buildSubmission(const std::string &srcDir, const std::string &buildDir,
-                            const std::string &inputsDir, const JobRunner &run)
+BuildResult buildSubmission(const std::string &srcDir, const std::string &buildDir, const std::string &inputsDir,
+                            const JobRunner &run)
 {
     BuildResult result;
     fs::create_directories(buildDir);
@@ -166,12 +166,11 @@ BuildResult buildSubmission(const std::string &srcDir, const std::string &buildD
         argv.insert(argv.end(), objects.begin(), objects.end());
         for (const std::string &lib : split(libs, ';'))
             argv.push_back(stagedLib(lib, inputsDir));
-        return runCompiler("build.link/" + fs::path(out).filename().string(), argv, srcDir, buildDir,
-                           inputsDir, run, result);
+        return runCompiler("build.link/" + fs::path(out).filename().string(), argv, srcDir, buildDir, inputsDir, run,
+                           result);
     };
     result.m_ProbePath = (fs::path(buildDir) / "probe").string();
     result.m_RaytracerPath = (fs::path(buildDir) / "raytracer").string();
-    result.m_Ok = link(result.m_ProbePath, config::kProbeLibs) &&
-                  link(result.m_RaytracerPath, config::kRaytracerLibs);
+    result.m_Ok = link(result.m_ProbePath, config::kProbeLibs) && link(result.m_RaytracerPath, config::kRaytracerLibs);
     return result;
 }

@@ -8,11 +8,11 @@
 
 struct BuildResult
 {
-    bool m_Ok = false;          // both programs were built
-    std::string m_Log;          // what the compiler said (capped), or why nothing ran
-    std::string m_ProbePath;    // the probe program: answers the hidden tests' queries
+    bool m_Ok = false;           // both programs were built
+    std::string m_Log;           // what the compiler said (capped), or why nothing ran
+    std::string m_ProbePath;     // the probe program: answers the hidden tests' queries
     std::string m_RaytracerPath; // the raytracer program: renders the grading scenes
-    bool m_OutOfTime = false;   // a step was not run or was stopped: the time budget was used up
+    bool m_OutOfTime = false;    // a step was not run or was stopped: the time budget was used up
 };
 
 // Runs one sandboxed step of the build, named by its job ("build.compile/TriangleMesh.cpp",
@@ -32,5 +32,5 @@ void stageBuildInputs(const std::string &inputsDir);
 
 // Compiles srcDir/<each assignment file> and links the probe and the raytracer into
 // buildDir. The compiler sees only srcDir, buildDir and the staged inputsDir.
-BuildResult buildSubmission(const std::string &srcDir, const std::string &buildDir,
-                            const std::string &inputsDir, const JobRunner &run);
+BuildResult buildSubmission(const std::string &srcDir, const std::string &buildDir, const std::string &inputsDir,
+                            const JobRunner &run);

@@ -123,8 +123,11 @@ bool save(const fs::path &path, const std::string &machine, const std::string &c
         jobs[name] = {{"wall", time.m_Wall}, {"cpu", time.m_Cpu}};
     const json j = {{"comment", "the reference solution's time for each job of a grading (grader/grade/Limits.h), "
                                 "written by raylab_grade; valid for this machine and content only"},
-                    {"machine", machine}, {"content", content}, {"measured_at", when},
-                    {"render_threads", t.m_RenderThreads}, {"jobs", jobs}};
+                    {"machine", machine},
+                    {"content", content},
+                    {"measured_at", when},
+                    {"render_threads", t.m_RenderThreads},
+                    {"jobs", jobs}};
     std::string error;
     return writeTextFileAtomically(path.string(), j.dump(1) + "\n", error);
 }

@@ -53,8 +53,7 @@ std::string fmt(double x)
 
 } // namespace
 
-int gradeClass(const std::string &classDir, const GradeOptions &options, int jobs,
-               const std::string &self)
+int gradeClass(const std::string &classDir, const GradeOptions &options, int jobs, const std::string &self)
 {
     std::vector<fs::path> subs;
     for (const auto &e : fs::directory_iterator(classDir))
@@ -84,13 +83,21 @@ int gradeClass(const std::string &classDir, const GradeOptions &options, int job
         pool.emplace_back([&]() {
             for (size_t i; (i = next.fetch_add(1)) < subs.size();) {
                 const fs::path dir = out / stem(subs[i]);
-                std::vector<std::string> argv = {self, "--submission", subs[i].string(), "--out", dir.string(),
-                                                 "--lang", langCode(options.m_Lang), "--threads",
-                                                 std::to_string(threads), "--quiet"};
+                std::vector<std::string> argv = {self,
+                                                 "--submission",
+                                                 subs[i].string(),
+                                                 "--out",
+                                                 dir.string(),
+                                                 "--lang",
+                                                 langCode(options.m_Lang),
+                                                 "--threads",
+                                                 std::to_string(threads),
+                                                 "--quiet"};
                 argv.insert(argv.end(), extra.begin(), extra.end());
                 results[i] = runTrusted(argv, {}, 3600);
                 std::printf("%-32s %s\n", stem(subs[i]).c_str(),
-                            results[i].m_ExitCode == 0 ? "graded" : ("grader failed: " + results[i].describe()).c_str());
+                            results[i].m_ExitCode == 0 ? "graded"
+                                                       : ("grader failed: " + results[i].describe()).c_str());
                 std::fflush(stdout);
             }
         });
@@ -135,7 +142,7 @@ int gradeClass(const std::string &classDir, const GradeOptions &options, int job
     std::string error;
     if (!writeTextFileAtomically((out / "gradebook.csv").string(), csv.str(), error))
         throw std::runtime_error("cannot write the gradebook: " + error);
-    std::printf("gradebook: %s (%zu submissions, %d not graded)\n", (out / "gradebook.csv").c_str(),
-                subs.size(), failures);
+    std::printf("gradebook: %s (%zu submissions, %d not graded)\n", (out / "gradebook.csv").c_str(), subs.size(),
+                failures);
     return failures ? 1 : 0;
 }

@@ -9,5 +9,4 @@
 // options.m_OutDir/<name>/ with up to jobs graders at once (self: this program's
 // path), then writes options.m_OutDir/gradebook.csv. One submission's failure never
 // stops or changes the others. Returns 0 when every submission was graded, else 1.
-int gradeClass(const std::string &classDir, const GradeOptions &options, int jobs,
-               const std::string &self);
+int gradeClass(const std::string &classDir, const GradeOptions &options, int jobs, const std::string &self);

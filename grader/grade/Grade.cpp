@@ -152,16 +152,12 @@ class Grading
 public:
     Grading(const GradeOptions &o, const Limits &limits, ReferenceTimes *record)
         : m_O(o), m_Limits(limits), m_Record(record), m_Start(std::chrono::steady_clock::now())
-    {
-    }
+    {}
 
     double run();
 
 private:
-    std::string say(const std::string &en, const std::string &ja) const
-    {
-        return inLang(m_O.m_Lang, en, ja);
-    }
+    std::string say(const std::string &en, const std::string &ja) const { return inLang(m_O.m_Lang, en, ja); }
     std::string notRunBudget() const
     {
         return say("Not run: the time budget was used up.", "実行していません: 採点の持ち時間を使い切りました。");
@@ -191,8 +187,8 @@ private:
         ReportImageRow m_Row;
     };
     ImageOutcome gradeImage(const RubricImage &img, const Rubric &rubric, const BuildResult &build);
-    SandboxResult render(const std::string &job, const RubricImage &img, const std::string &raytracer,
-                         int width, int height, const fs::path &outputPng, Schedule::Slot &slot);
+    SandboxResult render(const std::string &job, const RubricImage &img, const std::string &raytracer, int width,
+                         int height, const fs::path &outputPng, Schedule::Slot &slot);
 
     std::vector<std::string> plan(const Rubric &rubric,
                                   const std::vector<std::pair<std::string, std::string>> &hidden) const;
@@ -244,8 +240,10 @@ TestResult Grading::runHiddenTest(const std::string &suite, const std::string &t
     const JobLimit query = m_Limits.forJob("probe.query");
     const double wall = slot.m_Limit.m_Wall;
     char numbers[160];
-    std::snprintf(numbers, sizeof numbers, "RAYLAB_PROBE_WALL_SECONDS=%.3f|RAYLAB_PROBE_CPU_SECONDS=%.3f|"
-                  "RAYLAB_PROBE_DEADLINE=%.3f", query.m_Wall, query.m_Cpu, monotonicSeconds() + wall);
+    std::snprintf(numbers, sizeof numbers,
+                  "RAYLAB_PROBE_WALL_SECONDS=%.3f|RAYLAB_PROBE_CPU_SECONDS=%.3f|"
+                  "RAYLAB_PROBE_DEADLINE=%.3f",
+                  query.m_Wall, query.m_Cpu, monotonicSeconds() + wall);
     std::vector<std::string> env = {"RAYLAB_PROBE=" + probe, "RAYLAB_LANG=" + std::string(langCode(m_O.m_Lang)),
                                     "RAYLAB_PROBE_LOG=" + calls.string(), sandboxGroupEnvironment()};
     std::stringstream split(numbers);
@@ -285,11 +283,11 @@ TestResult Grading::runHiddenTest(const std::string &suite, const std::string &t
             }
     } catch (const std::exception &) {
         t.m_Passed = false;
-        t.m_Output = r.m_TimedOut
-                         ? say("The test did not finish within its limit of " + secondsText(wall) + ".",
-                               "テストが制限時間 " + secondsText(wall) + " 以内に終わりませんでした。") + "\n"
-                         : say("The test could not finish: ", "テストが最後まで実行できませんでした: ") +
-                               r.describe() + "\n" + r.m_Output;
+        t.m_Output = r.m_TimedOut ? say("The test did not finish within its limit of " + secondsText(wall) + ".",
+                                        "テストが制限時間 " + secondsText(wall) + " 以内に終わりませんでした。") +
+                                        "\n"
+                                  : say("The test could not finish: ", "テストが最後まで実行できませんでした: ") +
+                                        r.describe() + "\n" + r.m_Output;
     }
     if (t.m_Passed)
         recordTime(job, took, 0);
@@ -321,19 +319,19 @@ std::string Grading::probeStartFailure(const std::string &probe)
             return stoppedBudget(client.lastWallSeconds());
         return say("Not run: your program did not start properly, so no test could run: it was asked a question "
                    "that calls none of your functions (an empty mesh, no rays), and did not answer within " +
-                   describeTimes(limits.m_WallSeconds, limits.m_CpuSeconds) +
-                   ". Does something run before main (a static initializer) that is slow, loops or crashes?",
+                       describeTimes(limits.m_WallSeconds, limits.m_CpuSeconds) +
+                       ". Does something run before main (a static initializer) that is slow, loops or crashes?",
                    "実行していません: プログラムが正常に起動しなかったため、どのテストも実行できませんでした。"
                    "あなたの関数を一つも呼ばない問い合わせ (空のメッシュ、レイなし) に " +
-                   describeTimes(limits.m_WallSeconds, limits.m_CpuSeconds) +
-                   " 以内に答えませんでした。main より前に実行される処理 (静的初期化) が遅い、"
-                   "止まらない、または異常終了していませんか?") +
+                       describeTimes(limits.m_WallSeconds, limits.m_CpuSeconds) +
+                       " 以内に答えませんでした。main より前に実行される処理 (静的初期化) が遅い、"
+                       "止まらない、または異常終了していませんか?") +
                "\n" + f.what();
     }
 }
 
-SandboxResult Grading::render(const std::string &job, const RubricImage &img, const std::string &raytracer,
-                              int width, int height, const fs::path &outputPng, Schedule::Slot &slot)
+SandboxResult Grading::render(const std::string &job, const RubricImage &img, const std::string &raytracer, int width,
+                              int height, const fs::path &outputPng, Schedule::Slot &slot)
 {
     // The render sees a copy of the scene file, the models and its output folder;
     // nothing of the source tree (not the references).
@@ -391,8 +389,8 @@ Grading::ImageOutcome Grading::gradeImage(const RubricImage &img, const Rubric &
     const fs::path renderDir = m_Work / "render" / img.m_Name;
     const int pw = std::max(1, width / 16), ph = std::max(1, height / 16);
     Schedule::Slot slot;
-    const SandboxResult preview = render("render.preview/" + img.m_Name, img, build.m_RaytracerPath, pw, ph,
-                                         renderDir / "preview.png", slot);
+    const SandboxResult preview =
+        render("render.preview/" + img.m_Name, img, build.m_RaytracerPath, pw, ph, renderDir / "preview.png", slot);
     const auto budgetOrLimit = [&](const SandboxResult &r, const std::string &what) -> std::string {
         if (r.m_Status == SandboxResult::Status::StartFailed && r.m_Error == kBudgetUsedUp)
             return notRunBudget();
@@ -401,14 +399,13 @@ Grading::ImageOutcome Grading::gradeImage(const RubricImage &img, const Rubric &
         return what;
     };
     if (!preview.exitedCleanly() && (timeLimit(preview.m_Status) || preview.m_Error == kBudgetUsedUp))
-        return noImage(preview.m_Error == kBudgetUsedUp ? "NOT RUN" : "NO IMAGE",
-                       budgetOrLimit(preview, say("Not rendered at full size: the raytracer did not finish a " +
-                                                      std::to_string(pw) + "x" + std::to_string(ph) +
-                                                      " preview of this scene: ",
-                                                  "フルサイズではレンダリングしていません: この場面の " +
-                                                      std::to_string(pw) + "x" + std::to_string(ph) +
-                                                      " のプレビューが終わりませんでした: ") +
-                                                  preview.describe() + "\n" + preview.m_Output));
+        return noImage(
+            preview.m_Error == kBudgetUsedUp ? "NOT RUN" : "NO IMAGE",
+            budgetOrLimit(preview, say("Not rendered at full size: the raytracer did not finish a " +
+                                           std::to_string(pw) + "x" + std::to_string(ph) + " preview of this scene: ",
+                                       "フルサイズではレンダリングしていません: この場面の " + std::to_string(pw) +
+                                           "x" + std::to_string(ph) + " のプレビューが終わりませんでした: ") +
+                                       preview.describe() + "\n" + preview.m_Output));
 
     const fs::path rendered = renderDir / "image.png";
     const SandboxResult r = render("render/" + img.m_Name, img, build.m_RaytracerPath, 0, 0, rendered, slot);
@@ -436,8 +433,7 @@ Grading::ImageOutcome Grading::gradeImage(const RubricImage &img, const Rubric &
     row.m_Verdict = verdictName(d.m_Verdict);
     row.m_Score = out.m_Test.m_Score = img.m_Points * credit;
     row.m_Message = diffMessage(d, rubric.m_Diff, m_O.m_Lang);
-    out.m_Test.m_Passed = d.m_Verdict == DiffResult::Verdict::Pass ||
-                          d.m_Verdict == DiffResult::Verdict::Warning;
+    out.m_Test.m_Passed = d.m_Verdict == DiffResult::Verdict::Pass || d.m_Verdict == DiffResult::Verdict::Warning;
     out.m_Test.m_Output = diffSummary(d, rubric.m_Diff, m_O.m_Lang) + "\n" + row.m_Message + "\n" +
                           say("See report.html for the reference, your image and their difference.",
                               "参照画像・あなたの画像・差分は report.html で見られます。");
@@ -470,8 +466,11 @@ json Grading::limitsJson() const
 {
     json jobs = json::array();
     for (const Schedule::Slot &s : m_Schedule->slots()) {
-        json j = {{"job", s.m_Limit.m_Job}, {"run", s.m_Run}, {"wall_seconds", s.m_Limit.m_Wall},
-                  {"basis", s.m_Limit.m_Basis}, {"cut_by_deadline", s.m_CutByDeadline}};
+        json j = {{"job", s.m_Limit.m_Job},
+                  {"run", s.m_Run},
+                  {"wall_seconds", s.m_Limit.m_Wall},
+                  {"basis", s.m_Limit.m_Basis},
+                  {"cut_by_deadline", s.m_CutByDeadline}};
         if (s.m_Limit.m_Cpu > 0)
             j["cpu_seconds"] = s.m_Limit.m_Cpu;
         jobs.push_back(j);
@@ -490,9 +489,9 @@ std::string Grading::limitsSummary() const
     std::ostringstream text;
     text << say("Limits (each a multiple of the reference solution's time for the same job; ",
                 "制限時間 (それぞれ、同じ仕事に参照解答がかかる時間の倍数。")
-         << (m_Limits.references().m_Source.empty()
-                 ? say("no reference times measured on this machine: typical ones", "この計算機での計測なし: 標準的な時間")
-                 : m_Limits.references().m_Source)
+         << (m_Limits.references().m_Source.empty() ? say("no reference times measured on this machine: typical ones",
+                                                          "この計算機での計測なし: 標準的な時間")
+                                                    : m_Limits.references().m_Source)
          << "):\n";
     const JobLimit query = m_Limits.forJob("probe.query");
     for (const LimitProfile &p : limitProfiles()) {
@@ -528,10 +527,9 @@ std::string Grading::limitsSummary() const
                 std::snprintf(t, sizeof t, "%.1f-%.1f s", a, b);
             return std::string(t);
         };
-        std::snprintf(line, sizeof line, "  %-15s %s wall%s; %g x the reference, at least %g s%s (%s)",
-                      p.m_Name, range(lo, hi).c_str(),
-                      cpuHi > 0 ? (", " + range(cpuLo, cpuHi) + " CPU").c_str() : "", p.m_Factor, p.m_MinWall,
-                      count > 1 ? (" [" + std::to_string(count) + " jobs]").c_str() : "", p.m_Job);
+        std::snprintf(line, sizeof line, "  %-15s %s wall%s; %g x the reference, at least %g s%s (%s)", p.m_Name,
+                      range(lo, hi).c_str(), cpuHi > 0 ? (", " + range(cpuLo, cpuHi) + " CPU").c_str() : "", p.m_Factor,
+                      p.m_MinWall, count > 1 ? (" [" + std::to_string(count) + " jobs]").c_str() : "", p.m_Job);
         text << line;
         if (count == 1)
             text << " - " << basis;
@@ -580,27 +578,28 @@ double Grading::run()
     TestResult build;
     build.m_Name = "build";
     for (const SubmittedFile &f : sub.m_Files)
-        build.m_Output += f.m_Name + ": " + (f.m_Source.empty() ? f.m_Note : f.m_Source +
-                          (f.m_Note.empty() ? "" : " (" + f.m_Note + ")")) + "\n";
+        build.m_Output +=
+            f.m_Name + ": " +
+            (f.m_Source.empty() ? f.m_Note : f.m_Source + (f.m_Note.empty() ? "" : " (" + f.m_Note + ")")) + "\n";
     for (const std::string &n : sub.m_Notes)
         build.m_Output += n + "\n";
     stageBuildInputs((m_Work / "inputs").string());
     fs::copy(src / "models", m_Work / "inputs" / "models", fs::copy_options::recursive);
-    const BuildResult b = buildSubmission(
-        (m_Work / "src").string(), (m_Work / "build").string(), (m_Work / "inputs").string(),
-        [this](const std::string &job, SandboxSpec spec) {
-            Schedule::Slot slot;
-            SandboxResult r = runJob(job, std::move(spec), slot);
-            // A compile killed at a limit the deadline shortened ran out of budget, as a
-            // render does (gradeImage).
-            if (slot.m_CutByDeadline && timeLimit(r.m_Status))
-                r.m_Error = kBudgetUsedUp;
-            return r;
-        });
+    const BuildResult b =
+        buildSubmission((m_Work / "src").string(), (m_Work / "build").string(), (m_Work / "inputs").string(),
+                        [this](const std::string &job, SandboxSpec spec) {
+                            Schedule::Slot slot;
+                            SandboxResult r = runJob(job, std::move(spec), slot);
+                            // A compile killed at a limit the deadline shortened ran out of budget, as a
+                            // render does (gradeImage).
+                            if (slot.m_CutByDeadline && timeLimit(r.m_Status))
+                                r.m_Error = kBudgetUsedUp;
+                            return r;
+                        });
     build.m_Passed = b.m_Ok;
-    build.m_Output += b.m_Ok ? say("Built.\n", "ビルドできました。\n")
-                             : b.m_OutOfTime ? notRunBudget() + "\n"
-                                             : say("The submission did not build:\n", "ビルドできませんでした:\n");
+    build.m_Output += b.m_Ok          ? say("Built.\n", "ビルドできました。\n")
+                      : b.m_OutOfTime ? notRunBudget() + "\n"
+                                      : say("The submission did not build:\n", "ビルドできませんでした:\n");
     build.m_Output += b.m_Log;
     tests.push_back(build);
 
@@ -627,8 +626,8 @@ double Grading::run()
     } join{renders};
     const std::string startFailure = b.m_Ok ? probeStartFailure(b.m_ProbePath) : "";
     for (const RubricSuite &suite : rubric.m_Suites) {
-        const auto count = std::count_if(hidden.begin(), hidden.end(),
-                                         [&](const auto &t) { return t.first == suite.m_Name; });
+        const auto count =
+            std::count_if(hidden.begin(), hidden.end(), [&](const auto &t) { return t.first == suite.m_Name; });
         for (const auto &t : hidden) {
             if (t.first != suite.m_Name)
                 continue;
@@ -637,7 +636,7 @@ double Grading::run()
                 r = runHiddenTest(t.first, t.second, b.m_ProbePath);
             } else {
                 r.m_Name = t.first + "/" + t.second;
-                r.m_Output = b.m_Ok ? startFailure
+                r.m_Output = b.m_Ok          ? startFailure
                              : b.m_OutOfTime ? notRunBudget()
                                              : say("Not run: the submission did not build (see 'build').",
                                                    "ビルドできなかったので実行していません ('build' を参照)。");
@@ -689,8 +688,7 @@ double Grading::run()
     report.m_MaxScore = 100;
     report.m_Sandbox = sandbox;
     for (const TestResult &t : tests)
-        report.m_Tests.push_back({t.m_Name, t.m_Score, t.m_MaxScore, t.m_Passed ? "passed" : "failed",
-                                  t.m_Output});
+        report.m_Tests.push_back({t.m_Name, t.m_Score, t.m_MaxScore, t.m_Passed ? "passed" : "failed", t.m_Output});
     report.m_Tests.push_back({"limits", 0, 0, "info", limits});
     writeHtmlReport((m_OutDir / "report.html").string(), report);
     if (!m_O.m_Quiet)

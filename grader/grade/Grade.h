@@ -11,13 +11,13 @@
 
 struct GradeOptions
 {
-    std::string m_Submission; // a folder or an archive
-    std::string m_OutDir;     // the results file, report.html and images/ go here
+    std::string m_Submission;                         // a folder or an archive
+    std::string m_OutDir;                             // the results file, report.html and images/ go here
     ResultFormat m_Format = ResultFormat::Gradescope; // which platform's results file
-    Lang m_Lang = Lang::En;   // the language of the feedback and the report
-    int m_RenderThreads = 0;  // threads per render; 0: all cores
-    bool m_Quiet = false;     // no terminal summary
-    double m_DeadlineSeconds = 0; // the whole grading's time budget (see Schedule); 0: none
+    Lang m_Lang = Lang::En;                           // the language of the feedback and the report
+    int m_RenderThreads = 0;                          // threads per render; 0: all cores
+    bool m_Quiet = false;                             // no terminal summary
+    double m_DeadlineSeconds = 0;                     // the whole grading's time budget (see Schedule); 0: none
     bool m_UnsafeNoIsolation = false; // grade even where the submission cannot be isolated (Isolation.h)
 };
 

@@ -17,10 +17,7 @@ namespace {
 
 bool mustClose() { return sandboxChangesUser() && !bubblewrapAvailable(); }
 
-int openLock(const std::string &path)
-{
-    return open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0600);
-}
+int openLock(const std::string &path) { return open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0600); }
 
 } // namespace
 
@@ -44,7 +41,8 @@ namespace {
 
 void takeOthersAway(const std::string &folder)
 {
-    struct stat st {};
+    struct stat st
+    {};
     if (stat(folder.c_str(), &st) == 0 && (st.st_mode & S_IRWXO))
         chmod(folder.c_str(), st.st_mode & 07770);
 }
@@ -72,7 +70,8 @@ GraderDataClosed::GraderDataClosed(const std::vector<std::string> &folders, cons
     if (!fs::exists(m_State)) {
         std::ostringstream modes;
         for (const std::string &folder : folders) {
-            struct stat st {};
+            struct stat st
+            {};
             if (stat(folder.c_str(), &st) == 0)
                 modes << std::oct << (st.st_mode & 07777) << " " << folder << "\n";
         }

@@ -44,8 +44,8 @@ public:
     const std::string &description() const { return m_Description; }
 
 private:
-    int m_Mutex = -1; // flock: one grader at a time changes the modes
-    int m_Users = -1; // flock LOCK_SH while this grader runs
+    int m_Mutex = -1;    // flock: one grader at a time changes the modes
+    int m_Users = -1;    // flock LOCK_SH while this grader runs
     std::string m_State; // the folders' modes before they were closed
     std::string m_Description;
 };

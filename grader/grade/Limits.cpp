@@ -12,15 +12,15 @@ constexpr size_t kGiB = size_t(1) << 30;
 // ordinary load), rounded up; they are used only where nothing was measured.
 const std::vector<LimitProfile> kProfiles = {
     // name             job                                                          factor wall cpu  typical wall, cpu  memory
-    {"build.compile", "compiling one of the three files",                              20, 20, 20, 3.0, 3.0, 3 * kGiB},
-    {"build.link", "linking the probe or the raytracer",                               20, 10, 10, 1.0, 1.0, 3 * kGiB},
-    {"probe.start", "the probe answering an empty question (start-up, static initialisers)",
-                                                                                       20, 2, 1, 0.05, 0.02, 1 * kGiB},
-    {"probe.query", "one call of the probe from a hidden test (the reference's longest)",
-                                                                                       20, 2, 1, 0.1, 0.05, 1 * kGiB},
-    {"test", "one hidden test with all its calls of the probe",                        20, 3, 0, 0.6, 0.3, 0},
-    {"render.preview", "a scene rendered at 1/16 of its width and height",             20, 2, 1, 0.1, 0.1, 2 * kGiB},
-    {"render", "a scene rendered at its full size",                                    20, 2, 1, 8.0, 8.0, 2 * kGiB},
+    {"build.compile", "compiling one of the three files", 20, 20, 20, 3.0, 3.0, 3 * kGiB},
+    {"build.link", "linking the probe or the raytracer", 20, 10, 10, 1.0, 1.0, 3 * kGiB},
+    {"probe.start", "the probe answering an empty question (start-up, static initialisers)", 20, 2, 1, 0.05, 0.02,
+     1 * kGiB},
+    {"probe.query", "one call of the probe from a hidden test (the reference's longest)", 20, 2, 1, 0.1, 0.05,
+     1 * kGiB},
+    {"test", "one hidden test with all its calls of the probe", 20, 3, 0, 0.6, 0.3, 0},
+    {"render.preview", "a scene rendered at 1/16 of its width and height", 20, 2, 1, 0.1, 0.1, 2 * kGiB},
+    {"render", "a scene rendered at its full size", 20, 2, 1, 8.0, 8.0, 2 * kGiB},
 };
 
 std::string seconds(double s)
@@ -52,8 +52,7 @@ const LimitProfile &profileOf(const std::string &job)
 
 Limits::Limits(ReferenceTimes references, int renderThreads)
     : m_References(std::move(references)), m_RenderThreads(renderThreads)
-{
-}
+{}
 
 JobLimit Limits::forJob(const std::string &job) const
 {
@@ -73,8 +72,8 @@ JobLimit Limits::forJob(const std::string &job) const
     l.m_Cpu = p.m_MinCpu > 0 ? std::max(p.m_MinCpu, p.m_Factor * ref.m_Cpu) : 0;
     l.m_Expected = std::min(l.m_Wall, 2 * ref.m_Wall + 0.25);
     if (p.m_Factor * ref.m_Wall <= p.m_MinWall)
-        l.m_Basis = "the floor of " + seconds(p.m_MinWall) + " (" + factor(p.m_Factor) + " x " +
-                    seconds(ref.m_Wall) + (l.m_Measured ? " measured" : " typical") + " is less)";
+        l.m_Basis = "the floor of " + seconds(p.m_MinWall) + " (" + factor(p.m_Factor) + " x " + seconds(ref.m_Wall) +
+                    (l.m_Measured ? " measured" : " typical") + " is less)";
     else
         l.m_Basis = factor(p.m_Factor) + " x the reference's " + seconds(ref.m_Wall) +
                     (l.m_Measured ? " (measured)" : " (typical, not measured here)");
@@ -125,10 +124,7 @@ Schedule::Schedule(const Limits &limits, std::vector<std::string> jobsInOrder, d
     }
 }
 
-double Schedule::elapsed() const
-{
-    return std::chrono::duration<double>(Clock::now() - m_Start).count();
-}
+double Schedule::elapsed() const { return std::chrono::duration<double>(Clock::now() - m_Start).count(); }
 
 Schedule::Slot Schedule::start(const std::string &job)
 {

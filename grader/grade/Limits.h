@@ -29,20 +29,20 @@ struct ReferenceTime
 struct ReferenceTimes
 {
     std::map<std::string, ReferenceTime> m_Jobs;
-    std::string m_Source;   // where they come from, for the report ("" when none)
+    std::string m_Source;    // where they come from, for the report ("" when none)
     int m_RenderThreads = 0; // the threads each reference render used
 };
 
 struct LimitProfile
 {
-    const char *m_Name;     // "render"
-    const char *m_Job;      // one job of this profile, in words
-    double m_Factor;        // limit = factor x the reference's time ...
-    double m_MinWall;       // ... but at least this (seconds of wall-clock time)
-    double m_MinCpu;        // ... and this (seconds of CPU time; 0: no CPU limit)
-    double m_TypicalWall;   // the reference's time on the lab's machine, for where none was measured
+    const char *m_Name;   // "render"
+    const char *m_Job;    // one job of this profile, in words
+    double m_Factor;      // limit = factor x the reference's time ...
+    double m_MinWall;     // ... but at least this (seconds of wall-clock time)
+    double m_MinCpu;      // ... and this (seconds of CPU time; 0: no CPU limit)
+    double m_TypicalWall; // the reference's time on the lab's machine, for where none was measured
     double m_TypicalCpu;
-    size_t m_MemoryBytes;   // address space of each process
+    size_t m_MemoryBytes; // address space of each process
 };
 
 const std::vector<LimitProfile> &limitProfiles();
@@ -55,9 +55,9 @@ struct JobLimit
 {
     std::string m_Job;
     double m_Wall = 0;
-    double m_Cpu = 0;       // 0: none
-    double m_Expected = 0;  // what a correct submission should need (reserved for it under a deadline)
-    std::string m_Basis;    // "20 x 0.31 s (measured)", "20 x 0.5 s (typical)", "the floor of 2 s"
+    double m_Cpu = 0;      // 0: none
+    double m_Expected = 0; // what a correct submission should need (reserved for it under a deadline)
+    std::string m_Basis;   // "20 x 0.31 s (measured)", "20 x 0.5 s (typical)", "the floor of 2 s"
     bool m_Measured = false;
 };
 
@@ -104,8 +104,8 @@ public:
 
     struct Slot
     {
-        bool m_Run = false;          // false: not run, the time budget was used up
-        JobLimit m_Limit;            // with m_Wall cut to the budget where needed
+        bool m_Run = false;           // false: not run, the time budget was used up
+        JobLimit m_Limit;             // with m_Wall cut to the budget where needed
         bool m_CutByDeadline = false; // m_Wall is shorter than the profile's limit because of the budget
     };
 

@@ -17,8 +17,10 @@ std::string visibility(const json &j, const std::string &where)
 {
     const std::string v = j.value("visibility", "visible");
     if (v != "visible" && v != "hidden" && v != "after_due_date" && v != "after_published")
-        throw std::runtime_error(where + ": visibility must be visible, hidden, after_due_date or "
-                                         "after_published, not '" + v + "'");
+        throw std::runtime_error(where +
+                                 ": visibility must be visible, hidden, after_due_date or "
+                                 "after_published, not '" +
+                                 v + "'");
     return v;
 }
 
@@ -54,8 +56,8 @@ Rubric loadRubric(const std::string &path)
     Rubric r;
     try {
         for (const json &s : j.at("suites")) {
-            RubricSuite suite{s.at("name"), s.value("title", s.at("name").get<std::string>()),
-                              s.at("points"), visibility(s, path)};
+            RubricSuite suite{s.at("name"), s.value("title", s.at("name").get<std::string>()), s.at("points"),
+                              visibility(s, path)};
             r.m_Suites.push_back(suite);
         }
         const json &images = j.at("images");
@@ -73,7 +75,6 @@ Rubric loadRubric(const std::string &path)
         throw std::runtime_error(path + ": " + e.what());
     }
     if (std::abs(r.total() - 100) > 1e-9)
-        throw std::runtime_error(path + ": the points add up to " + std::to_string(r.total()) +
-                                 ", not 100");
+        throw std::runtime_error(path + ": the points add up to " + std::to_string(r.total()) + ", not 100");
     return r;
 }

@@ -45,8 +45,7 @@ void unpack(const std::string &archive, const std::string &dir)
 }
 
 // Every regular file named like an assignment file under root, shallowest first.
-std::map<std::string, std::vector<fs::path>> findFiles(const fs::path &root,
-                                                       std::vector<std::string> &notes)
+std::map<std::string, std::vector<fs::path>> findFiles(const fs::path &root, std::vector<std::string> &notes)
 {
     std::map<std::string, std::vector<fs::path>> found;
     const auto &names = assignmentFiles();
@@ -56,8 +55,7 @@ std::map<std::string, std::vector<fs::path>> findFiles(const fs::path &root,
         const std::string name = p.filename().string();
         if (it->is_symlink()) { // never followed: it could point at the solution
             if (std::find(names.begin(), names.end(), name) != names.end())
-                notes.push_back("ignored " + p.lexically_relative(root).string() +
-                                ": a symbolic link, not a file");
+                notes.push_back("ignored " + p.lexically_relative(root).string() + ": a symbolic link, not a file");
             continue;
         }
         if (it->is_directory()) {
@@ -102,8 +100,8 @@ std::string submissionName(const std::string &path)
     return name;
 }
 
-Submission collectSubmission(const std::string &path, const std::string &workDir,
-                             const std::string &srcDir, const std::string &skeletonDir)
+Submission collectSubmission(const std::string &path, const std::string &workDir, const std::string &srcDir,
+                             const std::string &skeletonDir)
 {
     Submission sub;
     fs::path root = path;

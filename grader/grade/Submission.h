@@ -32,5 +32,5 @@ std::string submissionName(const std::string &path);
 // a note); a missing file counts as the skeleton's. Each file found is copied to
 // srcDir/<name>; for the missing ones the skeleton's copy is put there.
 // Throws std::runtime_error when the submission cannot be read at all.
-Submission collectSubmission(const std::string &path, const std::string &workDir,
-                             const std::string &srcDir, const std::string &skeletonDir);
+Submission collectSubmission(const std::string &path, const std::string &workDir, const std::string &srcDir,
+                             const std::string &skeletonDir);

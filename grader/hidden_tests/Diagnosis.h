@@ -11,18 +11,16 @@
 
 #include "probe/ProbeClient.h"
 
-namespace hidden
-{
+namespace hidden {
 
 // The key of the message tables (Messages.cpp): the check that failed or the mistake
 // found, and the pieces (values, headings) the messages are made of.
-enum class Kind
-{
+enum class Kind {
     Correct, // nothing to say
 
     // Running the submission (Support.cpp's guard).
-    CouldNotTest,          // {function} {what} {details}, the reason as a part
-    CouldNotTestError,     // {function} {what} {error}
+    CouldNotTest,      // {function} {what} {details}, the reason as a part
+    CouldNotTestError, // {function} {what} {error}
     NotBuilt,
     Crashed,
     TimedOut,
@@ -34,30 +32,30 @@ enum class Kind
     AnswerCount,               // {function} {what} {expected} {got}
 
     // The heading and the last line of a failure report.
-    MeshHitHeading,      // {what}
-    ShadowHitHeading,    // {what}
-    NormalsHeading,      // {what} {vertices} {triangles}
-    TriangleHitHeading,  // {what} {vertices} {normals} {texcoords}
-    RaysWrong,           // {wrong} {total}
-    ShadowRaysWrong,     // {wrong} {total}
-    NormalsWrong,        // {wrong} {total}
+    MeshHitHeading,     // {what}
+    ShadowHitHeading,   // {what}
+    NormalsHeading,     // {what} {vertices} {triangles}
+    TriangleHitHeading, // {what} {vertices} {normals} {texcoords}
+    RaysWrong,          // {wrong} {total}
+    ShadowRaysWrong,    // {wrong} {total}
+    NormalsWrong,       // {wrong} {total}
 
     // How values are written.
-    ExpectedGot,         // {expected} {got}: "Expected ... Got ..."
+    ExpectedGot, // {expected} {got}: "Expected ... Got ..."
     ListSeparator,
-    AndMore,             // {count}
-    Verbatim,            // {text}: words given by a test, already in the student's language
-    RayValue,            // {origin} {direction}
-    QueryValue,          // {ray} {tmin} {tmax}
+    AndMore,    // {count}
+    Verbatim,   // {text}: words given by a test, already in the student's language
+    RayValue,   // {origin} {direction}
+    QueryValue, // {ray} {tmin} {tmax}
     NoUpperBound,
     MissValue,
-    HitValue,            // {t} {point} {normal} {texcoord} {material}
+    HitValue, // {t} {point} {normal} {texcoord} {material}
     NullMaterial,
     ForeignMaterial,
-    MaterialValue,       // {id}
-    TriangleValue,       // {id} {pos}
-    TriangleAtValue,     // {triangle} {t}
-    TriangleHitValue,    // {triangle} {t} {point} {normal} {texcoord} {id}
+    MaterialValue,    // {id}
+    TriangleValue,    // {id} {pos}
+    TriangleAtValue,  // {triangle} {t}
+    TriangleHitValue, // {triangle} {t} {point} {normal} {texcoord} {id}
     ExpectNoHit,
     ExpectOneOf,         // {triangles}
     ExpectGrazingMissOr, // {hit}
@@ -65,8 +63,8 @@ enum class Kind
     WeightedNormal,      // {index} {weight}
     VertexTriangle,      // {index} {a} {b} {c}
     UsedByNone,
-    UsedByOne,           // {list}
-    UsedByMany,          // {count} {list}
+    UsedByOne,  // {list}
+    UsedByMany, // {count} {list}
 
     // TriangleMesh::hit
     MeshMissedHit,       // {head} {triangle} {t}
@@ -103,12 +101,12 @@ enum class Kind
     NothingOnTheRay,
 
     // MeshLoader::computeSmoothNormals
-    WrongVertexNormal,   // {vertex} {position} {users} {expected} {got}
+    WrongVertexNormal, // {vertex} {position} {users} {expected} {got}
     NormalNotANumber,
     NormalMustStayZero,
     NormalNotWritten,
     NormalReversed,
-    SumNotNormalised,    // {length}
+    SumNotNormalised,              // {length}
     NormalWrongLengthAndDirection, // {length}
     UnweightedAverage,
     NormalOfOneTriangle, // {index}
@@ -127,8 +125,8 @@ enum class Kind
     NormalNotInterpolated,     // {index}
     InterpolatedNotNormalised, // {length}
     InterpolatedReversed,
-    NormalWeightsOrder,        // {weights}
-    TexcoordNotInterpolated,   // {index}
+    NormalWeightsOrder,      // {weights}
+    TexcoordNotInterpolated, // {index}
     TexcoordWeightsOrder,
 
     Count // the number of kinds

@@ -10,8 +10,7 @@
 #include "Language.h"
 #include "probe/ProbeClient.h"
 
-namespace feedback
-{
+namespace feedback {
 
 // The language of every message, read from the environment once.
 inline Lang lang()

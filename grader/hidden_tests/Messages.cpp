@@ -4,11 +4,9 @@
 
 #include "Feedback.h"
 
-namespace hidden
-{
+namespace hidden {
 
-namespace
-{
+namespace {
 
 using Row = MessageRow<Kind>;
 
@@ -149,8 +147,7 @@ const Row kEnglish[] = {
                                   "its plane at t = {t} with {weights}). Got {got}. Keep the framework's test at the "
                                   "top of Triangle::hit: return false when intersectTriangle finds no hit."},
     {Kind::TriangleMissedHit, "Expected a hit at t = {t} ({weights}); got false."},
-    {Kind::TriangleWrongFields, "The hit point has barycentric coordinates {weights}. Got {got}, but {parts}.",
-     "; "},
+    {Kind::TriangleWrongFields, "The hit point has barycentric coordinates {weights}. Got {got}, but {parts}.", "; "},
     {Kind::TShouldBe, "t should be {expected}"},
     {Kind::HitPointShouldBe, "the hit point should be {expected}"},
     {Kind::MaterialShouldBe, "the material should be material {expected}"},
@@ -243,17 +240,20 @@ const Row kJapanese[] = {
     {Kind::WrongMaterial, "マテリアルが マテリアル {expected} ではなく {got} です。"},
     {Kind::MixedRecord, "record の一部が {other} のものになっています。一番手前の三角形の HitRecord をまるごと "
                         "record にコピーしましょう (別々の三角形の値を混ぜないこと)。"},
-    {Kind::MeshUnknownMaterial, "{head}record のマテリアルが {material} です。record.m_pMaterial は交差した三角形の "
-                                "m_pMaterial でなければなりません (一番手前の交差の record をまるごとコピーしましょう)。"},
+    {Kind::MeshUnknownMaterial,
+     "{head}record のマテリアルが {material} です。record.m_pMaterial は交差した三角形の "
+     "m_pMaterial でなければなりません (一番手前の交差の record をまるごとコピーしましょう)。"},
     {Kind::NothingToHit, "tmin と tmax の間で交差する三角形はないので、false を返すべきです。"},
     {Kind::MeshNotCounted, "{head}{triangle} の record です。"},
     {Kind::NoArea, "{triangle} は面積が 0 か、レイと平行なので、交差することはありません。"},
     {Kind::PassesOutside, "レイは {triangle} の外側を通ります (その三角形を通っていません)。"},
     {Kind::BehindOrigin, "{triangle} はレイの始点より後ろ (t = {t}) なので数えません。"},
-    {Kind::NotAfterTmin, "{triangle} は t = {t} で、tmin = {tmin} より大きくないので数えません (tmin < t < tmax "
-                         "だけが有効です。tmin と、tmax またはそれまでで一番近い t を、各三角形の hit に渡しましょう)。"},
-    {Kind::NotBeforeTmax, "{triangle} は t = {t} で、tmax = {tmax} より小さくないので数えません (tmin < t < tmax "
-                          "だけが有効です。tmin と、tmax またはそれまでで一番近い t を、各三角形の hit に渡しましょう)。"},
+    {Kind::NotAfterTmin,
+     "{triangle} は t = {t} で、tmin = {tmin} より大きくないので数えません (tmin < t < tmax "
+     "だけが有効です。tmin と、tmax またはそれまでで一番近い t を、各三角形の hit に渡しましょう)。"},
+    {Kind::NotBeforeTmax,
+     "{triangle} は t = {t} で、tmax = {tmax} より小さくないので数えません (tmin < t < tmax "
+     "だけが有効です。tmin と、tmax またはそれまでで一番近い t を、各三角形の hit に渡しましょう)。"},
     {Kind::ShadowNotAfterTmin, "{triangle} は t = {t} で、tmin = {tmin} より大きくないので数えません (tmin < t < "
                                "tmax だけが有効です。tmin と tmax を各三角形の shadowHit に渡しましょう)。"},
     {Kind::ShadowNotBeforeTmax, "{triangle} は t = {t} で、tmax = {tmax} (光源) より小さくないので数えません (tmin "
@@ -261,9 +261,10 @@ const Row kJapanese[] = {
     {Kind::FartherThanNearest, "{head}record が {triangle} (t = {t}) のものですが、{nearest} の方が手前です。"},
     {Kind::OnlyTFromNearest, "{head}t は一番手前の {nearest} のものですが、ほかの値は {triangle} のものです。"
                              "より手前の交差が見つかったら、その record をまるごとコピーしましょう。"},
-    {Kind::LastHitOverwrites, "{head}record が一番手前の {nearest} ではなく、{triangle} (t = {t}) のものです。"
-                              "これは m_Triangles の中でレイが交差する「最後の」三角形です。交差するたびに record "
-                              "を上書きしているようです。それまでで一番近い t より小さいときだけ record を更新しましょう。"},
+    {Kind::LastHitOverwrites,
+     "{head}record が一番手前の {nearest} ではなく、{triangle} (t = {t}) のものです。"
+     "これは m_Triangles の中でレイが交差する「最後の」三角形です。交差するたびに record "
+     "を上書きしているようです。それまでで一番近い t より小さいときだけ record を更新しましょう。"},
     {Kind::StopsAtFirstHit, "{head}record が一番手前の {nearest} ではなく、{triangle} (t = {t}) のものです。"
                             "これは m_Triangles の中でレイが交差する「最初の」三角形です。最初の交差でループを抜けて"
                             "いるようです。すべての三角形を調べて、一番手前の交差を残しましょう。"},
@@ -287,8 +288,9 @@ const Row kJapanese[] = {
                            "tris[3*i+2] (外から見て反時計回り) です。"},
     {Kind::SumNotNormalised, "向きは正しいのですが長さが {length} です。和を正規化しましょう。"},
     {Kind::NormalWrongLengthAndDirection, "長さが 1 ではなく ({length})、向きも違います。"},
-    {Kind::UnweightedAverage, "これは単位面法線の単純平均です。課題は面積による加重平均 (式 5) です。正規化しない"
-                              "外積 (v1 - v0) × (v2 - v0) (長さが面積の 2 倍) を足し合わせ、和だけを正規化しましょう。"},
+    {Kind::UnweightedAverage,
+     "これは単位面法線の単純平均です。課題は面積による加重平均 (式 5) です。正規化しない"
+     "外積 (v1 - v0) × (v2 - v0) (長さが面積の 2 倍) を足し合わせ、和だけを正規化しましょう。"},
     {Kind::NormalOfOneTriangle, "この頂点を使う三角形のうち 1 つ (三角形 {index}) の法線だけになっています。上書き"
                                 "せず、すべての三角形 (vertexFace[v]) の面法線を足し合わせましょう。"},
     {Kind::CheckTriangleVertices, "各三角形の頂点を確認しましょう: 三角形 i は tris[3*i], tris[3*i+1], tris[3*i+2] "
@@ -358,9 +360,8 @@ struct Writer
     std::string operator()(const vec3 &v) const { return str(v); }
     std::string operator()(const RayQuery &q) const
     {
-        const std::string ray =
-            phrase(Kind::RayValue, m_Lang,
-                   {{"origin", str(q.m_Ray.m_Origin)}, {"direction", str(q.m_Ray.m_Direction)}});
+        const std::string ray = phrase(Kind::RayValue, m_Lang,
+                                       {{"origin", str(q.m_Ray.m_Origin)}, {"direction", str(q.m_Ray.m_Direction)}});
         // The tests write "no upper bound" as 1e30.
         const std::string tmax = q.m_Tmax >= 1e29 ? phrase(Kind::NoUpperBound, m_Lang) : num(q.m_Tmax);
         return phrase(Kind::QueryValue, m_Lang, {{"ray", ray}, {"tmin", num(q.m_Tmin)}, {"tmax", tmax}});
@@ -370,8 +371,11 @@ struct Writer
         if (!a.m_Hit)
             return phrase(Kind::MissValue, m_Lang);
         return phrase(Kind::HitValue, m_Lang,
-                   {{"t", num(a.m_ParamT)}, {"point", str(a.m_HitPos)}, {"normal", str(a.m_Normal)},
-                    {"texcoord", str(a.m_Texcoord)}, {"material", (*this)(Material{a.m_Material})}});
+                      {{"t", num(a.m_ParamT)},
+                       {"point", str(a.m_HitPos)},
+                       {"normal", str(a.m_Normal)},
+                       {"texcoord", str(a.m_Texcoord)},
+                       {"material", (*this)(Material{a.m_Material})}});
     }
     std::string operator()(const Material &m) const
     {
@@ -392,9 +396,12 @@ struct Writer
     std::string operator()(const TriangleHit &h) const
     {
         return phrase(Kind::TriangleHitValue, m_Lang,
-                   {{"triangle", (*this)(h.m_Triangle)}, {"t", num(h.m_T)}, {"point", str(h.m_Point)},
-                    {"normal", str(h.m_Normal)}, {"texcoord", str(h.m_Texcoord)},
-                    {"id", std::to_string(h.m_Triangle.m_Id)}});
+                      {{"triangle", (*this)(h.m_Triangle)},
+                       {"t", num(h.m_T)},
+                       {"point", str(h.m_Point)},
+                       {"normal", str(h.m_Normal)},
+                       {"texcoord", str(h.m_Texcoord)},
+                       {"id", std::to_string(h.m_Triangle.m_Id)}});
     }
     std::string operator()(const MeshExpectation &e) const
     {
@@ -420,7 +427,7 @@ struct Writer
         std::vector<std::string> items;
         for (int i = 0; i < 3; i++)
             items.push_back(phrase(Kind::WeightedNormal, m_Lang,
-                                {{"index", std::to_string(i)}, {"weight", kWeightName[o.m_Perm[i]]}}));
+                                   {{"index", std::to_string(i)}, {"weight", kWeightName[o.m_Perm[i]]}}));
         return listOf(items, m_Lang);
     }
     std::string operator()(const VertexUsers &u) const
@@ -428,14 +435,16 @@ struct Writer
         std::vector<std::string> items;
         for (const auto &t : u.m_First)
             items.push_back(phrase(Kind::VertexTriangle, m_Lang,
-                                {{"index", std::to_string(t[0])}, {"a", std::to_string(t[1])},
-                                 {"b", std::to_string(t[2])}, {"c", std::to_string(t[3])}}));
+                                   {{"index", std::to_string(t[0])},
+                                    {"a", std::to_string(t[1])},
+                                    {"b", std::to_string(t[2])},
+                                    {"c", std::to_string(t[3])}}));
         if (u.m_Count > u.m_First.size())
             items.push_back(phrase(Kind::AndMore, m_Lang, {{"count", std::to_string(u.m_Count - u.m_First.size())}}));
         if (u.m_Count == 0)
             return phrase(Kind::UsedByNone, m_Lang);
         return phrase(u.m_Count == 1 ? Kind::UsedByOne : Kind::UsedByMany, m_Lang,
-                   {{"count", std::to_string(u.m_Count)}, {"list", listOf(items, m_Lang)}});
+                      {{"count", std::to_string(u.m_Count)}, {"list", listOf(items, m_Lang)}});
     }
 };
 

@@ -7,8 +7,7 @@
 #include "Diagnosis.h"
 #include "Language.h"
 
-namespace hidden
-{
+namespace hidden {
 
 // The whole text of d in lang: its pattern with the values filled in, then its hints, each
 // after a space (none after a Japanese full stop). "" for a correct answer.

@@ -19,8 +19,7 @@
 
 #include "core/Ray.h"
 
-namespace oracle
-{
+namespace oracle {
 
 using LD = long double;
 
@@ -72,10 +71,10 @@ inline vec3 normalized(const vec3 &v)
 // Where the ray's line meets the plane of (v0, v1, v2).
 struct PlaneHit
 {
-    bool m_Valid = false;      // false: parallel to the plane, or the triangle has no area
-    Real m_T = 0;              // ray parameter of the meeting point
+    bool m_Valid = false;       // false: parallel to the plane, or the triangle has no area
+    Real m_T = 0;               // ray parameter of the meeting point
     Real m_Bary[3] = {0, 0, 0}; // its barycentric coordinates (alpha, beta, gamma); all >= 0: inside
-    Real m_Cos = 0;            // |cos| of the angle between the ray and the plane's normal
+    Real m_Cos = 0;             // |cos| of the angle between the ray and the plane's normal
 
     Real minBary() const { return std::min(m_Bary[0], std::min(m_Bary[1], m_Bary[2])); }
 };
@@ -115,8 +114,7 @@ inline Real tolT(Real t) { return 1e-5 * std::max<Real>(1, std::fabs(t)); }
 inline Real tolBound(Real bound) { return 1e-5 * std::fabs(bound) + 1e-7; }
 
 // What a correct implementation must say about one triangle for one query.
-enum class Verdict
-{
+enum class Verdict {
     Hit,      // clearly hit inside (tmin, tmax): must count
     Miss,     // clearly not hit inside (tmin, tmax): must not count
     EitherWay // within the tolerance of an edge, of tmin/tmax, or grazing: both are right
@@ -138,8 +136,7 @@ inline Verdict classify(const PlaneHit &h, Real tmin, Real tmax)
     // on a hit use geometry that every correct implementation computes exactly).
     if (h.m_T <= tmin - tolBound(tmin) || h.m_T >= tmax + tolBound(tmax) || h.m_T == tmin || h.m_T == tmax)
         return Verdict::Miss;
-    if (minB > kEdgeMargin && h.m_T > tmin + tolBound(tmin) && h.m_T < tmax - tolBound(tmax) &&
-        h.m_Cos >= kGrazingCos)
+    if (minB > kEdgeMargin && h.m_T > tmin + tolBound(tmin) && h.m_T < tmax - tolBound(tmax) && h.m_Cos >= kGrazingCos)
         return Verdict::Hit;
     return Verdict::EitherWay;
 }
@@ -149,8 +146,7 @@ inline Verdict classify(const PlaneHit &h, Real tmin, Real tmax)
 // whose sum is zero (unused, or only on zero-area triangles) gets (0,0,0).
 // lengthOfSum (optional) receives |sum| and sumOfLengths the sum of the face normals'
 // lengths, to tell a clear answer from one where the faces cancel.
-inline std::vector<vec3> smoothNormals(const std::vector<vec3> &verts,
-                                       const std::vector<unsigned int> &tris,
+inline std::vector<vec3> smoothNormals(const std::vector<vec3> &verts, const std::vector<unsigned int> &tris,
                                        std::vector<Real> *lengthOfSum = nullptr,
                                        std::vector<Real> *sumOfLengths = nullptr)
 {
@@ -182,8 +178,7 @@ inline std::vector<vec3> smoothNormals(const std::vector<vec3> &verts,
 
 // The plain (unweighted) average of the unit face normals: what a student who
 // normalises each face normal before summing gets. Used only to word a hint.
-inline std::vector<vec3> plainAverageNormals(const std::vector<vec3> &verts,
-                                             const std::vector<unsigned int> &tris)
+inline std::vector<vec3> plainAverageNormals(const std::vector<vec3> &verts, const std::vector<unsigned int> &tris)
 {
     std::vector<LVec> sum(verts.size());
     for (size_t i = 0; i + 2 < tris.size(); i += 3) {
@@ -231,7 +226,8 @@ private:
     uint64_t m_State;
 };
 
-template <class T> void shuffle(std::vector<T> &items, Rng &rng)
+template <class T>
+void shuffle(std::vector<T> &items, Rng &rng)
 {
     for (size_t i = items.size(); i > 1; i--)
         std::swap(items[i - 1], items[rng.below(i)]);

@@ -8,11 +8,9 @@
 
 #include "Messages.h"
 
-namespace hidden
-{
+namespace hidden {
 
-namespace
-{
+namespace {
 
 using oracle::PlaneHit;
 using oracle::Verdict;
@@ -38,8 +36,7 @@ std::string text(const Value &v) { return written(v, feedback::lang()); }
 
 // One failure per check: the heading, the first few wrong answers, and how many of how
 // many were wrong.
-void reportWrong(const Diagnosis &heading, const std::vector<std::string> &reports, Kind tally, int wrong,
-                 size_t total)
+void reportWrong(const Diagnosis &heading, const std::vector<std::string> &reports, Kind tally, int wrong, size_t total)
 {
     if (wrong > 0)
         ADD_FAILURE() << text(heading) << join(reports, "\n")
@@ -71,7 +68,7 @@ constexpr int kMaxTimeouts = 3;
 
 struct TimeoutBook
 {
-    std::string m_Test;                      // the test the count below belongs to
+    std::string m_Test; // the test the count below belongs to
     bool m_TimedOutInTest = false;
     std::map<std::string, int> m_PerFunction; // timeouts of each function so far
 };
@@ -122,7 +119,8 @@ bool guarded(const char *function, const std::string &what, const std::function<
     return false;
 }
 
-template <class T> bool sizeOk(const char *function, const std::vector<T> &got, size_t want, const std::string &what)
+template <class T>
+bool sizeOk(const char *function, const std::vector<T> &got, size_t want, const std::string &what)
 {
     if (got.size() == want)
         return true;
@@ -171,7 +169,10 @@ TriangleAt atOf(const TriInfo &t) { return {refOf(t), t.m_Plane.m_T}; }
 
 vec3 hitPoint(const Ray &r, Real t) { return r.m_Origin + t * r.m_Direction; }
 
-Real posTol(const Ray &r, Real t) { return 1e-5 * std::max<Real>(1, len(r.m_Origin) + std::fabs(t) * len(r.m_Direction)); }
+Real posTol(const Ray &r, Real t)
+{
+    return 1e-5 * std::max<Real>(1, len(r.m_Origin) + std::fabs(t) * len(r.m_Direction));
+}
 
 // The complete record of a hit on triangle t.
 TriangleHit hitOn(const TriInfo &t, const Ray &r)
@@ -318,7 +319,6 @@ Diagnosis judgeNotNearest(Diagnosis d, const std::vector<TriInfo> &info, const T
 
 } // namespace
 
-
 // ---------------------------------------------------------------------------
 
 std::string text(const Diagnosis &d) { return messageText(d, feedback::lang()); }
@@ -326,28 +326,26 @@ std::string text(const Diagnosis &d) { return messageText(d, feedback::lang()); 
 bool runMeshHit(const std::vector<TriangleSpec> &mesh, const std::vector<RayQuery> &queries,
                 std::vector<HitAnswer> &answers, const std::string &what)
 {
-    return guarded("TriangleMesh::hit", what,
-                   [&] { answers = ProbeClient().meshHit(mesh, queries); }) &&
+    return guarded("TriangleMesh::hit", what, [&] { answers = ProbeClient().meshHit(mesh, queries); }) &&
            sizeOk("TriangleMesh::hit", answers, queries.size(), what);
 }
 
 bool runShadowHit(const std::vector<TriangleSpec> &mesh, const std::vector<RayQuery> &queries,
                   std::vector<bool> &answers, const std::string &what)
 {
-    return guarded("TriangleMesh::shadowHit", what,
-                   [&] { answers = ProbeClient().meshShadowHit(mesh, queries); }) &&
+    return guarded("TriangleMesh::shadowHit", what, [&] { answers = ProbeClient().meshShadowHit(mesh, queries); }) &&
            sizeOk("TriangleMesh::shadowHit", answers, queries.size(), what);
 }
 
-bool runTriangleHit(const TriangleSpec &triangle, const std::vector<RayQuery> &queries,
-                    std::vector<HitAnswer> &answers, const std::string &what)
+bool runTriangleHit(const TriangleSpec &triangle, const std::vector<RayQuery> &queries, std::vector<HitAnswer> &answers,
+                    const std::string &what)
 {
     return guarded("Triangle::hit", what, [&] { answers = ProbeClient().triangleHit(triangle, queries); }) &&
            sizeOk("Triangle::hit", answers, queries.size(), what);
 }
 
-bool runSmoothNormals(const std::vector<vec3> &verts, const std::vector<unsigned int> &tris,
-                      std::vector<vec3> &normals, const std::string &what)
+bool runSmoothNormals(const std::vector<vec3> &verts, const std::vector<unsigned int> &tris, std::vector<vec3> &normals,
+                      const std::string &what)
 {
     return guarded("MeshLoader::computeSmoothNormals", what,
                    [&] { normals = ProbeClient().smoothNormals(verts, tris); }) &&
@@ -574,8 +572,7 @@ int checkShadowHits(const std::vector<TriangleSpec> &mesh, const std::vector<Ray
 // ---------------------------------------------------------------------------
 // computeSmoothNormals
 
-namespace
-{
+namespace {
 
 // The triangles that use vertex v, and the first few of them as the messages quote them.
 std::vector<size_t> usersOf(const std::vector<unsigned int> &tris, size_t v, VertexUsers &quoted)
@@ -692,8 +689,7 @@ int checkNormals(const std::vector<vec3> &verts, const std::vector<unsigned int>
 // ---------------------------------------------------------------------------
 // Triangle::hit
 
-namespace
-{
+namespace {
 
 vec3 combine(const vec3 n[3], const Real w[3])
 {

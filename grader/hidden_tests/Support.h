@@ -26,8 +26,7 @@
 #include "Oracle.h"
 #include "probe/ProbeClient.h"
 
-namespace hidden
-{
+namespace hidden {
 
 constexpr Real kInf = 1e30; // "no upper bound" (what the framework's renderer passes is similar)
 constexpr Real kNormalTol = 1e-4;
@@ -45,10 +44,10 @@ bool runMeshHit(const std::vector<TriangleSpec> &mesh, const std::vector<RayQuer
                 std::vector<HitAnswer> &answers, const std::string &what);
 bool runShadowHit(const std::vector<TriangleSpec> &mesh, const std::vector<RayQuery> &queries,
                   std::vector<bool> &answers, const std::string &what);
-bool runTriangleHit(const TriangleSpec &triangle, const std::vector<RayQuery> &queries,
-                    std::vector<HitAnswer> &answers, const std::string &what);
-bool runSmoothNormals(const std::vector<vec3> &verts, const std::vector<unsigned int> &tris,
-                      std::vector<vec3> &normals, const std::string &what);
+bool runTriangleHit(const TriangleSpec &triangle, const std::vector<RayQuery> &queries, std::vector<HitAnswer> &answers,
+                    const std::string &what);
+bool runSmoothNormals(const std::vector<vec3> &verts, const std::vector<unsigned int> &tris, std::vector<vec3> &normals,
+                      const std::string &what);
 
 // ---------------------------------------------------------------------------
 // Building the input.
@@ -101,7 +100,7 @@ Acceptable oracleAcceptable(const std::vector<TriangleSpec> &mesh, const RayQuer
 // Correct when the answer is acceptable; otherwise what was expected, what came back,
 // and the mistake it looks like.
 Diagnosis judgeMeshHit(const std::vector<TriangleSpec> &mesh, const RayQuery &q, const HitAnswer &got,
-                         const Acceptable &want);
+                       const Acceptable &want);
 
 // Runs every query of one mesh, judges each answer, and records one failure per mesh
 // that quotes the first few wrong answers (at most `maxReported`) and how many were
@@ -125,8 +124,8 @@ Diagnosis judgeShadowHit(const std::vector<TriangleSpec> &mesh, const RayQuery &
 // wants[i]: 1 must be blocked, 0 must not, -1 either. why[i] (optional) says why in
 // the student's language.
 int checkShadowHits(const std::vector<TriangleSpec> &mesh, const std::vector<RayQuery> &queries,
-                    const std::vector<int> &wants, const std::vector<std::string> &why,
-                    const std::string &what, int maxReported = 3);
+                    const std::vector<int> &wants, const std::vector<std::string> &why, const std::string &what,
+                    int maxReported = 3);
 
 // ---------------------------------------------------------------------------
 // Judging computeSmoothNormals.
@@ -154,9 +153,8 @@ Diagnosis judgeVertexNormal(const std::vector<vec3> &verts, const std::vector<un
 // oracle when empty) and records one failure quoting the first wrong vertices with a
 // hint. The oracle also checks a hand-worked expectation (a mistake there is the
 // grader's, and says so).
-int checkNormals(const std::vector<vec3> &verts, const std::vector<unsigned int> &tris,
-                 const std::vector<vec3> &got, const std::vector<vec3> &expected, const std::string &what,
-                 int maxReported = 3);
+int checkNormals(const std::vector<vec3> &verts, const std::vector<unsigned int> &tris, const std::vector<vec3> &got,
+                 const std::vector<vec3> &expected, const std::string &what, int maxReported = 3);
 
 // ---------------------------------------------------------------------------
 // Judging Triangle::hit's interpolation.

@@ -21,8 +21,7 @@
 
 using namespace hidden;
 
-namespace
-{
+namespace {
 
 const int kMaterial = 7;
 
@@ -81,8 +80,7 @@ TriangleSpec tiltedTriangle()
     return t;
 }
 
-std::vector<RayQuery> raysToBary(const TriangleSpec &t, const std::vector<std::vector<Real>> &bary,
-                                 const vec3 &offset)
+std::vector<RayQuery> raysToBary(const TriangleSpec &t, const std::vector<std::vector<Real>> &bary, const vec3 &offset)
 {
     std::vector<RayQuery> q;
     for (const auto &w : bary)
@@ -90,7 +88,7 @@ std::vector<RayQuery> raysToBary(const TriangleSpec &t, const std::vector<std::v
     return q;
 }
 
-const std::vector<std::vector<Real>> kInside{{0.6, 0.3, 0.1}, {0.1, 0.6, 0.3}, {0.3, 0.1, 0.6}, {0.5, 0.25, 0.25},
+const std::vector<std::vector<Real>> kInside{{0.6, 0.3, 0.1}, {0.1, 0.6, 0.3}, {0.3, 0.1, 0.6},  {0.5, 0.25, 0.25},
                                              {0.2, 0.2, 0.6}, {0.7, 0.1, 0.2}, {0.15, 0.45, 0.4}};
 
 } // namespace
@@ -118,20 +116,22 @@ TEST(hidden_interpolation, weights_follow_the_vertices_in_any_order_and_orientat
         const TriangleSpec t = rotated(axisTriangle(), shift);
         checkTriangleHits(t, raysToBary(t, kInside, vec3(0.1, -0.2, 1)),
                           say("the axis triangle with its vertices listed from vertex " + std::to_string(shift) +
-                              " on (normals and texcoords moved with them)",
+                                  " on (normals and texcoords moved with them)",
                               "軸の三角形の頂点を頂点 " + std::to_string(shift) +
-                              " から並べ直したもの (法線とテクスチャ座標も頂点と一緒に移動)"));
+                                  " から並べ直したもの (法線とテクスチャ座標も頂点と一緒に移動)"));
     }
     const TriangleSpec tilted = tiltedTriangle();
     const vec3 n = oracle::unitFaceNormal(tilted.m_Vertices[0], tilted.m_Vertices[1], tilted.m_Vertices[2]);
     checkTriangleHits(tilted, raysToBary(tilted, kInside, 1.5 * n + vec3(0.2, 0.1, -0.1)),
-                      say("a tilted triangle with smooth-shading vertex normals", "スムースシェーディング用の頂点法線を持つ傾いた三角形"));
+                      say("a tilted triangle with smooth-shading vertex normals",
+                          "スムースシェーディング用の頂点法線を持つ傾いた三角形"));
     for (int shift : {1, 2}) {
         const TriangleSpec t = rotated(tilted, shift);
-        checkTriangleHits(t, raysToBary(t, kInside, -2.0 * n),
-                          say("the same tilted triangle with its vertices listed from vertex " + std::to_string(shift) +
-                              " on, seen from behind",
-                              "同じ傾いた三角形の頂点を頂点 " + std::to_string(shift) + " から並べ直し、裏から見たもの"));
+        checkTriangleHits(
+            t, raysToBary(t, kInside, -2.0 * n),
+            say("the same tilted triangle with its vertices listed from vertex " + std::to_string(shift) +
+                    " on, seen from behind",
+                "同じ傾いた三角形の頂点を頂点 " + std::to_string(shift) + " から並べ直し、裏から見たもの"));
     }
 }
 
@@ -141,12 +141,11 @@ TEST(hidden_interpolation, weights_follow_the_vertices_in_any_order_and_orientat
 TEST(hidden_interpolation, interpolated_normal_is_normalised)
 {
     const TriangleSpec axis = axisTriangle();
-    checkTriangleHits(axis,
-                      raysToBary(axis, {{1.0 / 3, 1.0 / 3, 1.0 / 3}, {0.45, 0.45, 0.1}, {0.1, 0.45, 0.45}},
-                                 vec3(0, 0, 2)),
-                      say("the axis triangle at its centroid and near the middles of two edges (the weighted sum of "
-                          "the vertex normals there is much shorter than 1)",
-                          "軸の三角形の重心と 2 つの辺の中点付近 (そこでは頂点法線の加重和の長さが 1 よりずっと短い)"));
+    checkTriangleHits(
+        axis, raysToBary(axis, {{1.0 / 3, 1.0 / 3, 1.0 / 3}, {0.45, 0.45, 0.1}, {0.1, 0.45, 0.45}}, vec3(0, 0, 2)),
+        say("the axis triangle at its centroid and near the middles of two edges (the weighted sum of "
+            "the vertex normals there is much shorter than 1)",
+            "軸の三角形の重心と 2 つの辺の中点付近 (そこでは頂点法線の加重和の長さが 1 よりずっと短い)"));
     TriangleSpec close = axis;
     close.m_Normals[0] = oracle::normalized(vec3(0.1, 0, 1));
     close.m_Normals[1] = oracle::normalized(vec3(0, 0.12, 1));
@@ -163,11 +162,12 @@ TEST(hidden_interpolation, interpolated_normal_is_normalised)
 TEST(hidden_interpolation, texcoords_are_interpolated_with_the_same_weights)
 {
     TriangleSpec t = TriangleSpec::flat(vec3(-1, -1, -2), vec3(2, -1, -2), vec3(-1, 2, -2), kMaterial);
-    checkTriangleHits(t, raysToBary(t, kInside, vec3(0.3, 0.2, 2)),
-                      say("a flat triangle in z = -2 with the default texcoords (0,0), (1,0), (0,1): the texcoord at "
-                          "weights (alpha, beta, gamma) is (beta, gamma)",
-                          "z = -2 の平らな三角形、テクスチャ座標は既定の (0,0), (1,0), (0,1): 重み (alpha, beta, gamma) "
-                          "の点のテクスチャ座標は (beta, gamma)"));
+    checkTriangleHits(
+        t, raysToBary(t, kInside, vec3(0.3, 0.2, 2)),
+        say("a flat triangle in z = -2 with the default texcoords (0,0), (1,0), (0,1): the texcoord at "
+            "weights (alpha, beta, gamma) is (beta, gamma)",
+            "z = -2 の平らな三角形、テクスチャ座標は既定の (0,0), (1,0), (0,1): 重み (alpha, beta, gamma) "
+            "の点のテクスチャ座標は (beta, gamma)"));
     t.m_Texcoords[0] = vec2(0.25, 0.75);
     t.m_Texcoords[1] = vec2(0.6, 0.1);
     t.m_Texcoords[2] = vec2(3, -2); // texcoords may lie outside [0, 1] (repeating textures)
@@ -187,8 +187,8 @@ TEST(hidden_interpolation, at_a_vertex_its_own_values_on_an_edge_only_its_two)
         {0.5 - e, 0.5 - e, 2 * e}, {2 * e, 0.5 - e, 0.5 - e}, {0.5 - e, 2 * e, 0.5 - e}, {0.8, 0.2 - 2 * e, 2 * e}};
     for (const TriangleSpec &t : {axisTriangle(), tiltedTriangle()}) {
         const vec3 n = oracle::unitFaceNormal(t.m_Vertices[0], t.m_Vertices[1], t.m_Vertices[2]);
-        const std::string which =
-            t.m_Vertices[1] == vec3(1, 0, 0) ? say("the axis triangle", "軸の三角形") : say("the tilted triangle", "傾いた三角形");
+        const std::string which = t.m_Vertices[1] == vec3(1, 0, 0) ? say("the axis triangle", "軸の三角形")
+                                                                   : say("the tilted triangle", "傾いた三角形");
         checkTriangleHits(t, raysToBary(t, nearVertices, n + vec3(0.1, 0.2, 0)),
                           say(which + ", rays 1e-4 from each of its three vertices (the result must be that vertex's "
                                       "normal and texcoord)",
@@ -217,12 +217,14 @@ TEST(hidden_interpolation, from_behind_the_same_normal_and_texcoord)
 // (tmin, tmax) still miss, and a direction that is not of unit length changes nothing.
 TEST(hidden_interpolation, flat_triangles_keep_their_face_normal_t_and_hit_point)
 {
-    const std::vector<std::vector<Real>> outside{{-0.05, 0.5, 0.55}, {0.6, -0.1, 0.5}, {0.5, 0.6, -0.1}, {1.2, -0.1, -0.1}};
+    const std::vector<std::vector<Real>> outside{
+        {-0.05, 0.5, 0.55}, {0.6, -0.1, 0.5}, {0.5, 0.6, -0.1}, {1.2, -0.1, -0.1}};
     for (bool clockwise : {false, true}) {
         for (const vec3 &shift : {vec3(0), vec3(3, -2, 1)}) {
             const vec3 a = vec3(-0.6, -0.4, 0.3) + shift, b = vec3(0.9, -0.2, -0.5) + shift,
                        c = vec3(0.1, 1.1, 0.2) + shift;
-            TriangleSpec t = clockwise ? TriangleSpec::flat(a, c, b, kMaterial) : TriangleSpec::flat(a, b, c, kMaterial);
+            TriangleSpec t =
+                clockwise ? TriangleSpec::flat(a, c, b, kMaterial) : TriangleSpec::flat(a, b, c, kMaterial);
             // One texcoord everywhere: this test is about the normal, t and the hit point.
             t.m_Texcoords[1] = t.m_Texcoords[2] = t.m_Texcoords[0] = vec2(0.3, 0.6);
             const vec3 n = t.m_Normals[0];
@@ -242,11 +244,11 @@ TEST(hidden_interpolation, flat_triangles_keep_their_face_normal_t_and_hit_point
                 q.m_Tmax = 0.5; // and beyond tmax
                 queries.push_back(q);
             }
-            checkTriangleHits(t, queries,
-                              say(std::string(clockwise ? "a clockwise" : "a counter-clockwise") +
-                                      " flat triangle (its face normal at all three vertices)",
-                                  std::string(clockwise ? "時計回りの" : "反時計回りの") +
-                                      "平らな三角形 (3 頂点とも面の法線)"));
+            checkTriangleHits(
+                t, queries,
+                say(std::string(clockwise ? "a clockwise" : "a counter-clockwise") +
+                        " flat triangle (its face normal at all three vertices)",
+                    std::string(clockwise ? "時計回りの" : "反時計回りの") + "平らな三角形 (3 頂点とも面の法線)"));
         }
     }
 }

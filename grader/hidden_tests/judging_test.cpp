@@ -37,7 +37,8 @@ HitAnswer recordOf(Real z, int id)
     return a;
 }
 
-template <class T> T valueOf(const Diagnosis &d, const std::string &name)
+template <class T>
+T valueOf(const Diagnosis &d, const std::string &name)
 {
     const Value *v = d.value(name);
     EXPECT_NE(v, nullptr) << "no value " << name;

@@ -24,8 +24,7 @@
 
 using namespace hidden;
 
-namespace
-{
+namespace {
 
 std::vector<TriangleSpec> inOrder(const std::vector<TriangleSpec> &tris, const std::vector<int> &order)
 {
@@ -53,8 +52,8 @@ TEST(hidden_mesh_hit, nearest_of_many_overlapping_any_order)
     const int kLayers = 40;
     std::vector<TriangleSpec> layers;
     for (int i = 0; i < kLayers; i++)
-        layers.push_back(slab(0, 0, 1, -1 - 0.25 * i, rng.uniform(-0.05, 0.05), rng.uniform(-0.05, 0.05),
-                              rng.below(2) == 1, i));
+        layers.push_back(
+            slab(0, 0, 1, -1 - 0.25 * i, rng.uniform(-0.05, 0.05), rng.uniform(-0.05, 0.05), rng.below(2) == 1, i));
 
     std::vector<RayQuery> queries;
     std::vector<Acceptable> wants;
@@ -103,16 +102,18 @@ TEST(hidden_mesh_hit, nearest_of_many_overlapping_any_order)
         oracle::Rng shuffler(1000 + seed);
         oracle::shuffle(order, shuffler);
         orders.push_back(order);
-        orderNames.push_back(say("shuffled (seed " + std::to_string(seed) + ")",
-                                 "シャッフル (シード " + std::to_string(seed) + ")"));
+        orderNames.push_back(
+            say("shuffled (seed " + std::to_string(seed) + ")", "シャッフル (シード " + std::to_string(seed) + ")"));
     }
     for (size_t o = 0; o < orders.size(); o++) {
         const std::vector<TriangleSpec> mesh = inOrder(layers, orders[o]);
         checkMeshHits(mesh, queries, wants,
                       say("40 overlapping tilted triangles stacked along z (triangle i near z = -1 - 0.25 i, "
-                          "some facing up, some down), listed " + orderNames[o] + ": ids " + idList(mesh),
+                          "some facing up, some down), listed " +
+                              orderNames[o] + ": ids " + idList(mesh),
                           "z 方向に重なった 40 枚の傾いた三角形 (三角形 i は z = -1 - 0.25 i 付近、上向きと下向きが"
-                          "混在)、並び順は" + orderNames[o] + ": id " + idList(mesh)),
+                          "混在)、並び順は" +
+                              orderNames[o] + ": id " + idList(mesh)),
                       2);
     }
 }
@@ -150,11 +151,13 @@ TEST(hidden_mesh_hit, record_is_of_the_nearest_when_it_is_first_middle_or_last)
             const std::vector<Acceptable> wants(queries.size(), hitOf({target}));
             checkMeshHits(mesh, queries, wants,
                           say("9 tilted triangles stacked along the ray, triangle k-1 at t = k (k = 1..9), the "
-                              "nearest allowed one (id " + std::to_string(target) + ") at position " +
-                              std::to_string(pos) + " of m_Triangles; ids in list order: " + idList(mesh),
+                              "nearest allowed one (id " +
+                                  std::to_string(target) + ") at position " + std::to_string(pos) +
+                                  " of m_Triangles; ids in list order: " + idList(mesh),
                               "レイに沿って重なった 9 枚の傾いた三角形 (三角形 k-1 が t = k、k = 1..9)、有効な中で"
-                              "一番手前の三角形 (id " + std::to_string(target) + ") は m_Triangles の " +
-                              std::to_string(pos) + " 番目。並び順の id: " + idList(mesh)));
+                              "一番手前の三角形 (id " +
+                                  std::to_string(target) + ") は m_Triangles の " + std::to_string(pos) +
+                                  " 番目。並び順の id: " + idList(mesh)));
         }
     }
 }
@@ -170,8 +173,8 @@ TEST(hidden_mesh_hit, hits_the_right_one_of_many_and_misses_where_nothing_is)
     std::vector<TriangleSpec> tris;
     for (int i = 0; i < 3; i++)
         for (int j = 0; j < 3; j++)
-            tris.push_back(meshTri(vec3(i + 0.1, j + 0.1, -3), vec3(i + 0.9, j + 0.1, -3), vec3(i + 0.1, j + 0.9, -3),
-                                   3 * i + j));
+            tris.push_back(
+                meshTri(vec3(i + 0.1, j + 0.1, -3), vec3(i + 0.9, j + 0.1, -3), vec3(i + 0.1, j + 0.9, -3), 3 * i + j));
     for (int i = 0; i < 3; i++)
         for (int j = 0; j < 3; j++)
             tris.push_back(meshTri(vec3(i + 0.9, j + 0.9, -5), vec3(i + 0.1, j + 0.9, -5), vec3(i + 0.9, j + 0.1, -5),
@@ -217,9 +220,11 @@ TEST(hidden_mesh_hit, hits_the_right_one_of_many_and_misses_where_nothing_is)
     wants.push_back(hitOf({5}));
     checkMeshHits(mesh, queries, wants,
                   say("18 small triangles side by side in two planes (z = -3: ids 0..8, z = -5: ids 9..17), "
-                      "shuffled: ids in list order " + idList(mesh, 18),
+                      "shuffled: ids in list order " +
+                          idList(mesh, 18),
                       "2 つの平面に並んだ 18 枚の小さな三角形 (z = -3 に id 0..8、z = -5 に id 9..17)、"
-                      "シャッフル済み: 並び順の id " + idList(mesh, 18)));
+                      "シャッフル済み: 並び順の id " +
+                          idList(mesh, 18)));
 }
 
 // Ties: two triangles hit at the same t. Either one's record is right, but it must be
@@ -240,9 +245,11 @@ TEST(hidden_mesh_hit, ties_at_equal_t_give_one_consistent_record)
                                             query(vec3(0, 0, 0), vec3(0.1, 0.2, -1))};
         checkMeshHits(mesh, queries, std::vector<Acceptable>(queries.size(), hitOf({0, 1})),
                       say("two copies of the triangle (-1,-1,-2), (3,-1,-2), (-1,3,-2), id 0 counter-clockwise "
-                          "(normal +z) and id 1 clockwise (normal -z), ids in list order " + idList(mesh),
+                          "(normal +z) and id 1 clockwise (normal -z), ids in list order " +
+                              idList(mesh),
                           "三角形 (-1,-1,-2), (3,-1,-2), (-1,3,-2) の 2 つのコピー (id 0 は反時計回りで法線 +z、"
-                          "id 1 は時計回りで法線 -z)、並び順の id " + idList(mesh)));
+                          "id 1 は時計回りで法線 -z)、並び順の id " +
+                              idList(mesh)));
     }
 
     const TriangleSpec flat = slab(0.25, 0.25, 1, -2, 0, 0, false, 2);
@@ -254,26 +261,30 @@ TEST(hidden_mesh_hit, ties_at_equal_t_give_one_consistent_record)
         const std::vector<Acceptable> wants{hitOf({2, 3}), hitOf({2, 3}), hitOf({3}), hitOf({2})};
         checkMeshHits(mesh, queries, wants,
                       say("a horizontal triangle (id 2, z = -2) and a tilted one (id 3, z = -2 + 0.5 (x - 0.25)) "
-                          "crossing along the line x = 0.25, z = -2; ids in list order " + idList(mesh),
+                          "crossing along the line x = 0.25, z = -2; ids in list order " +
+                              idList(mesh),
                           "水平な三角形 (id 2、z = -2) と傾いた三角形 (id 3、z = -2 + 0.5 (x - 0.25)) が直線 "
-                          "x = 0.25, z = -2 で交わる。並び順の id " + idList(mesh)));
+                          "x = 0.25, z = -2 で交わる。並び順の id " +
+                              idList(mesh)));
     }
 
     const TriangleSpec t4 = slab(0.25, 0.25, 1, -2, 0, 0, true, 4);
     const TriangleSpec t5 = slab(0.25, 0.25, 1, -2, 0.5, 0, false, 5);
     const TriangleSpec t6 = slab(0.25, 0.25, 1, -2, 0, -0.5, true, 6);
     const TriangleSpec t7 = slab(0.25, 0.25, 1, -1, 0, 0, false, 7);
-    for (const std::vector<TriangleSpec> &mesh : {std::vector<TriangleSpec>{t4, t5, t6, t7},
-                                                  std::vector<TriangleSpec>{t7, t6, t5, t4},
-                                                  std::vector<TriangleSpec>{t5, t7, t4, t6}}) {
+    for (const std::vector<TriangleSpec> &mesh :
+         {std::vector<TriangleSpec>{t4, t5, t6, t7}, std::vector<TriangleSpec>{t7, t6, t5, t4},
+          std::vector<TriangleSpec>{t5, t7, t4, t6}}) {
         const std::vector<RayQuery> queries{query(vec3(0.25, 0.25, 0), kDown, 0),
                                             query(vec3(0.25, 0.25, 0), kDown, 1.5)};
         const std::vector<Acceptable> wants{hitOf({7}), hitOf({4, 5, 6})};
         checkMeshHits(mesh, queries, wants,
                       say("three triangles through (0.25, 0.25, -2) with different tilts (ids 4, 5, 6) behind a "
-                          "triangle at z = -1 (id 7); ids in list order " + idList(mesh),
+                          "triangle at z = -1 (id 7); ids in list order " +
+                              idList(mesh),
                           "(0.25, 0.25, -2) を通る傾きの違う 3 枚の三角形 (id 4, 5, 6) と、その手前 z = -1 の"
-                          "三角形 (id 7)。並び順の id " + idList(mesh)));
+                          "三角形 (id 7)。並び順の id " +
+                              idList(mesh)));
     }
 }
 
@@ -292,15 +303,15 @@ TEST(hidden_mesh_hit, tmin_and_tmax_exactly_at_a_hit_are_excluded)
         Acceptable m_Want;
     };
     const Case cases[] = {
-        {kDown, 1, 3, hitOf({2})},        // t = 1 == tmin and t = 3 == tmax excluded
-        {kDown, 2, kInf, hitOf({3})},     // t = 2 == tmin excluded
-        {kDown, 1, kInf, hitOf({2})},     // t = 1 == tmin excluded
-        {kDown, 0, 3, hitOf({1})},        // nearest is inside anyway
-        {kDown, 1, 2, noHit()},           // both ends exactly at hits
+        {kDown, 1, 3, hitOf({2})},    // t = 1 == tmin and t = 3 == tmax excluded
+        {kDown, 2, kInf, hitOf({3})}, // t = 2 == tmin excluded
+        {kDown, 1, kInf, hitOf({2})}, // t = 1 == tmin excluded
+        {kDown, 0, 3, hitOf({1})},    // nearest is inside anyway
+        {kDown, 1, 2, noHit()},       // both ends exactly at hits
         {kDown, 2, 3, noHit()},
-        {kDown, 0, 1, noHit()},           // t = 1 == tmax
-        {kDown, 3, kInf, noHit()},        // t = 3 == tmin
-        {vec3(0, 0, -0.5), 2, 6, hitOf({2})},   // t = 2, 4, 6
+        {kDown, 0, 1, noHit()},               // t = 1 == tmax
+        {kDown, 3, kInf, noHit()},            // t = 3 == tmin
+        {vec3(0, 0, -0.5), 2, 6, hitOf({2})}, // t = 2, 4, 6
         {vec3(0, 0, -0.5), 4, kInf, hitOf({3})},
         {vec3(0, 0, -0.5), 2, 4, noHit()},
         {vec3(0, 0, -2), 0.5, 1.5, hitOf({2})}, // t = 0.5, 1, 1.5
@@ -343,22 +354,23 @@ TEST(hidden_mesh_hit, hits_just_inside_tmin_or_tmax_count)
             queries.push_back(query(o, dir, tmin, tmax));
             wants.push_back(want);
         };
-        add(t1 * (1 - d), kInf, hitOf({1}));           // just after tmin
+        add(t1 * (1 - d), kInf, hitOf({1})); // just after tmin
         add(t2 * (1 - d), kInf, hitOf({2}));
-        add(0, t1 * (1 + d), hitOf({1}));              // just before tmax
-        add(t2 * (1 - d), t2 * (1 + d), hitOf({2}));   // both at once
-        add(t1 * (1 + d), kInf, hitOf({2}));           // just before tmin: the next one
-        add(0, t1 * (1 - d), noHit());                 // just after tmax: none
+        add(0, t1 * (1 + d), hitOf({1}));            // just before tmax
+        add(t2 * (1 - d), t2 * (1 + d), hitOf({2})); // both at once
+        add(t1 * (1 + d), kInf, hitOf({2}));         // just before tmin: the next one
+        add(0, t1 * (1 - d), noHit());               // just after tmax: none
     }
-    checkMeshHits(mesh, queries, wants,
-                  say("three horizontal triangles at z = -3, -1, -2 (ids 3, 1, 2, in this list order), the ray from "
-                      "(0.25, 0.25, 0) going down with directions of length 1, 100 and 0.01; tmin or tmax 1e-4 t "
-                      "before or after a hit. Do not shrink (tmin, tmax) by an epsilon of your own: the caller's "
-                      "tmin already keeps a surface from hitting itself",
-                      "z = -3, -1, -2 の 3 枚の水平な三角形 (この並び順で id 3, 1, 2)。(0.25, 0.25, 0) から下向きで"
-                      "長さ 1、100、0.01 の方向のレイ。tmin や tmax を交点の 1e-4 t 手前や後ろに置く。(tmin, tmax) を"
-                      "自分の epsilon で狭めないこと: 面が自分自身に当たらないようにするのは、呼び出し側の tmin の役目です"),
-                  4);
+    checkMeshHits(
+        mesh, queries, wants,
+        say("three horizontal triangles at z = -3, -1, -2 (ids 3, 1, 2, in this list order), the ray from "
+            "(0.25, 0.25, 0) going down with directions of length 1, 100 and 0.01; tmin or tmax 1e-4 t "
+            "before or after a hit. Do not shrink (tmin, tmax) by an epsilon of your own: the caller's "
+            "tmin already keeps a surface from hitting itself",
+            "z = -3, -1, -2 の 3 枚の水平な三角形 (この並び順で id 3, 1, 2)。(0.25, 0.25, 0) から下向きで"
+            "長さ 1、100、0.01 の方向のレイ。tmin や tmax を交点の 1e-4 t 手前や後ろに置く。(tmin, tmax) を"
+            "自分の epsilon で狭めないこと: 面が自分自身に当たらないようにするのは、呼び出し側の tmin の役目です"),
+        4);
 }
 
 // Back faces count: a triangle is hit from either side (no culling). id 0 at z = -1 faces down, id 1
@@ -372,18 +384,19 @@ TEST(hidden_mesh_hit, back_facing_triangles_are_hit)
     for (const std::vector<TriangleSpec> &mesh :
          {std::vector<TriangleSpec>{b0, f1, b2}, std::vector<TriangleSpec>{b2, f1, b0}}) {
         const std::vector<RayQuery> queries{
-            query(vec3(0.25, 0.25, 0), kDown),         query(vec3(0, 0.5, 0), vec3(0.05, -0.05, -1)),
-            query(vec3(0.25, 0.25, -5), kUp),          query(vec3(0.5, 0, -5), vec3(-0.05, 0.05, 1)),
-            query(vec3(0.25, 0.25, -1.5), kDown),      // starts between: id 1 seen from its front
-            query(vec3(0.25, 0.25, -2.5), kUp),        // starts between: id 1 seen from its back
+            query(vec3(0.25, 0.25, 0), kDown),    query(vec3(0, 0.5, 0), vec3(0.05, -0.05, -1)),
+            query(vec3(0.25, 0.25, -5), kUp),     query(vec3(0.5, 0, -5), vec3(-0.05, 0.05, 1)),
+            query(vec3(0.25, 0.25, -1.5), kDown), // starts between: id 1 seen from its front
+            query(vec3(0.25, 0.25, -2.5), kUp),   // starts between: id 1 seen from its back
         };
         const std::vector<Acceptable> wants{hitOf({0}), hitOf({0}), hitOf({2}), hitOf({2}), hitOf({1}), hitOf({1})};
         checkMeshHits(mesh, queries, wants,
                       say("three stacked triangles: id 0 at z = -1 facing down, id 1 at z = -2 facing up, id 2 at "
-                          "z = -3 facing up; ids in list order " + idList(mesh) +
-                          " (a triangle is hit from both sides)",
+                          "z = -3 facing up; ids in list order " +
+                              idList(mesh) + " (a triangle is hit from both sides)",
                           "重なった 3 枚の三角形: z = -1 の下向き id 0、z = -2 の上向き id 1、z = -3 の上向き id 2。"
-                          "並び順の id " + idList(mesh) + " (三角形は裏からでも交差する)"));
+                          "並び順の id " +
+                              idList(mesh) + " (三角形は裏からでも交差する)"));
     }
     // Alone: a triangle seen only from behind.
     const std::vector<TriangleSpec> alone{b0};
@@ -438,20 +451,24 @@ TEST(hidden_mesh_hit, ray_starting_on_a_surface_with_tmin_1e6_skips_that_surface
             wantsAlone.push_back(noHit());
         }
     }
-    for (const std::vector<TriangleSpec> &mesh : {std::vector<TriangleSpec>{S, front, back},
-                                                  std::vector<TriangleSpec>{front, back, S}}) {
+    for (const std::vector<TriangleSpec> &mesh :
+         {std::vector<TriangleSpec>{S, front, back}, std::vector<TriangleSpec>{front, back, S}}) {
         checkMeshHits(mesh, queries, wants,
                       say("rays with tmin = 1e-6 starting on the tilted triangle 3 " + str(S) +
-                          ", with large parallel triangles 0.5 in front of it (id 4) and 0.7 behind it (id 5); ids "
-                          "in list order " + idList(mesh),
-                          "傾いた三角形 3 " + str(S) + " 上から出る tmin = 1e-6 のレイ。その 0.5 手前 (id 4) と 0.7 "
-                          "奥 (id 5) に平行な大きな三角形がある。並び順の id " + idList(mesh)));
+                              ", with large parallel triangles 0.5 in front of it (id 4) and 0.7 behind it (id 5); ids "
+                              "in list order " +
+                              idList(mesh),
+                          "傾いた三角形 3 " + str(S) +
+                              " 上から出る tmin = 1e-6 のレイ。その 0.5 手前 (id 4) と 0.7 "
+                              "奥 (id 5) に平行な大きな三角形がある。並び順の id " +
+                              idList(mesh)));
     }
     checkMeshHits({S}, queries, wantsAlone,
                   say("rays with tmin = 1e-6 starting on the only triangle (id 3) " + str(S) +
-                      ": the ray must not hit its own starting surface",
-                      "ただ 1 つの三角形 (id 3) " + str(S) + " 上から出る tmin = 1e-6 のレイ: 出発した面自身に"
-                      "交差してはいけない"));
+                          ": the ray must not hit its own starting surface",
+                      "ただ 1 つの三角形 (id 3) " + str(S) +
+                          " 上から出る tmin = 1e-6 のレイ: 出発した面自身に"
+                          "交差してはいけない"));
 }
 
 // Triangles without area never hit (and must not put NaN into a record):
@@ -508,9 +525,11 @@ TEST(hidden_mesh_hit, huge_triangles_of_size_1e6)
          {std::vector<TriangleSpec>{h, v, s}, std::vector<TriangleSpec>{s, v, h}}) {
         checkMeshHits(mesh, queries, wants,
                       say("two huge triangles (id 0 in the plane z = -5 and id 1 in the plane x = 7, corners at "
-                          "+-1e6 and 2e6) and an ordinary one (id 2 at z = -2); ids in list order " + idList(mesh),
+                          "+-1e6 and 2e6) and an ordinary one (id 2 at z = -2); ids in list order " +
+                              idList(mesh),
                           "2 枚の巨大な三角形 (平面 z = -5 の id 0 と平面 x = 7 の id 1、頂点の座標は +-1e6 や 2e6) と"
-                          "普通の三角形 (z = -2 の id 2)。並び順の id " + idList(mesh)));
+                          "普通の三角形 (z = -2 の id 2)。並び順の id " +
+                              idList(mesh)));
     }
 }
 
@@ -530,25 +549,29 @@ TEST(hidden_mesh_hit, tiny_triangles_of_size_1e_minus_4)
     const vec3 centroid1(e / 3, e / 3, e / 3);
     const vec3 o1(1, 1, 1);
     const std::vector<RayQuery> queries{
-        query(o, centroid0),                                     // id 0 at t = 1
-        query(o, c + vec3(0.2 * e, 0.2 * e, 0)),                 // inside id 0 near its corner
-        query(o, c + vec3(0.45 * e, 0.45 * e, 0)),               // inside id 0 near its long edge
-        query(o, c + vec3(0.7 * e, 0.7 * e, 0)),                 // beyond the long edge: id 2
-        query(o, c + vec3(-0.3 * e, 0.3 * e, 0)),                // left of it: id 2
-        query(o, c + vec3(0.3 * e, -0.4 * e, 0)),                // below it: id 2
-        query(o1, centroid1 - o1),                               // id 1 at t = 1
-        query(o1, centroid1 + vec3(0.4 * e, -0.4 * e, 0) - o1),  // past id 1 (outside its edge): id 2
-        query(vec3(0, 0, -1), vec3(e / 4, e / 5, 1)),            // from below into id 1
+        query(o, centroid0),                                    // id 0 at t = 1
+        query(o, c + vec3(0.2 * e, 0.2 * e, 0)),                // inside id 0 near its corner
+        query(o, c + vec3(0.45 * e, 0.45 * e, 0)),              // inside id 0 near its long edge
+        query(o, c + vec3(0.7 * e, 0.7 * e, 0)),                // beyond the long edge: id 2
+        query(o, c + vec3(-0.3 * e, 0.3 * e, 0)),               // left of it: id 2
+        query(o, c + vec3(0.3 * e, -0.4 * e, 0)),               // below it: id 2
+        query(o1, centroid1 - o1),                              // id 1 at t = 1
+        query(o1, centroid1 + vec3(0.4 * e, -0.4 * e, 0) - o1), // past id 1 (outside its edge): id 2
+        query(vec3(0, 0, -1), vec3(e / 4, e / 5, 1)),           // from below into id 1
     };
     const std::vector<Acceptable> wants{hitOf({0}), hitOf({0}), hitOf({0}), hitOf({2}), hitOf({2}),
                                         hitOf({2}), hitOf({1}), hitOf({2}), hitOf({1})};
     for (const std::vector<TriangleSpec> &mesh :
          {std::vector<TriangleSpec>{t0, t1, big}, std::vector<TriangleSpec>{big, t1, t0}}) {
         checkMeshHits(mesh, queries, wants,
-                      say("two tiny triangles with edges of 1e-4 (id 0 at " + str(c) + ", id 1 near the origin) and "
-                          "a large one (id 2) at z = -2; ids in list order " + idList(mesh),
-                          "辺の長さ 1e-4 の小さな三角形 2 つ (" + str(c) + " の id 0 と原点付近の id 1) と z = -2 の"
-                          "大きな三角形 (id 2)。並び順の id " + idList(mesh)));
+                      say("two tiny triangles with edges of 1e-4 (id 0 at " + str(c) +
+                              ", id 1 near the origin) and "
+                              "a large one (id 2) at z = -2; ids in list order " +
+                              idList(mesh),
+                          "辺の長さ 1e-4 の小さな三角形 2 つ (" + str(c) +
+                              " の id 0 と原点付近の id 1) と z = -2 の"
+                              "大きな三角形 (id 2)。並び順の id " +
+                              idList(mesh)));
     }
 }
 
@@ -571,13 +594,13 @@ TEST(hidden_mesh_hit, direction_not_of_unit_length_t_is_the_ray_parameter)
     const std::vector<TriangleSpec> mesh{horizontalTri(-2, 2), horizontalTri(-3, 3), horizontalTri(-1, 1)};
     const vec3 o(0.25, 0.25, 0);
     const std::vector<RayQuery> queries{
-        query(o, vec3(0, 0, -0.01)),             // t = 100: id 1
-        query(o, vec3(0, 0, -0.01), 150),        // id 2 at t = 200
-        query(o, vec3(0, 0, -4)),                // t = 0.25: id 1
-        query(o, vec3(0, 0, -4), 0.3, 0.6),      // id 2 at t = 0.5
-        query(o, vec3(0, 0, -4), 0.6, 0.7),      // nothing between 0.6 and 0.7
-        query(o, vec3(0.3, -0.2, -2.5)),         // oblique, |d| > 1: id 1 at t = 0.4
-        query(o, vec3(0.3, -0.2, -2.5), 0.5),    // id 2 at t = 0.8
+        query(o, vec3(0, 0, -0.01)),          // t = 100: id 1
+        query(o, vec3(0, 0, -0.01), 150),     // id 2 at t = 200
+        query(o, vec3(0, 0, -4)),             // t = 0.25: id 1
+        query(o, vec3(0, 0, -4), 0.3, 0.6),   // id 2 at t = 0.5
+        query(o, vec3(0, 0, -4), 0.6, 0.7),   // nothing between 0.6 and 0.7
+        query(o, vec3(0.3, -0.2, -2.5)),      // oblique, |d| > 1: id 1 at t = 0.4
+        query(o, vec3(0.3, -0.2, -2.5), 0.5), // id 2 at t = 0.8
     };
     const std::vector<Acceptable> wants{hitOf({1}), hitOf({2}), hitOf({1}), hitOf({2}),
                                         noHit(),    hitOf({1}), hitOf({2})};
@@ -595,12 +618,20 @@ TEST(hidden_mesh_hit, successive_queries_do_not_influence_each_other)
     const std::vector<TriangleSpec> mesh{horizontalTri(-3, 3), horizontalTri(-1, 1), horizontalTri(-2, 2)};
     const vec3 o(0.25, 0.25, 0);
     const std::vector<RayQuery> queries{
-        query(o, kDown),           query(vec3(5, 5, 0), kDown),   query(o, kDown, 1.5),
-        query(o, kDown, 0, 0.5),   query(o, kDown),               query(o, kDown, 2.5),
-        query(o, kUp),             query(vec3(0.25, 0.25, -9), kUp), query(o, kDown, 0, 1.5),
-        query(vec3(5, 5, 0), kDown), query(o, kDown, 1.5, 2.5),   query(o, kDown),
+        query(o, kDown),
+        query(vec3(5, 5, 0), kDown),
+        query(o, kDown, 1.5),
+        query(o, kDown, 0, 0.5),
+        query(o, kDown),
+        query(o, kDown, 2.5),
+        query(o, kUp),
+        query(vec3(0.25, 0.25, -9), kUp),
+        query(o, kDown, 0, 1.5),
+        query(vec3(5, 5, 0), kDown),
+        query(o, kDown, 1.5, 2.5),
+        query(o, kDown),
     };
-    const std::vector<Acceptable> wants{hitOf({1}), noHit(), hitOf({2}), noHit(),    hitOf({1}), hitOf({3}),
+    const std::vector<Acceptable> wants{hitOf({1}), noHit(),    hitOf({2}), noHit(), hitOf({1}), hitOf({3}),
                                         noHit(),    hitOf({3}), hitOf({1}), noHit(), hitOf({2}), hitOf({1})};
     checkMeshHits(mesh, queries, wants,
                   say("three horizontal triangles at z = -3, -1, -2 (ids 3, 1, 2 in this list order) and twelve "
@@ -626,8 +657,8 @@ TEST(hidden_mesh_hit, random_soup_of_200_triangles_and_2000_rays_matches_the_ora
         const Real area2 = glm::length(glm::cross(e1, e2));
         if (area2 < 0.2 * glm::length(e1) * glm::length(e2)) // no slivers
             continue;
-        mesh.push_back(meshTri(c - (e1 + e2) / 3.0, c + e1 - (e1 + e2) / 3.0, c + e2 - (e1 + e2) / 3.0,
-                               int(mesh.size())));
+        mesh.push_back(
+            meshTri(c - (e1 + e2) / 3.0, c + e1 - (e1 + e2) / 3.0, c + e2 - (e1 + e2) / 3.0, int(mesh.size())));
     }
     std::vector<RayQuery> queries;
     std::vector<Acceptable> wants;

@@ -16,8 +16,7 @@
 
 using namespace hidden;
 
-namespace
-{
+namespace {
 
 const Real kEps = 1e-6;
 const vec3 kP(0.25, 0.25, 0);
@@ -56,8 +55,8 @@ TEST(hidden_mesh_shadowHit, blocker_anywhere_in_a_long_list_is_found)
     std::vector<TriangleSpec> others;
     for (int i = 0; i < 10; i++) {
         others.push_back(slab(3 + i, 2.5, 0.4, -2, 0.05, 0, i % 2 == 0, 10 + i)); // beside: x >= 1.8
-        others.push_back(horizontalTri(-5 - i, 20 + i, i % 2 == 1));               // beyond: t >= 1.25
-        others.push_back(horizontalTri(1 + i, 30 + i, i % 2 == 0));                // behind: t <= -0.25
+        others.push_back(horizontalTri(-5 - i, 20 + i, i % 2 == 1));              // beyond: t >= 1.25
+        others.push_back(horizontalTri(1 + i, 30 + i, i % 2 == 0));               // behind: t <= -0.25
     }
     const TriangleSpec blocker = horizontalTri(-2, 0);
     const std::vector<RayQuery> queries = shadowRays();
@@ -65,10 +64,10 @@ TEST(hidden_mesh_shadowHit, blocker_anywhere_in_a_long_list_is_found)
         const std::vector<TriangleSpec> mesh = with(others, blocker, pos);
         checkShadowHits(mesh, queries, std::vector<int>(queries.size(), 1), {},
                         say("31 triangles: 30 that do not block (beside the ray, beyond the light, behind the point) "
-                            "and the blocker (id 0, at z = -2, t = 0.5) at position " + std::to_string(pos) +
-                            " of m_Triangles",
+                            "and the blocker (id 0, at z = -2, t = 0.5) at position " +
+                                std::to_string(pos) + " of m_Triangles",
                             "31 枚の三角形: 遮らない 30 枚 (レイの横、光源の向こう、点の後ろ) と、m_Triangles の " +
-                            std::to_string(pos) + " 番目にある遮蔽物 (id 0、z = -2、t = 0.5)"));
+                                std::to_string(pos) + " 番目にある遮蔽物 (id 0、z = -2、t = 0.5)"));
     }
     // Alternating blocked and unblocked queries on the same mesh.
     std::vector<RayQuery> mixed;
@@ -85,9 +84,9 @@ TEST(hidden_mesh_shadowHit, blocker_anywhere_in_a_long_list_is_found)
     checkShadowHits(with(others, blocker, 15), mixed, wants, {},
                     say("the same 31 triangles, shadow rays in turn from before and from beyond the blocker",
                         "同じ 31 枚の三角形に、遮蔽物の手前からと向こうからのシャドウレイを交互に問い合わせる"));
-    checkShadowHits(others, queries, std::vector<int>(queries.size(), 0), {},
-                    say("the 30 triangles that do not block, without the blocker",
-                        "遮蔽物を除いた、遮らない 30 枚の三角形だけ"));
+    checkShadowHits(
+        others, queries, std::vector<int>(queries.size(), 0), {},
+        say("the 30 triangles that do not block, without the blocker", "遮蔽物を除いた、遮らない 30 枚の三角形だけ"));
 }
 
 // shadowHit looks no farther than tmax (the light): triangles beyond it cast no
@@ -97,8 +96,12 @@ TEST(hidden_mesh_shadowHit, blocker_anywhere_in_a_long_list_is_found)
 TEST(hidden_mesh_shadowHit, triangles_beyond_the_light_cast_no_shadow)
 {
     const std::vector<TriangleSpec> beyond{
-        horizontalTri(-5, 1), horizontalTri(-6, 2, true), horizontalTri(-8, 3), horizontalTri(-40, 4, true),
-        slab(0.25, 0.25, 1, -4.5, 0.1, 0.2, false, 5), slab(0.25, 0.25, 1, -7, -0.2, 0.1, true, 6),
+        horizontalTri(-5, 1),
+        horizontalTri(-6, 2, true),
+        horizontalTri(-8, 3),
+        horizontalTri(-40, 4, true),
+        slab(0.25, 0.25, 1, -4.5, 0.1, 0.2, false, 5),
+        slab(0.25, 0.25, 1, -7, -0.2, 0.1, true, 6),
     };
     std::vector<RayQuery> queries;
     std::vector<int> wants;
@@ -132,11 +135,11 @@ TEST(hidden_mesh_shadowHit, blockers_exactly_at_tmin_or_tmax_do_not_count)
 {
     const std::vector<TriangleSpec> mesh{horizontalTri(-4, 4), horizontalTri(-1, 1, true)};
     const std::vector<RayQuery> queries{
-        query(kP, kToLight, 0.25, 1),    // t = 0.25 == tmin, t = 1 == tmax
-        query(kP, kToLight, kEps, 1),    // t = 0.25 blocks
-        query(kP, kToLight, 0.25, 1.5),  // t = 1 blocks
-        query(kP, kToLight, kEps, 0.25), // t = 0.25 == tmax
-        query(kP, kToLight, 1, 2),       // t = 1 == tmin
+        query(kP, kToLight, 0.25, 1),      // t = 0.25 == tmin, t = 1 == tmax
+        query(kP, kToLight, kEps, 1),      // t = 0.25 blocks
+        query(kP, kToLight, 0.25, 1.5),    // t = 1 blocks
+        query(kP, kToLight, kEps, 0.25),   // t = 0.25 == tmax
+        query(kP, kToLight, 1, 2),         // t = 1 == tmin
         query(kP, vec3(0, 0, -2), 0.5, 2), // t = 0.5 and 2: both exactly at the bounds
         query(kP, vec3(0, 0, -2), 0.5, 2.5),
     };
@@ -178,14 +181,15 @@ TEST(hidden_mesh_shadowHit, blockers_just_inside_tmin_or_tmax_count)
             say("the blocker is at t = " + num(t0) + ", inside (" + num(before) + ", " + num(after) + ")",
                 "遮蔽物は t = " + num(t0) + " にあり、(" + num(before) + ", " + num(after) + ") の内側です"),
         };
-        checkShadowHits({horizontalTri(z, 0)}, queries, {1, 1, 1, 0, 0}, why,
-                        say("one blocker at z = " + num(z) + " (t = " + num(t0) + "), with tmin or tmax 1e-4 t = " +
-                                num(d * t0) + " before or after it. Do not shrink (tmin, tmax) by an epsilon of your "
-                                "own: the caller's tmin already keeps a surface from shadowing itself",
-                            "z = " + num(z) + " (t = " + num(t0) + ") に遮蔽物 1 枚。tmin や tmax をその 1e-4 t = " +
-                                num(d * t0) + " 手前や後ろに置く。(tmin, tmax) を自分の epsilon で狭めないこと: "
-                                "面が自分を影にしないようにするのは、呼び出し側の tmin の役目です"),
-                        5);
+        checkShadowHits(
+            {horizontalTri(z, 0)}, queries, {1, 1, 1, 0, 0}, why,
+            say("one blocker at z = " + num(z) + " (t = " + num(t0) + "), with tmin or tmax 1e-4 t = " + num(d * t0) +
+                    " before or after it. Do not shrink (tmin, tmax) by an epsilon of your "
+                    "own: the caller's tmin already keeps a surface from shadowing itself",
+                "z = " + num(z) + " (t = " + num(t0) + ") に遮蔽物 1 枚。tmin や tmax をその 1e-4 t = " + num(d * t0) +
+                    " 手前や後ろに置く。(tmin, tmax) を自分の epsilon で狭めないこと: "
+                    "面が自分を影にしないようにするのは、呼び出し側の tmin の役目です"),
+            5);
     }
 }
 
@@ -242,9 +246,10 @@ TEST(hidden_mesh_shadowHit, a_surface_does_not_shadow_its_own_point)
     }
     checkShadowHits({S}, rays, std::vector<int>(rays.size(), 0), {},
                     say("shadow rays with tmin = 1e-6 from points of the only triangle, the tilted " + str(S) +
-                        ", to lights on both of its sides",
-                        "ただ 1 つの傾いた三角形 " + str(S) + " 上の点から、その両側にある光源へ向かう tmin = 1e-6 "
-                        "のシャドウレイ"));
+                            ", to lights on both of its sides",
+                        "ただ 1 つの傾いた三角形 " + str(S) +
+                            " 上の点から、その両側にある光源へ向かう tmin = 1e-6 "
+                            "のシャドウレイ"));
     const vec3 centre = (s0 + s1 + s2) / 3.0;
     const auto copy = [&](Real offset, int id) {
         const auto grow = [&](const vec3 &v) { return centre + 6.0 * (v - centre) + offset * n; };
@@ -283,8 +288,9 @@ TEST(hidden_mesh_shadowHit, degenerate_triangles_cast_no_shadow)
         meshTri(vec3(0.25, 0.25, -0.2), vec3(0.25, 0.25, -0.4), vec3(0.25, 0.25, -0.6), 3),
     };
     const std::vector<RayQuery> queries{query(kP, kToLight, kEps, 1), shadowRay(vec3(0.5, 0.5, 0), vec3(0.5, 0.5, -4))};
-    checkShadowHits(degenerate, queries, {0, 0}, {},
-                    say("four zero-area triangles lying on the shadow rays", "シャドウレイ上にある面積 0 の三角形 4 つ"));
+    checkShadowHits(
+        degenerate, queries, {0, 0}, {},
+        say("four zero-area triangles lying on the shadow rays", "シャドウレイ上にある面積 0 の三角形 4 つ"));
     checkShadowHits(with(degenerate, horizontalTri(-3, 4), 2), queries, {1, 1}, {},
                     say("the four zero-area triangles and a real blocker at z = -3 (id 4)",
                         "面積 0 の三角形 4 つと z = -3 の本物の遮蔽物 (id 4)"));
@@ -295,8 +301,7 @@ TEST(hidden_mesh_shadowHit, huge_and_tiny_blockers)
 {
     const TriangleSpec huge = meshTri(vec3(-1e6, -1e6, -2), vec3(2e6, -1e6, -2), vec3(-1e6, 2e6, -2), 0);
     const std::vector<RayQuery> far{
-        query(kP, kToLight, kEps, 1),
-        shadowRay(vec3(4e5, -2e5, 10), vec3(4e5 + 3, -2e5 - 1, -20)),
+        query(kP, kToLight, kEps, 1), shadowRay(vec3(4e5, -2e5, 10), vec3(4e5 + 3, -2e5 - 1, -20)),
         shadowRay(vec3(1e5, 1e5, -1), vec3(1e5, 1e5, -1.5)), // stops before the plane z = -2
     };
     checkShadowHits({huge}, far, {1, 1, 0}, {},
@@ -307,11 +312,11 @@ TEST(hidden_mesh_shadowHit, huge_and_tiny_blockers)
     const vec3 c(0.3, 0.2, -1);
     const TriangleSpec tiny = meshTri(c, c + vec3(e, 0, 0), c + vec3(0, e, 0), 1);
     const std::vector<RayQuery> rays{
-        shadowRay(vec3(0, 0, 0), (c + vec3(e / 3, e / 3, 0)) * 2.0),     // through its centroid
-        shadowRay(vec3(0, 0, 0), (c + vec3(0.2 * e, 0.6 * e, 0)) * 2.0), // inside, near an edge
-        shadowRay(vec3(0, 0, 0), (c + vec3(0.7 * e, 0.7 * e, 0)) * 2.0), // beside it
+        shadowRay(vec3(0, 0, 0), (c + vec3(e / 3, e / 3, 0)) * 2.0),      // through its centroid
+        shadowRay(vec3(0, 0, 0), (c + vec3(0.2 * e, 0.6 * e, 0)) * 2.0),  // inside, near an edge
+        shadowRay(vec3(0, 0, 0), (c + vec3(0.7 * e, 0.7 * e, 0)) * 2.0),  // beside it
         shadowRay(vec3(0, 0, 0), (c + vec3(-0.4 * e, 0.2 * e, 0)) * 2.0), // beside it
-        shadowRay(vec3(0, 0, 0), (c + vec3(e / 3, e / 3, 0)) * 0.9),     // the light is before it
+        shadowRay(vec3(0, 0, 0), (c + vec3(e / 3, e / 3, 0)) * 0.9),      // the light is before it
     };
     checkShadowHits({tiny}, rays, {1, 1, 0, 0, 0}, {},
                     say("one tiny blocker with edges of 1e-4 at " + str(c) + ", shadow rays from the origin",
@@ -366,9 +371,10 @@ TEST(hidden_mesh_shadowHit, random_soup_of_200_triangles_and_2000_shadow_rays_ma
     ASSERT_GT(free, 400) << "grader self-check: the random scene should give many unblocked rays";
     checkShadowHits(mesh, queries, wants, {},
                     say("a random soup of 200 triangles in the box [-1, 1]^3 (seed 13572468) and 2,000 random shadow "
-                        "rays (" + std::to_string(blocked) + " blocked, " + std::to_string(free) + " not)",
+                        "rays (" +
+                            std::to_string(blocked) + " blocked, " + std::to_string(free) + " not)",
                         "箱 [-1, 1]^3 の中のランダムな 200 枚の三角形 (シード 13572468) と 2,000 本のランダムな"
-                        "シャドウレイ (遮られるもの " + std::to_string(blocked) + " 本、遮られないもの " +
-                        std::to_string(free) + " 本)"),
+                        "シャドウレイ (遮られるもの " +
+                            std::to_string(blocked) + " 本、遮られないもの " + std::to_string(free) + " 本)"),
                     4);
 }

@@ -183,9 +183,7 @@ TEST(Messages, EveryValueIsWrittenIn)
             const std::string text = messageText(d, lang);
             const std::set<std::string> names = namesIn(patternOf(kind, lang));
             for (const std::string &name : names) {
-                const std::string value = name == "parts" ? "<part>"
-                                          : name == "head" ? "<expected>"
-                                                           : "<" + name + ">";
+                const std::string value = name == "parts" ? "<part>" : name == "head" ? "<expected>" : "<" + name + ">";
                 EXPECT_NE(text.find(value), std::string::npos)
                     << "kind " << int(kind) << " (" << langCode(lang) << "): no " << value << " in " << text;
             }
@@ -256,5 +254,6 @@ TEST(Messages, SentencesStartWithACapitalInEnglish)
     const Diagnosis d = Diagnosis(Kind::NoArea).with("triangle", TriangleRef{2, 0});
     EXPECT_EQ(messageText(d, Lang::En), "Triangle 2 (m_Triangles[0]) has no area or is parallel to the ray: it can "
                                         "never be hit.");
-    EXPECT_EQ(messageText(d, Lang::Ja), "三角形 2 (m_Triangles[0]) は面積が 0 か、レイと平行なので、交差することはありません。");
+    EXPECT_EQ(messageText(d, Lang::Ja),
+              "三角形 2 (m_Triangles[0]) は面積が 0 か、レイと平行なので、交差することはありません。");
 }

@@ -26,8 +26,7 @@
 
 using namespace hidden;
 
-namespace
-{
+namespace {
 
 const Real kPi = 3.14159265358979323846;
 
@@ -52,11 +51,10 @@ Mesh icosahedron()
 {
     const Real p = (1 + std::sqrt(5.0)) / 2;
     Mesh m;
-    m.m_Verts = {{-1, p, 0}, {1, p, 0}, {-1, -p, 0}, {1, -p, 0}, {0, -1, p}, {0, 1, p},
-                 {0, -1, -p}, {0, 1, -p}, {p, 0, -1}, {p, 0, 1}, {-p, 0, -1}, {-p, 0, 1}};
-    m.m_Tris = {0, 11, 5, 0, 5, 1,  0, 1, 7,   0, 7, 10, 0, 10, 11, 1, 5, 9, 5, 11, 4,
-                11, 10, 2, 10, 7, 6, 7, 1, 8,  3, 9, 4,  3, 4, 2,   3, 2, 6,  3, 6, 8, 3, 8, 9,
-                4, 9, 5,  2, 4, 11, 6, 2, 10, 8, 6, 7,  9, 8, 1};
+    m.m_Verts = {{-1, p, 0},  {1, p, 0},  {-1, -p, 0}, {1, -p, 0}, {0, -1, p},  {0, 1, p},
+                 {0, -1, -p}, {0, 1, -p}, {p, 0, -1},  {p, 0, 1},  {-p, 0, -1}, {-p, 0, 1}};
+    m.m_Tris = {0, 11, 5, 0, 5, 1, 0, 1, 7, 0, 7, 10, 0, 10, 11, 1, 5, 9, 5, 11, 4,  11, 10, 2,  10, 7, 6, 7, 1, 8,
+                3, 9,  4, 3, 4, 2, 3, 2, 6, 3, 6, 8,  3, 8,  9,  4, 9, 5, 2, 4,  11, 6,  2,  10, 8,  6, 7, 9, 8, 1};
     orientOutward(m, vec3(0));
     return m;
 }
@@ -107,8 +105,8 @@ Mesh uvSphere(const vec3 &centre, Real r, unsigned segments, unsigned rings)
         const Real theta = kPi * i / rings;
         for (unsigned j = 0; j < segments; j++) {
             const Real phi = 2 * kPi * j / segments;
-            m.m_Verts.push_back(centre + r * vec3(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi),
-                                                  std::cos(theta)));
+            m.m_Verts.push_back(
+                centre + r * vec3(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), std::cos(theta)));
         }
     }
     m.m_Verts.push_back(centre - vec3(0, 0, r)); // south pole
@@ -388,11 +386,13 @@ TEST(hidden_smooth_normals, vertex_shared_by_12_triangles_in_a_fan)
     const std::vector<vec3> plain = oracle::plainAverageNormals(fans.m_Verts, fans.m_Tris);
     const std::vector<vec3> exact = oracle::smoothNormals(fans.m_Verts, fans.m_Tris);
     ASSERT_GT(glm::length(plain[0] - exact[0]), 0.01) << "grader self-check: the fan should tell the weightings apart";
-    ASSERT_GT(glm::length(plain[13] - exact[13]), 0.01) << "grader self-check: the fan should tell the weightings apart";
-    expectNormals(fans, {},
-                  say("two irregular fans of 12 triangles each, around vertex 0 and vertex 13, their faces listed in "
-                      "a shuffled order",
-                      "頂点 0 と頂点 13 を囲む、それぞれ 12 個の三角形からなる不規則な扇形 2 つ (面の並びはシャッフル)"));
+    ASSERT_GT(glm::length(plain[13] - exact[13]), 0.01)
+        << "grader self-check: the fan should tell the weightings apart";
+    expectNormals(
+        fans, {},
+        say("two irregular fans of 12 triangles each, around vertex 0 and vertex 13, their faces listed in "
+            "a shuffled order",
+            "頂点 0 と頂点 13 を囲む、それぞれ 12 個の三角形からなる不規則な扇形 2 つ (面の並びはシャッフル)"));
 }
 
 // Closed, convex, symmetric meshes: every vertex normal points straight away from the
@@ -457,14 +457,16 @@ TEST(hidden_smooth_normals, closed_spheres_match_the_analytic_normals)
                                 " ですが、中心から外へ向かう方向は " + str(analytic[v]) + " です");
         }
         if (bad > 0)
-            ADD_FAILURE() << say("MeshLoader::computeSmoothNormals on " + what + ": on a sphere every vertex normal "
-                                 "should be a unit vector pointing away from the centre (within " + num(maxDegrees) +
-                                 " degrees); " + std::to_string(bad) + " of " + std::to_string(got.size()) +
-                                 " are not. For example " + first + ".",
-                                 "MeshLoader::computeSmoothNormals: " + what + "。球では各頂点の法線は中心から外を"
-                                 "向く単位ベクトルのはずです (誤差 " + num(maxDegrees) + " 度以内)。" +
-                                 std::to_string(got.size()) + " 個のうち " + std::to_string(bad) +
-                                 " 個が違います。例: " + first + "。");
+            ADD_FAILURE() << say("MeshLoader::computeSmoothNormals on " + what +
+                                     ": on a sphere every vertex normal "
+                                     "should be a unit vector pointing away from the centre (within " +
+                                     num(maxDegrees) + " degrees); " + std::to_string(bad) + " of " +
+                                     std::to_string(got.size()) + " are not. For example " + first + ".",
+                                 "MeshLoader::computeSmoothNormals: " + what +
+                                     "。球では各頂点の法線は中心から外を"
+                                     "向く単位ベクトルのはずです (誤差 " +
+                                     num(maxDegrees) + " 度以内)。" + std::to_string(got.size()) + " 個のうち " +
+                                     std::to_string(bad) + " 個が違います。例: " + first + "。");
         checkNormals(m.m_Verts, m.m_Tris, got, {}, what);
     }
 }
@@ -486,7 +488,8 @@ TEST(hidden_smooth_normals, triangle_i_is_tris_3i_to_3i_plus_2)
                       "平面 z = 0 の三角形 0 = (3,4,5) と平面 x = 0 の三角形 1 = (0,1,2)"));
     m.m_Tris = {4, 5, 3, 1, 2, 0};
     expectNormals(m, byHand,
-                  say("the same two triangles written (4,5,3) and (1,2,0)", "同じ 2 つの三角形を (4,5,3) と (1,2,0) と書いたもの"));
+                  say("the same two triangles written (4,5,3) and (1,2,0)",
+                      "同じ 2 つの三角形を (4,5,3) と (1,2,0) と書いたもの"));
 
     oracle::Rng rng(31415);
     const Mesh octa = octahedron();

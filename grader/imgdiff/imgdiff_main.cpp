@@ -18,30 +18,29 @@ constexpr int kUsageError = 4; // like a file error: no comparison was made
 
 void printHelp()
 {
-    std::printf(
-        "Usage: imgdiff [options] REF TEST\n"
-        "Compares image TEST with the reference REF, the way OpenImageIO's idiff does.\n"
-        "A pixel's difference is its largest channel difference, 8-bit values read as value/255.\n"
-        "\n"
-        "  -fail A              a pixel fails when it differs by more than A (default 1e-06)\n"
-        "  -failpercent P       FAILURE when more than P%% of the pixels fail (default 0)\n"
-        "  -hardfail B          FAILURE when any pixel differs by more than B (default inf)\n"
-        "  -warn A              a pixel warns when it differs by more than A (default 1e-06)\n"
-        "  -warnpercent P       WARNING when more than P%% of the pixels warn (default 0)\n"
-        "  -hardwarn B          WARNING when any pixel differs by more than B (default inf)\n"
-        "  -tolerate-neighbours N\n"
-        "                       forgive a failing pixel when its colour in TEST appears in REF\n"
-        "                       within N pixels, its colour in REF appears in TEST within N\n"
-        "                       pixels, and it lies on a thin line of failing pixels (a\n"
-        "                       silhouette drawn one pixel off). Default 0: plain idiff.\n"
-        "  -maxforgiven P       forgive at most P%% of the pixels (default 2)\n"
-        "  -o FILE              write a difference heat map to FILE (PNG): black = equal,\n"
-        "                       then blue, yellow, red as the difference grows; grey = forgiven\n"
-        "  -q                   quiet: print only the verdict\n"
-        "  -h, --help           print this help\n"
-        "\n"
-        "Exit status: 0 PASS, 1 WARNING, 2 FAILURE, 3 the sizes differ,\n"
-        "             4 a file could not be read or written, or the command line is wrong.\n");
+    std::printf("Usage: imgdiff [options] REF TEST\n"
+                "Compares image TEST with the reference REF, the way OpenImageIO's idiff does.\n"
+                "A pixel's difference is its largest channel difference, 8-bit values read as value/255.\n"
+                "\n"
+                "  -fail A              a pixel fails when it differs by more than A (default 1e-06)\n"
+                "  -failpercent P       FAILURE when more than P%% of the pixels fail (default 0)\n"
+                "  -hardfail B          FAILURE when any pixel differs by more than B (default inf)\n"
+                "  -warn A              a pixel warns when it differs by more than A (default 1e-06)\n"
+                "  -warnpercent P       WARNING when more than P%% of the pixels warn (default 0)\n"
+                "  -hardwarn B          WARNING when any pixel differs by more than B (default inf)\n"
+                "  -tolerate-neighbours N\n"
+                "                       forgive a failing pixel when its colour in TEST appears in REF\n"
+                "                       within N pixels, its colour in REF appears in TEST within N\n"
+                "                       pixels, and it lies on a thin line of failing pixels (a\n"
+                "                       silhouette drawn one pixel off). Default 0: plain idiff.\n"
+                "  -maxforgiven P       forgive at most P%% of the pixels (default 2)\n"
+                "  -o FILE              write a difference heat map to FILE (PNG): black = equal,\n"
+                "                       then blue, yellow, red as the difference grows; grey = forgiven\n"
+                "  -q                   quiet: print only the verdict\n"
+                "  -h, --help           print this help\n"
+                "\n"
+                "Exit status: 0 PASS, 1 WARNING, 2 FAILURE, 3 the sizes differ,\n"
+                "             4 a file could not be read or written, or the command line is wrong.\n");
 }
 
 bool parseNonNegative(const char *text, double &value)
@@ -82,9 +81,12 @@ bool parseCommandLine(int argc, char **argv, CommandLine &cl)
         double *target;
     };
     DiffOptions &o = cl.m_Options;
-    const NumberFlag numberFlags[] = {{"fail", &o.m_Fail},       {"failpercent", &o.m_FailPercent},
-                                      {"hardfail", &o.m_HardFail}, {"warn", &o.m_Warn},
-                                      {"warnpercent", &o.m_WarnPercent}, {"hardwarn", &o.m_HardWarn},
+    const NumberFlag numberFlags[] = {{"fail", &o.m_Fail},
+                                      {"failpercent", &o.m_FailPercent},
+                                      {"hardfail", &o.m_HardFail},
+                                      {"warn", &o.m_Warn},
+                                      {"warnpercent", &o.m_WarnPercent},
+                                      {"hardwarn", &o.m_HardWarn},
                                       {"maxforgiven", &o.m_MaxForgivenPercent}};
     for (int i = 1; i < argc; i++) {
         const std::string arg = argv[i];
@@ -150,8 +152,7 @@ void printReport(const CommandLine &cl, const DiffResult &r)
         std::printf("  Peak SNR = %g\n", 20.0 * std::log10(1.0 / r.m_RmsError));
     else
         std::printf("  Peak SNR = inf\n");
-    std::printf("  Max error  = %g @ (%d, %d, %s)\n", r.m_MaxError, r.m_MaxX, r.m_MaxY,
-                channelName(r.m_MaxChannel));
+    std::printf("  Max error  = %g @ (%d, %d, %s)\n", r.m_MaxError, r.m_MaxX, r.m_MaxY, channelName(r.m_MaxChannel));
     std::printf("  %ld pixels (%.3g%%) over %g\n", r.m_FailingPixels, r.m_FailingPercent, o.m_Fail);
     std::printf("  %ld pixels (%.3g%%) over %g\n", r.m_WarningPixels, warnPercent, o.m_Warn);
     if (o.m_TolerateNeighbours > 0)

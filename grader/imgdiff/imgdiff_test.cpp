@@ -156,7 +156,7 @@ DiffOptions withNeighbours(int n)
 // A fresh, empty directory for one test.
 class TempDir
 {
-  public:
+public:
     TempDir()
     {
         const auto *info = ::testing::UnitTest::GetInstance()->current_test_info();
@@ -169,7 +169,7 @@ class TempDir
     std::string path(const std::string &name) const { return (m_Path / name).string(); }
     size_t fileCount() const { return size_t(std::distance(fs::directory_iterator(m_Path), fs::directory_iterator())); }
 
-  private:
+private:
     fs::path m_Path;
 };
 
@@ -410,8 +410,7 @@ struct CircleCase
 void PrintTo(const CircleCase &c, std::ostream *os) { *os << c.name; }
 
 class CircleSilhouette : public ::testing::TestWithParam<CircleCase>
-{
-};
+{};
 
 TEST_P(CircleSilhouette, PassesWithOneNeighbour)
 {
@@ -438,9 +437,9 @@ TEST_P(CircleSilhouette, PassesWithOneNeighbour)
 INSTANTIATE_TEST_SUITE_P(SilhouetteShifts, CircleSilhouette,
                          ::testing::Values(CircleCase{"right", 1, 0, 0}, CircleCase{"down", 0, 1, 0},
                                            CircleCase{"left", -1, 0, 0}, CircleCase{"diagonal", 1, 1, 0},
-                                           CircleCase{"antidiagonal", -1, 1, 0},
-                                           CircleCase{"half right", 0.5, 0, 0}, CircleCase{"grown", 0, 0, 1},
-                                           CircleCase{"shrunk", 0, 0, -1}, CircleCase{"grown half", 0, 0, 0.5}),
+                                           CircleCase{"antidiagonal", -1, 1, 0}, CircleCase{"half right", 0.5, 0, 0},
+                                           CircleCase{"grown", 0, 0, 1}, CircleCase{"shrunk", 0, 0, -1},
+                                           CircleCase{"grown half", 0, 0, 0.5}),
                          [](const ::testing::TestParamInfo<CircleCase> &info) {
                              std::string name = info.param.name;
                              std::replace(name.begin(), name.end(), ' ', '_');
@@ -771,9 +770,9 @@ TEST(HeatMap, ColourRamp)
 {
     EXPECT_TRUE(heatMapColour(0) == kBlack);
     EXPECT_TRUE(heatMapColour(1) == (Rgb8{255, 0, 0}));
-    EXPECT_TRUE(heatMapColour(1.0 / 9) == (Rgb8{0, 0, 255}));  // sqrt = 1/3
+    EXPECT_TRUE(heatMapColour(1.0 / 9) == (Rgb8{0, 0, 255}));   // sqrt = 1/3
     EXPECT_TRUE(heatMapColour(4.0 / 9) == (Rgb8{255, 255, 0})); // sqrt = 2/3
-    EXPECT_GT(heatMapColour(1 / 255.0).b, 40); // one level is visible
+    EXPECT_GT(heatMapColour(1 / 255.0).b, 40);                  // one level is visible
     EXPECT_TRUE(heatMapColour(std::nan("")) == kBlack);
     // The ramp never makes the forgiven grey.
     for (int level = 0; level <= 255; level++) {
@@ -957,7 +956,7 @@ TEST(ImgdiffCommand, WritesTheDifferenceImage)
     TempDir dir;
     writeCliImages(dir);
     const CommandRun run = runImgdiff(dir, "'" + dir.path("ref.png") + "' '" + dir.path("shifted.png") +
-                                        "' -tolerate-neighbours 1 -o '" + dir.path("diff.png") + "'");
+                                               "' -tolerate-neighbours 1 -o '" + dir.path("diff.png") + "'");
     EXPECT_EQ(run.status, 0);
     RgbImage heat;
     std::string error;
@@ -988,9 +987,10 @@ TEST(ImgdiffCommand, HelpAndBadCommandLines)
     EXPECT_NE(help.out.find("-failpercent"), std::string::npos);
     EXPECT_NE(help.out.find("-tolerate-neighbours"), std::string::npos);
     const std::string ref = "'" + dir.path("ref.png") + "' ";
-    for (const std::string &args : {ref, ref + ref + ref, ref + ref + "-bogus", ref + ref + "-fail",
-                                    ref + ref + "-fail abc", ref + ref + "-fail -1",
-                                    ref + ref + "-tolerate-neighbours 1.5", ref + ref + "-tolerate-neighbours 17", ref + ref + "-failpercent nan"}) {
+    for (const std::string &args :
+         {ref, ref + ref + ref, ref + ref + "-bogus", ref + ref + "-fail", ref + ref + "-fail abc",
+          ref + ref + "-fail -1", ref + ref + "-tolerate-neighbours 1.5", ref + ref + "-tolerate-neighbours 17",
+          ref + ref + "-failpercent nan"}) {
         const CommandRun run = runImgdiff(dir, args);
         EXPECT_EQ(run.status, 4) << args;
         EXPECT_NE(run.err.find("imgdiff: "), std::string::npos) << args;
@@ -1031,8 +1031,7 @@ TEST(HtmlReport, EscapesEverythingTheSubmissionControls)
 {
     const std::string html = renderHtmlReport(sampleReport());
     EXPECT_EQ(html.find("<script"), std::string::npos);
-    EXPECT_NE(html.find("&lt;script&gt;alert(&#39;x&#39;)&lt;/script&gt; &amp; &quot;quotes&quot;"),
-              std::string::npos);
+    EXPECT_NE(html.find("&lt;script&gt;alert(&#39;x&#39;)&lt;/script&gt; &amp; &quot;quotes&quot;"), std::string::npos);
     EXPECT_NE(html.find("student&lt;42&gt;"), std::string::npos);
 }
 
@@ -1042,11 +1041,11 @@ TEST(HtmlReport, ShowsImagesSideBySideWithTheirNumbers)
     EXPECT_EQ(html.rfind("<!DOCTYPE html>", 0), 0u);
     EXPECT_NE(html.find("<html lang=\"en\">"), std::string::npos);
     EXPECT_NE(html.find("<meta charset=\"utf-8\">"), std::string::npos);
-    for (const char *text : {"<figcaption>Reference</figcaption>", "<figcaption>Submission</figcaption>",
-                             "<figcaption>Difference</figcaption>", "Grading report", "87.5 / 100", "2.5 / 5",
-                             "0.25 %", ">17<", "50 %", "src=\"images/bunny_smooth.ref.png\"",
-                             "src=\"images/bunny_smooth.test.png\"", "src=\"images/bunny_smooth.diff.png\"",
-                             "bubblewrap: no network", "hit.nearest", "Forgiven pixels"})
+    for (const char *text :
+         {"<figcaption>Reference</figcaption>", "<figcaption>Submission</figcaption>",
+          "<figcaption>Difference</figcaption>", "Grading report", "87.5 / 100", "2.5 / 5", "0.25 %", ">17<", "50 %",
+          "src=\"images/bunny_smooth.ref.png\"", "src=\"images/bunny_smooth.test.png\"",
+          "src=\"images/bunny_smooth.diff.png\"", "bubblewrap: no network", "hit.nearest", "Forgiven pixels"})
         EXPECT_NE(html.find(text), std::string::npos) << text;
     // The reference comes first, then the submission, then the difference.
     EXPECT_LT(html.find("bunny_smooth.ref.png"), html.find("bunny_smooth.test.png"));
@@ -1107,7 +1106,8 @@ TEST(Phrases, TheVerdictInEachLanguageWithItsNumbers)
                                            "許容)。最大誤差 1 (位置 (3, 4))");
     EXPECT_EQ(diffSummary(r, o, Lang::En), "FAILURE: 1.000% of pixels differ by more than 0.000 (0 isolated "
                                            "silhouette pixels forgiven); max difference 1.000 at (3, 4).");
-    EXPECT_NE(diffSummary(r, o, Lang::Ja).find("FAILURE: 画素の 1.000% の差が 0.000 を超えています"), std::string::npos);
+    EXPECT_NE(diffSummary(r, o, Lang::Ja).find("FAILURE: 画素の 1.000% の差が 0.000 を超えています"),
+              std::string::npos);
 }
 
 TEST(HtmlReport, ImagePathsAreUrlEncoded)
@@ -1136,10 +1136,11 @@ TEST(HtmlReport, HtmlEscapeKeepsUtf8AndReplacesWhatIsNot)
     EXPECT_EQ(htmlEscape("a\tb\nc"), "a\tb\nc");
     EXPECT_EQ(htmlEscape(std::string("a\x01z")), "a\xEF\xBF\xBDz");
     EXPECT_EQ(htmlEscape(std::string("\xFF")), "\xEF\xBF\xBD");
-    EXPECT_EQ(htmlEscape(std::string("\xC0\xAF")), "\xEF\xBF\xBD\xEF\xBF\xBD"); // overlong '/'
+    EXPECT_EQ(htmlEscape(std::string("\xC0\xAF")), "\xEF\xBF\xBD\xEF\xBF\xBD");                 // overlong '/'
     EXPECT_EQ(htmlEscape(std::string("\xED\xA0\x80")), "\xEF\xBF\xBD\xEF\xBF\xBD\xEF\xBF\xBD"); // surrogate
-    EXPECT_EQ(htmlEscape(std::string("x\xE3\x81")), "x\xEF\xBF\xBD\xEF\xBF\xBD"); // cut short
-    EXPECT_EQ(htmlEscape(std::string("a\0b", 3)), "a\xEF\xBF\xBD" "b");
+    EXPECT_EQ(htmlEscape(std::string("x\xE3\x81")), "x\xEF\xBF\xBD\xEF\xBF\xBD");               // cut short
+    EXPECT_EQ(htmlEscape(std::string("a\0b", 3)), "a\xEF\xBF\xBD"
+                                                  "b");
 }
 
 TEST(HtmlReport, HugeOutputIsCut)

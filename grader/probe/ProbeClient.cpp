@@ -38,15 +38,12 @@ std::string lastLines(const std::string &output)
 // "TriangleMesh::hit on 12 triangles and 5 rays"
 std::string whatWasAsked(const ProbeRequest &request)
 {
-    const auto plural = [](size_t n, const char *word) {
-        return std::to_string(n) + " " + word + (n == 1 ? "" : "s");
-    };
+    const auto plural = [](size_t n, const char *word) { return std::to_string(n) + " " + word + (n == 1 ? "" : "s"); };
     std::string text = std::string("your ") + probeFunctionName(request.m_Kind) + " on ";
     if (request.m_Kind == ProbeQueryKind::SmoothNormals)
         return text + plural(request.m_Vertices.size(), "vertex") + " and " +
                plural(request.m_Indices.size() / 3, "triangle");
-    return text + plural(request.m_Triangles.size(), "triangle") + " and " +
-           plural(request.m_Queries.size(), "ray");
+    return text + plural(request.m_Triangles.size(), "triangle") + " and " + plural(request.m_Queries.size(), "ray");
 }
 
 SandboxLimits sandboxLimits(const ProbeLimits &limits)
@@ -69,10 +66,14 @@ ProbeFailure::Kind failureKind(SandboxResult::Status status)
     using Status = SandboxResult::Status;
     switch (status) {
     case Status::TimedOut:
-    case Status::CpuLimit: return ProbeFailure::Kind::TimedOut;
-    case Status::MemoryLimit: return ProbeFailure::Kind::MemoryLimit;
-    case Status::OutputLimit: return ProbeFailure::Kind::OutputLimit;
-    default: return ProbeFailure::Kind::Crashed;
+    case Status::CpuLimit:
+        return ProbeFailure::Kind::TimedOut;
+    case Status::MemoryLimit:
+        return ProbeFailure::Kind::MemoryLimit;
+    case Status::OutputLimit:
+        return ProbeFailure::Kind::OutputLimit;
+    default:
+        return ProbeFailure::Kind::Crashed;
     }
 }
 
@@ -101,8 +102,8 @@ ProbeFailure::Kind failureKind(SandboxResult::Status status)
 
 [[noreturn]] void failNotBuilt(const ProbeRequest &request, const std::string &probePath)
 {
-    std::string message = "The submission's code was not built, so " +
-                          std::string(probeFunctionName(request.m_Kind)) + " could not be tested.";
+    std::string message = "The submission's code was not built, so " + std::string(probeFunctionName(request.m_Kind)) +
+                          " could not be tested.";
     if (!probePath.empty())
         message += " (no program " + probePath + ")";
     throw ProbeFailure(ProbeFailure::Kind::NotBuilt, message);
@@ -122,14 +123,22 @@ const char *statusWord(SandboxResult::Status status)
 {
     using Status = SandboxResult::Status;
     switch (status) {
-    case Status::Exited: return "exited";
-    case Status::Signaled: return "crashed";
-    case Status::TimedOut: return "wall-limit";
-    case Status::CpuLimit: return "cpu-limit";
-    case Status::MemoryLimit: return "memory-limit";
-    case Status::OutputLimit: return "output-limit";
-    case Status::FileLimit: return "file-limit";
-    case Status::StartFailed: return "not-started";
+    case Status::Exited:
+        return "exited";
+    case Status::Signaled:
+        return "crashed";
+    case Status::TimedOut:
+        return "wall-limit";
+    case Status::CpuLimit:
+        return "cpu-limit";
+    case Status::MemoryLimit:
+        return "memory-limit";
+    case Status::OutputLimit:
+        return "output-limit";
+    case Status::FileLimit:
+        return "file-limit";
+    case Status::StartFailed:
+        return "not-started";
     }
     return "?";
 }
@@ -170,7 +179,7 @@ void validate(const ProbeRequest &request)
 
 double monotonicSeconds()
 {
-    timespec now {};
+    timespec now{};
     clock_gettime(CLOCK_MONOTONIC, &now);
     return double(now.tv_sec) + double(now.tv_nsec) * 1e-9;
 }
@@ -203,7 +212,8 @@ ProbeAnswer ProbeClient::ask(const ProbeRequest &request) const
 {
     validate(request);
     m_LastOutput.clear();
-    struct stat st {};
+    struct stat st
+    {};
     if (m_ProbePath.empty() || stat(m_ProbePath.c_str(), &st) != 0 || !S_ISREG(st.st_mode))
         failNotBuilt(request, m_ProbePath);
 
@@ -232,8 +242,8 @@ ProbeAnswer ProbeClient::ask(const ProbeRequest &request) const
         return decodeProbeAnswer(result.m_Answer, request);
     } catch (const ProbeProtocolError &error) {
         fail(ProbeFailure::Kind::BadAnswer,
-             "While running " + asked + ", the program sent back something that is not an answer (" +
-                 error.what() + "). Does the code write to file descriptor 3, or overwrite memory it does not own?",
+             "While running " + asked + ", the program sent back something that is not an answer (" + error.what() +
+                 "). Does the code write to file descriptor 3, or overwrite memory it does not own?",
              result.m_Output);
     }
 }

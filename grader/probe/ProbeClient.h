@@ -18,7 +18,8 @@ class ProbeFailure : public std::runtime_error
 public:
     enum class Kind { NotBuilt, Crashed, TimedOut, MemoryLimit, OutputLimit, BadAnswer };
     ProbeFailure(Kind kind, const std::string &message, std::string outputTail = "")
-        : std::runtime_error(message), m_Kind(kind), m_OutputTail(std::move(outputTail)) {}
+        : std::runtime_error(message), m_Kind(kind), m_OutputTail(std::move(outputTail))
+    {}
     Kind kind() const { return m_Kind; }
     // The last lines the submission printed before it failed (also at the end of what()).
     const std::string &outputTail() const { return m_OutputTail; }
@@ -69,13 +70,11 @@ public:
                                     const std::vector<RayQuery> &queries) const;
 
     // Triangle{triangle}.hit(q.m_Ray, q.m_Tmin, q.m_Tmax, record) for each query.
-    std::vector<HitAnswer> triangleHit(const TriangleSpec &triangle,
-                                       const std::vector<RayQuery> &queries) const;
+    std::vector<HitAnswer> triangleHit(const TriangleSpec &triangle, const std::vector<RayQuery> &queries) const;
 
     // MeshLoader().computeSmoothNormals over these vertices and 0-based triangle
     // indices; normals are zero-filled before the call, as the framework does.
-    std::vector<vec3> smoothNormals(const std::vector<vec3> &vertices,
-                                    const std::vector<unsigned int> &indices) const;
+    std::vector<vec3> smoothNormals(const std::vector<vec3> &vertices, const std::vector<unsigned int> &indices) const;
 
     // What the submission printed on stdout/stderr during the last call (capped).
     const std::string &lastOutput() const { return m_LastOutput; }

@@ -65,8 +65,8 @@ public:
     void need(size_t size, const char *what) const
     {
         if (m_In.size() - m_Pos < size)
-            throw ProbeProtocolError(std::string("cut short in ") + what + " (" +
-                                     std::to_string(m_In.size()) + " bytes)");
+            throw ProbeProtocolError(std::string("cut short in ") + what + " (" + std::to_string(m_In.size()) +
+                                     " bytes)");
     }
     const unsigned char *take(size_t size, const char *what)
     {
@@ -244,9 +244,12 @@ std::set<int> allowedMaterials(const ProbeRequest &request)
 size_t answerItemBytes(ProbeQueryKind kind)
 {
     switch (kind) {
-    case ProbeQueryKind::MeshShadowHit: return kShadowItemBytes;
-    case ProbeQueryKind::SmoothNormals: return kNormalItemBytes;
-    default: return kHitItemBytes;
+    case ProbeQueryKind::MeshShadowHit:
+        return kShadowItemBytes;
+    case ProbeQueryKind::SmoothNormals:
+        return kNormalItemBytes;
+    default:
+        return kHitItemBytes;
     }
 }
 
@@ -255,18 +258,19 @@ size_t answerItemBytes(ProbeQueryKind kind)
 const char *probeFunctionName(ProbeQueryKind kind)
 {
     switch (kind) {
-    case ProbeQueryKind::MeshHit: return "TriangleMesh::hit";
-    case ProbeQueryKind::MeshShadowHit: return "TriangleMesh::shadowHit";
-    case ProbeQueryKind::TriangleHit: return "Triangle::hit";
-    case ProbeQueryKind::SmoothNormals: return "MeshLoader::computeSmoothNormals";
+    case ProbeQueryKind::MeshHit:
+        return "TriangleMesh::hit";
+    case ProbeQueryKind::MeshShadowHit:
+        return "TriangleMesh::shadowHit";
+    case ProbeQueryKind::TriangleHit:
+        return "Triangle::hit";
+    case ProbeQueryKind::SmoothNormals:
+        return "MeshLoader::computeSmoothNormals";
     }
     return "?";
 }
 
-size_t ProbeRequest::answerCount() const
-{
-    return isHitKind(m_Kind) ? m_Queries.size() : m_Vertices.size();
-}
+size_t ProbeRequest::answerCount() const { return isHitKind(m_Kind) ? m_Queries.size() : m_Vertices.size(); }
 
 std::string encodeProbeRequest(const ProbeRequest &request)
 {
@@ -346,8 +350,8 @@ ProbeAnswer decodeProbeAnswer(const std::string &bytes, const ProbeRequest &requ
     ProbeAnswer answer;
     answer.m_Kind = readHeader(in, kAnswerMagic, "an answer");
     if (answer.m_Kind != request.m_Kind)
-        throw ProbeProtocolError(std::string("the answer is for ") + probeFunctionName(answer.m_Kind) +
-                                 ", but " + probeFunctionName(request.m_Kind) + " was asked");
+        throw ProbeProtocolError(std::string("the answer is for ") + probeFunctionName(answer.m_Kind) + ", but " +
+                                 probeFunctionName(request.m_Kind) + " was asked");
     const size_t count = in.count(answerItemBytes(answer.m_Kind), "the answer");
     if (count != request.answerCount())
         throw ProbeProtocolError("the answer has " + std::to_string(count) + " items for " +

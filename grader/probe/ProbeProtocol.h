@@ -41,10 +41,10 @@ const char *probeFunctionName(ProbeQueryKind kind);
 struct ProbeRequest
 {
     ProbeQueryKind m_Kind = ProbeQueryKind::MeshHit;
-    std::vector<TriangleSpec> m_Triangles;  // hit kinds
-    std::vector<RayQuery> m_Queries;        // hit kinds
-    std::vector<vec3> m_Vertices;           // smoothNormals
-    std::vector<unsigned int> m_Indices;    // smoothNormals: 3 per triangle
+    std::vector<TriangleSpec> m_Triangles; // hit kinds
+    std::vector<RayQuery> m_Queries;       // hit kinds
+    std::vector<vec3> m_Vertices;          // smoothNormals
+    std::vector<unsigned int> m_Indices;   // smoothNormals: 3 per triangle
 
     // How many items the answer must hold.
     size_t answerCount() const;
@@ -53,9 +53,9 @@ struct ProbeRequest
 struct ProbeAnswer
 {
     ProbeQueryKind m_Kind = ProbeQueryKind::MeshHit;
-    std::vector<HitAnswer> m_Hits;  // meshHit, triangleHit
-    std::vector<bool> m_Blocked;    // meshShadowHit
-    std::vector<vec3> m_Normals;    // smoothNormals
+    std::vector<HitAnswer> m_Hits; // meshHit, triangleHit
+    std::vector<bool> m_Blocked;   // meshShadowHit
+    std::vector<vec3> m_Normals;   // smoothNormals
 };
 
 // A request or answer that does not follow the format.

@@ -128,9 +128,8 @@ std::vector<vec3> askSmoothNormals(const ProbeRequest &request)
 {
     std::vector<vec3> normals(request.m_Vertices.size(), vec3(0));
     MeshLoader loader;
-    loader.computeSmoothNormals(static_cast<int>(request.m_Vertices.size()), request.m_Vertices.data(),
-                                normals.data(), static_cast<int>(request.m_Indices.size() / 3),
-                                request.m_Indices.data());
+    loader.computeSmoothNormals(static_cast<int>(request.m_Vertices.size()), request.m_Vertices.data(), normals.data(),
+                                static_cast<int>(request.m_Indices.size() / 3), request.m_Indices.data());
     return normals;
 }
 

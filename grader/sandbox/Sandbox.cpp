@@ -94,10 +94,7 @@ struct FdPair
     Fd m_Child;  // the program's end
 };
 
-std::string errnoText(const std::string &what, int err)
-{
-    return what + ": " + std::strerror(err);
-}
+std::string errnoText(const std::string &what, int err) { return what + ": " + std::strerror(err); }
 
 std::string formatBytes(size_t bytes)
 {
@@ -115,14 +112,12 @@ std::string formatSeconds(double seconds)
     return text;
 }
 
-double secondsSince(Clock::time_point start)
-{
-    return std::chrono::duration<double>(Clock::now() - start).count();
-}
+double secondsSince(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
 bool isExecutableFile(const std::string &path)
 {
-    struct stat st {};
+    struct stat st
+    {};
     return stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode) && access(path.c_str(), X_OK) == 0;
 }
 
@@ -235,7 +230,8 @@ public:
 
     std::string copyOf(const std::string &program)
     {
-        struct stat st {};
+        struct stat st
+        {};
         if (stat(program.c_str(), &st) != 0)
             return "";
         const std::string key = program + ":" + std::to_string(st.st_size) + ":" + std::to_string(st.st_mtime);
@@ -299,7 +295,8 @@ void removeFilesOfUser(uid_t uid)
         DIR *dir = opendir(dirPath);
         while (const dirent *entry = dir ? readdir(dir) : nullptr) {
             const std::string path = std::string(dirPath) + "/" + entry->d_name;
-            struct stat st {};
+            struct stat st
+            {};
             if (std::strcmp(entry->d_name, ".") == 0 || std::strcmp(entry->d_name, "..") == 0 ||
                 lstat(path.c_str(), &st) != 0 || st.st_uid != uid)
                 continue;
@@ -324,10 +321,11 @@ struct PlanStorage
 std::vector<std::string> bubblewrapArgs(const SandboxSpec &spec, const std::string &program)
 {
     std::vector<std::string> args = {findBubblewrap(), "--unshare-all", "--die-with-parent",
-                                     "--new-session", "--cap-drop", "ALL",
-                                     "--ro-bind", "/usr", "/usr"};
+                                     "--new-session",  "--cap-drop",    "ALL",
+                                     "--ro-bind",      "/usr",          "/usr"};
     for (const char *top : {"/bin", "/sbin", "/lib", "/lib32", "/lib64", "/libx32"}) {
-        struct stat st {};
+        struct stat st
+        {};
         if (lstat(top, &st) != 0)
             continue;
         if (S_ISLNK(st.st_mode)) {
@@ -339,16 +337,15 @@ std::vector<std::string> bubblewrapArgs(const SandboxSpec &spec, const std::stri
             args.insert(args.end(), {"--ro-bind", top, top});
         }
     }
-    args.insert(args.end(), {"--proc", "/proc", "--dev", "/dev", "--size",
-                             std::to_string(std::max<size_t>(spec.m_Limits.m_MaxFileBytes, 1 << 20)),
-                             "--tmpfs", "/tmp"});
+    args.insert(args.end(),
+                {"--proc", "/proc", "--dev", "/dev", "--size",
+                 std::to_string(std::max<size_t>(spec.m_Limits.m_MaxFileBytes, 1 << 20)), "--tmpfs", "/tmp"});
     for (const std::string &path : spec.m_ReadOnlyPaths)
         args.insert(args.end(), {"--ro-bind", path, path});
     if (program.compare(0, 5, "/usr/") != 0)
         args.insert(args.end(), {"--ro-bind", program, program});
     if (!spec.m_WritableDir.empty())
-        args.insert(args.end(), {"--bind", spec.m_WritableDir, spec.m_WritableDir, "--chdir",
-                                 spec.m_WritableDir});
+        args.insert(args.end(), {"--bind", spec.m_WritableDir, spec.m_WritableDir, "--chdir", spec.m_WritableDir});
     else
         args.insert(args.end(), {"--chdir", "/"});
     args.insert(args.end(), {"--remount-ro", "/", "--", program});
@@ -377,8 +374,7 @@ std::vector<std::string> sandboxEnvironment(const SandboxSpec &spec)
 rlim_t toRlimit(double seconds) { return seconds > 0 ? rlim_t(std::ceil(seconds)) : RLIM_INFINITY; }
 rlim_t toRlimit(size_t bytes) { return bytes > 0 ? rlim_t(bytes) : RLIM_INFINITY; }
 
-void fillPlan(ChildPlan &plan, PlanStorage &storage, const SandboxSpec &spec, bool useBwrap,
-              const std::string &program)
+void fillPlan(ChildPlan &plan, PlanStorage &storage, const SandboxSpec &spec, bool useBwrap, const std::string &program)
 {
     storage.m_Argv = useBwrap ? bubblewrapArgs(spec, program) : spec.m_Argv;
     storage.m_ExecPath = useBwrap ? storage.m_Argv[0] : program;
@@ -416,7 +412,8 @@ class WritableDirOwner
 public:
     WritableDirOwner(const std::string &dir, bool changeUser, uid_t uid, gid_t gid) : m_Dir(dir), m_SandboxUid(uid)
     {
-        struct stat st {};
+        struct stat st
+        {};
         if (dir.empty() || !changeUser || stat(dir.c_str(), &st) != 0)
             return;
         m_OldUid = st.st_uid;
@@ -493,7 +490,7 @@ struct Run
     pid_t m_Keeper = -1;
     Channel m_Output;
     Channel m_Answer;
-    Channel m_Report; // the keeper's pid_t + KeeperReport
+    Channel m_Report;    // the keeper's pid_t + KeeperReport
     pid_t m_Target = -1; // from the keeper's report, once it has arrived
     Fd m_Stdin;
     const std::string *m_StdinData = nullptr;
@@ -633,8 +630,8 @@ void classifySignal(SandboxResult &result)
     using Status = SandboxResult::Status;
     const int sig = result.m_Signal;
     const SandboxLimits &limits = result.m_Limits;
-    if (sig == SIGXCPU || (sig == SIGKILL && limits.m_CpuSeconds > 0 &&
-                           result.m_CpuSeconds >= std::ceil(limits.m_CpuSeconds) - 0.05))
+    if (sig == SIGXCPU ||
+        (sig == SIGKILL && limits.m_CpuSeconds > 0 && result.m_CpuSeconds >= std::ceil(limits.m_CpuSeconds) - 0.05))
         result.m_Status = Status::CpuLimit;
     else if (sig == SIGXFSZ)
         result.m_Status = Status::FileLimit;
@@ -643,10 +640,7 @@ void classifySignal(SandboxResult &result)
         result.m_Status = Status::MemoryLimit;
 }
 
-std::string firstLine(const std::string &text)
-{
-    return text.substr(0, text.find('\n'));
-}
+std::string firstLine(const std::string &text) { return text.substr(0, text.find('\n')); }
 
 void classify(SandboxResult &result, const Run &run, const KeeperReport &report, bool viaBwrap)
 {
@@ -668,8 +662,8 @@ void classify(SandboxResult &result, const Run &run, const KeeperReport &report,
         result.m_Error = "the sandbox's supervising process was killed";
     } else if (!report.m_HaveStatus) {
         result.m_Status = Status::StartFailed;
-        result.m_Error = report.m_Errno ? errnoText("fork", report.m_Errno)
-                                        : "the sandbox's supervising process ended early";
+        result.m_Error =
+            report.m_Errno ? errnoText("fork", report.m_Errno) : "the sandbox's supervising process ended early";
     } else if (result.m_Status == Status::Signaled) {
         classifySignal(result);
     } else if (viaBwrap && result.m_ExitCode == 1 && result.m_Output.compare(0, 7, "bwrap: ") == 0) {
@@ -750,8 +744,7 @@ struct RunPipes
 };
 
 // Forks the keeper and supervises the run to its end.
-bool launch(Run &run, RunPipes &pipes, const ChildPlan &plan, const SandboxSpec &spec,
-            const std::string &stdinData)
+bool launch(Run &run, RunPipes &pipes, const ChildPlan &plan, const SandboxSpec &spec, const std::string &stdinData)
 {
     run.m_Start = Clock::now();
     run.m_Keeper = fork();
@@ -807,8 +800,9 @@ SandboxResult runWith(const SandboxSpec &given, bool useBwrap)
         return startFailed(limits, useBwrap, "no executable program '" + given.m_Argv[0] + "'");
     const std::string program = stagedForSandbox(found);
     if (program.empty())
-        return startFailed(limits, useBwrap, sandboxCannotReach(found, true) + "; and it could not be copied where "
-                                                                               "the sandbox's user can run it");
+        return startFailed(limits, useBwrap,
+                           sandboxCannotReach(found, true) + "; and it could not be copied where "
+                                                             "the sandbox's user can run it");
     const SandboxSpec spec = withAbsolutePaths(given);
     const std::string hidden = pathHiddenFromSandboxUser(spec);
     if (!hidden.empty())
@@ -899,8 +893,8 @@ std::string describeSignal(int sig)
     }
     const char *abbrev = sigabbrev_np(sig);
     const char *text = strsignal(sig);
-    return "was killed by " + (abbrev ? "SIG" + std::string(abbrev) : "signal " + std::to_string(sig)) +
-           " (" + (text ? text : "unknown signal") + ")";
+    return "was killed by " + (abbrev ? "SIG" + std::string(abbrev) : "signal " + std::to_string(sig)) + " (" +
+           (text ? text : "unknown signal") + ")";
 }
 
 } // namespace
@@ -921,13 +915,10 @@ std::string SandboxResult::describe() const
         return "exceeded the memory limit of " + formatBytes(m_Limits.m_MemoryBytes);
     case Status::OutputLimit:
         if (m_AnswerTooLarge)
-            return "killed for answering more than " + formatBytes(m_Limits.m_MaxAnswerBytes) +
-                   " (answer size limit)";
-        return "killed for printing more than " + formatBytes(m_Limits.m_MaxOutputBytes) +
-               " (output limit)";
+            return "killed for answering more than " + formatBytes(m_Limits.m_MaxAnswerBytes) + " (answer size limit)";
+        return "killed for printing more than " + formatBytes(m_Limits.m_MaxOutputBytes) + " (output limit)";
     case Status::FileLimit:
-        return "killed for writing a file larger than " + formatBytes(m_Limits.m_MaxFileBytes) +
-               " (file size limit)";
+        return "killed for writing a file larger than " + formatBytes(m_Limits.m_MaxFileBytes) + " (file size limit)";
     case Status::StartFailed:
         return "could not be started: " + m_Error;
     }
@@ -969,7 +960,8 @@ std::string sandboxCannotReach(const std::string &path, bool exec)
     const auto allowed = [](const struct stat &st, mode_t groupBit, mode_t otherBit) {
         return (st.st_mode & (st.st_gid == static_cast<gid_t>(sandboxGroup()) ? groupBit : otherBit)) != 0;
     };
-    struct stat st {};
+    struct stat st
+    {};
     for (size_t slash = path.find('/', 1); slash != std::string::npos; slash = path.find('/', slash + 1)) {
         const std::string dir = path.substr(0, slash);
         if (stat(dir.c_str(), &st) == 0 && !allowed(st, S_IXGRP, S_IXOTH))
@@ -989,7 +981,8 @@ std::string sandboxTempDir()
     if (tmp && *tmp == '/')
         candidates.insert(candidates.begin(), tmp);
     for (const std::string &dir : candidates) {
-        struct stat st {};
+        struct stat st
+        {};
         if (stat(dir.c_str(), &st) == 0 && S_ISDIR(st.st_mode) && sandboxCannotReach(dir + "/x", false).empty())
             return dir;
     }
@@ -1020,8 +1013,7 @@ std::string isolationDescription()
         text << "bubblewrap: no network, own PID/IPC/UTS/mount namespaces, only /usr and the program "
                 "visible (read-only), private /tmp; ";
     else
-        text << "rlimits only (bubblewrap unavailable: " << bubblewrapUnavailableReason()
-             << "): no network isolation, "
+        text << "rlimits only (bubblewrap unavailable: " << bubblewrapUnavailableReason() << "): no network isolation, "
              << (runningAsRoot() ? "files readable by any user are visible; "
                                  : "files readable by the grader's user are visible, and the grader's "
                                    "processes can be signalled; ");
@@ -1035,11 +1027,9 @@ std::string sandboxDescription(const SandboxLimits &limits)
     const std::string isolation = isolationDescription();
     text << isolation.substr(0, isolation.rfind("; ") + 2);
     text << "rlimits: " << formatSeconds(limits.m_CpuSeconds) << " CPU, "
-         << (limits.m_MemoryBytes ? formatBytes(limits.m_MemoryBytes) : std::string("unlimited"))
-         << " address space, " << limits.m_MaxProcesses << " processes, " << formatBytes(limits.m_MaxFileBytes)
-         << " per file; " << formatSeconds(limits.m_WallSeconds) << " wall clock, "
-         << formatBytes(limits.m_MaxOutputBytes) << " output; "
-         << (runningAsRoot() ? "runs as a throwaway unprivileged user id"
-                             : "runs as the grader's user");
+         << (limits.m_MemoryBytes ? formatBytes(limits.m_MemoryBytes) : std::string("unlimited")) << " address space, "
+         << limits.m_MaxProcesses << " processes, " << formatBytes(limits.m_MaxFileBytes) << " per file; "
+         << formatSeconds(limits.m_WallSeconds) << " wall clock, " << formatBytes(limits.m_MaxOutputBytes)
+         << " output; " << (runningAsRoot() ? "runs as a throwaway unprivileged user id" : "runs as the grader's user");
     return text.str();
 }

@@ -24,13 +24,13 @@
 // start plus m_MaxProcesses, shared by the runs in progress.
 struct SandboxLimits
 {
-    double m_CpuSeconds = 10;                     // CPU time of each process (RLIMIT_CPU)
-    double m_WallSeconds = 20;                    // wall-clock time of the whole run
-    size_t m_MemoryBytes = size_t(1) << 30;       // address space of each process (RLIMIT_AS); 0: none
-    int m_MaxProcesses = 32;                      // processes and threads (RLIMIT_NPROC); see above
-    size_t m_MaxFileBytes = size_t(64) << 20;     // size of any file written (RLIMIT_FSIZE)
-    size_t m_MaxOutputBytes = size_t(64) << 10;   // stdout + stderr together
-    size_t m_MaxAnswerBytes = size_t(256) << 20;  // what arrives on fd 3
+    double m_CpuSeconds = 10;                    // CPU time of each process (RLIMIT_CPU)
+    double m_WallSeconds = 20;                   // wall-clock time of the whole run
+    size_t m_MemoryBytes = size_t(1) << 30;      // address space of each process (RLIMIT_AS); 0: none
+    int m_MaxProcesses = 32;                     // processes and threads (RLIMIT_NPROC); see above
+    size_t m_MaxFileBytes = size_t(64) << 20;    // size of any file written (RLIMIT_FSIZE)
+    size_t m_MaxOutputBytes = size_t(64) << 10;  // stdout + stderr together
+    size_t m_MaxAnswerBytes = size_t(256) << 20; // what arrives on fd 3
 };
 
 struct SandboxSpec
@@ -63,16 +63,16 @@ struct SandboxResult
     };
 
     Status m_Status = Status::StartFailed;
-    int m_ExitCode = -1;     // for Exited
-    int m_Signal = 0;        // for Signaled (and the signal behind the limits); under bubblewrap, an
-                             // exit status 128 + N counts as signal N (bwrap reports signals so)
-    std::string m_Output;    // stdout and stderr interleaved, capped, with a note where cut
-    std::string m_Answer;    // what the program wrote to fd 3
+    int m_ExitCode = -1;  // for Exited
+    int m_Signal = 0;     // for Signaled (and the signal behind the limits); under bubblewrap, an
+                          // exit status 128 + N counts as signal N (bwrap reports signals so)
+    std::string m_Output; // stdout and stderr interleaved, capped, with a note where cut
+    std::string m_Answer; // what the program wrote to fd 3
     double m_WallSeconds = 0;
-    double m_CpuSeconds = 0; // user + system time of all the run's processes together
-    std::string m_Error;     // for StartFailed: what went wrong
+    double m_CpuSeconds = 0;       // user + system time of all the run's processes together
+    std::string m_Error;           // for StartFailed: what went wrong
     bool m_StrayProcesses = false; // some process of the run could not be killed (never seen so far)
-    SandboxLimits m_Limits;  // the limits it ran under (for describe())
+    SandboxLimits m_Limits;        // the limits it ran under (for describe())
     bool m_UsedBubblewrap = false;
     bool m_AnswerTooLarge = false; // OutputLimit because of fd 3, not stdout/stderr
 

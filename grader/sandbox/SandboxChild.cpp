@@ -89,7 +89,7 @@ bool arrangeFds(const ChildPlan &plan)
 // Lowers a limit; never asks for more than the current hard limit (which would fail).
 bool setLimit(int resource, rlim_t soft, rlim_t hard)
 {
-    rlimit limit {};
+    rlimit limit{};
     if (getrlimit(resource, &limit) != 0)
         return false;
     if (limit.rlim_max != RLIM_INFINITY) {
@@ -108,13 +108,13 @@ bool applyLimits(const ChildPlan &plan)
     return setLimit(RLIMIT_CPU, plan.m_CpuSoft, cpuHard) &&
            setLimit(RLIMIT_AS, plan.m_AddressSpace, plan.m_AddressSpace) &&
            setLimit(RLIMIT_NPROC, plan.m_Processes, plan.m_Processes) &&
-           setLimit(RLIMIT_FSIZE, plan.m_FileSize, plan.m_FileSize) &&
-           setLimit(RLIMIT_CORE, 0, 0);
+           setLimit(RLIMIT_FSIZE, plan.m_FileSize, plan.m_FileSize) && setLimit(RLIMIT_CORE, 0, 0);
 }
 
 void resetSignals()
 {
-    struct sigaction dfl {};
+    struct sigaction dfl
+    {};
     dfl.sa_handler = SIG_DFL;
     for (int sig = 1; sig < NSIG; sig++) {
         if (sig != SIGKILL && sig != SIGSTOP)
@@ -236,7 +236,7 @@ bool reapChildren(KeeperState &state)
 {
     for (;;) {
         int status = 0;
-        rusage usage {};
+        rusage usage{};
         const pid_t pid = wait4(-1, &status, WNOHANG, &usage);
         if (pid < 0 && errno == EINTR)
             continue;
@@ -270,12 +270,18 @@ int waitForSignal(const sigset_t &signals, long nanoseconds)
 const char *startStepName(int step)
 {
     switch (step) {
-    case kStepFds: return "setting up file descriptors";
-    case kStepLimits: return "setting resource limits";
-    case kStepUser: return "switching to the sandbox user";
-    case kStepChdir: return "changing to the working directory";
-    case kStepExec: return "executing the program";
-    default: return "starting";
+    case kStepFds:
+        return "setting up file descriptors";
+    case kStepLimits:
+        return "setting resource limits";
+    case kStepUser:
+        return "switching to the sandbox user";
+    case kStepChdir:
+        return "changing to the working directory";
+    case kStepExec:
+        return "executing the program";
+    default:
+        return "starting";
     }
 }
 
@@ -286,7 +292,8 @@ const char *startStepName(int step)
     sigaddset(&signals, SIGCHLD);
     sigaddset(&signals, SIGTERM);
     sigprocmask(SIG_BLOCK, &signals, nullptr);
-    struct sigaction dfl {};
+    struct sigaction dfl
+    {};
     dfl.sa_handler = SIG_DFL;
     sigaction(SIGCHLD, &dfl, nullptr); // SIG_IGN would make the kernel reap for us
 

@@ -51,9 +51,9 @@ struct ChildPlan
 struct KeeperReport
 {
     int m_WaitStatus = 0;
-    int m_HaveStatus = 0;  // 0: the target could not be forked (m_Errno) or was lost
+    int m_HaveStatus = 0; // 0: the target could not be forked (m_Errno) or was lost
     int m_Errno = 0;
-    int m_Stray = 0;       // 1: processes were left that could not be killed
+    int m_Stray = 0;         // 1: processes were left that could not be killed
     double m_CpuSeconds = 0; // of all processes of the run
 };
 

@@ -55,11 +55,11 @@ void expectHit(const HitAnswer &hit, Real t, const vec3 &position, const vec3 &n
 
 TEST(ProbeClientSolution, MeshHitFindsTheNearestHitAndItsRecord)
 {
-    const std::vector<HitAnswer> hits = solution().meshHit(
-        twoTriangles(), {query(vec3(0), vec3(0, 0, -1)),            // both: the near one wins
-                         query(vec3(0), vec3(0, 0, -1), 0, 0.5),    // tmax before both
-                         query(vec3(0), vec3(0, 0, -1), 1.5, 1e30), // tmin past the near one
-                         query(vec3(5, 5, 0), vec3(0, 0, -1))});    // beside both
+    const std::vector<HitAnswer> hits =
+        solution().meshHit(twoTriangles(), {query(vec3(0), vec3(0, 0, -1)),            // both: the near one wins
+                                            query(vec3(0), vec3(0, 0, -1), 0, 0.5),    // tmax before both
+                                            query(vec3(0), vec3(0, 0, -1), 1.5, 1e30), // tmin past the near one
+                                            query(vec3(5, 5, 0), vec3(0, 0, -1))});    // beside both
     ASSERT_EQ(hits.size(), 4u);
     expectHit(hits[0], 1, vec3(0, 0, -1), vec3(0, 0, 1), vec2(0.25, 0.5), 3);
     EXPECT_FALSE(hits[1].m_Hit);
@@ -109,8 +109,7 @@ TEST(ProbeClientSolution, SmoothNormalsAreAreaWeighted)
         {vec3(0, 0, 0), vec3(1, 0, 0), vec3(0, 1, 0), vec3(0, 0, 2), vec3(5, 5, 5)}, {0, 1, 2, 0, 1, 3});
     ASSERT_EQ(normals.size(), 5u);
     const Real s = std::sqrt(5.0);
-    const vec3 expected[5] = {vec3(0, -2 / s, 1 / s), vec3(0, -2 / s, 1 / s), vec3(0, 0, 1), vec3(0, -1, 0),
-                              vec3(0)};
+    const vec3 expected[5] = {vec3(0, -2 / s, 1 / s), vec3(0, -2 / s, 1 / s), vec3(0, 0, 1), vec3(0, -1, 0), vec3(0)};
     for (int v = 0; v < 5; v++) {
         for (int i = 0; i < 3; i++)
             EXPECT_NEAR(normals[v][i], expected[v][i], 1e-12) << "vertex " << v << " component " << i;
@@ -128,9 +127,9 @@ TEST(ProbeClientSolution, AnEmptyMeshIsFine)
 TEST(ProbeClientSolution, DoublesTravelBitExact)
 {
     const Real awkward = std::nextafter(1.0, 2.0);
-    const std::vector<HitAnswer> hits = solution().meshHit(
-        {TriangleSpec::flat(vec3(-1, -1, -awkward), vec3(1, -1, -awkward), vec3(0, 1, -awkward), 0)},
-        {query(vec3(0), vec3(0, 0, -1))});
+    const std::vector<HitAnswer> hits =
+        solution().meshHit({TriangleSpec::flat(vec3(-1, -1, -awkward), vec3(1, -1, -awkward), vec3(0, 1, -awkward), 0)},
+                           {query(vec3(0), vec3(0, 0, -1))});
     ASSERT_TRUE(hits.at(0).m_Hit);
     EXPECT_EQ(hits[0].m_ParamT, awkward);
 }
@@ -160,12 +159,18 @@ ProbeFailure failureOf(const ProbeClient &client)
 std::string kindName(ProbeFailure::Kind kind)
 {
     switch (kind) {
-    case ProbeFailure::Kind::NotBuilt: return "NotBuilt";
-    case ProbeFailure::Kind::Crashed: return "Crashed";
-    case ProbeFailure::Kind::TimedOut: return "TimedOut";
-    case ProbeFailure::Kind::MemoryLimit: return "MemoryLimit";
-    case ProbeFailure::Kind::OutputLimit: return "OutputLimit";
-    case ProbeFailure::Kind::BadAnswer: return "BadAnswer";
+    case ProbeFailure::Kind::NotBuilt:
+        return "NotBuilt";
+    case ProbeFailure::Kind::Crashed:
+        return "Crashed";
+    case ProbeFailure::Kind::TimedOut:
+        return "TimedOut";
+    case ProbeFailure::Kind::MemoryLimit:
+        return "MemoryLimit";
+    case ProbeFailure::Kind::OutputLimit:
+        return "OutputLimit";
+    case ProbeFailure::Kind::BadAnswer:
+        return "BadAnswer";
     }
     return "?";
 }
@@ -178,8 +183,7 @@ void expectFailure(const ProbeFailure &failure, ProbeFailure::Kind kind, const s
 
 TEST(ProbeClientFailures, AMissingProbeWasNotBuilt)
 {
-    expectFailure(failureOf(ProbeClient("/nonexistent/probe_student")), ProbeFailure::Kind::NotBuilt,
-                  "was not built");
+    expectFailure(failureOf(ProbeClient("/nonexistent/probe_student")), ProbeFailure::Kind::NotBuilt, "was not built");
     unsetenv("RAYLAB_PROBE");
     expectFailure(failureOf(ProbeClient()), ProbeFailure::Kind::NotBuilt, "was not built");
 }
@@ -233,8 +237,7 @@ TEST(ProbeClientFailures, LimitsBecomeFailuresOfTheirKind)
     spins.setLimits(limits);
     expectFailure(failureOf(spins), ProbeFailure::Kind::TimedOut, "CPU time limit");
 
-    expectFailure(failureOf(ProbeClient(kEvil + "/probe_floods")), ProbeFailure::Kind::OutputLimit,
-                  "more than 64 KiB");
+    expectFailure(failureOf(ProbeClient(kEvil + "/probe_floods")), ProbeFailure::Kind::OutputLimit, "more than 64 KiB");
 #if !defined(__SANITIZE_ADDRESS__)
     expectFailure(failureOf(ProbeClient(kEvil + "/probe_allocates")), ProbeFailure::Kind::MemoryLimit,
                   "memory limit of 1024 MiB");
@@ -260,7 +263,7 @@ TEST(ProbeProtocol, AnswersAreDecodedStrictly)
     const std::string good = encodeProbeAnswer(answer);
     EXPECT_EQ(decodeProbeAnswer(good, request).m_Blocked, answer.m_Blocked);
 
-    EXPECT_THROW(decodeProbeAnswer(good + "x", request), ProbeProtocolError);             // too long
+    EXPECT_THROW(decodeProbeAnswer(good + "x", request), ProbeProtocolError);                      // too long
     EXPECT_THROW(decodeProbeAnswer(good.substr(0, good.size() - 1), request), ProbeProtocolError); // cut
     std::string badFlag = good;
     badFlag.back() = 2;

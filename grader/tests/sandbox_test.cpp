@@ -28,14 +28,22 @@ const std::string kMisbehave = evilDir() + "/misbehave";
 std::string statusName(Status status)
 {
     switch (status) {
-    case Status::Exited: return "Exited";
-    case Status::Signaled: return "Signaled";
-    case Status::TimedOut: return "TimedOut";
-    case Status::CpuLimit: return "CpuLimit";
-    case Status::MemoryLimit: return "MemoryLimit";
-    case Status::OutputLimit: return "OutputLimit";
-    case Status::FileLimit: return "FileLimit";
-    case Status::StartFailed: return "StartFailed";
+    case Status::Exited:
+        return "Exited";
+    case Status::Signaled:
+        return "Signaled";
+    case Status::TimedOut:
+        return "TimedOut";
+    case Status::CpuLimit:
+        return "CpuLimit";
+    case Status::MemoryLimit:
+        return "MemoryLimit";
+    case Status::OutputLimit:
+        return "OutputLimit";
+    case Status::FileLimit:
+        return "FileLimit";
+    case Status::StartFailed:
+        return "StartFailed";
     }
     return "?";
 }
@@ -171,11 +179,11 @@ TEST_P(SandboxTest, StopsAProgramAtTheCpuLimit)
 {
     SandboxLimits limits;
     limits.m_CpuSeconds = 1;
-    limits.m_WallSeconds = 60; // far away: the CPU limit must come first
+    limits.m_WallSeconds = 60;                        // far away: the CPU limit must come first
     for (const char *mode : {"spin", "spin-catch"}) { // the second ignores SIGXCPU: SIGKILL 1 s later
         const SandboxResult result = run({mode}, limits);
-        EXPECT_EQ(result.m_Status, Status::CpuLimit) << mode << ": " << explain(result) << "\ncpu "
-                                                     << result.m_CpuSeconds;
+        EXPECT_EQ(result.m_Status, Status::CpuLimit)
+            << mode << ": " << explain(result) << "\ncpu " << result.m_CpuSeconds;
         EXPECT_NE(result.describe().find("CPU time limit"), std::string::npos) << result.describe();
     }
 }
@@ -236,7 +244,8 @@ TEST_P(SandboxTest, TheWritableDirectoryIsTheWorkingDirectory)
     spec.m_WritableDir = dir.path();
     const SandboxResult result = run(spec);
     ASSERT_TRUE(result.exitedCleanly()) << explain(result);
-    struct stat st {};
+    struct stat st
+    {};
     ASSERT_EQ(stat((dir.path() + "/small.txt").c_str(), &st), 0);
     EXPECT_EQ(st.st_size, 4096);
     // Handed back to the directory's owner afterwards.
@@ -334,7 +343,8 @@ TEST_P(SandboxTest, LeavesNothingInTmp)
     const SandboxResult result = run({"write-file", file, "4096"});
     EXPECT_TRUE(result.exitedCleanly()) << explain(result);
     EXPECT_EQ(result.m_Output, "wrote " + file + "\n");
-    struct stat st {};
+    struct stat st
+    {};
     EXPECT_NE(stat(file.c_str(), &st), 0) << file << " is still there";
     unlink(file.c_str());
 }
@@ -466,10 +476,9 @@ TEST_P(SandboxTest, TheGraderSurvivesManyRunsInParallel)
     }
 }
 
-INSTANTIATE_TEST_SUITE_P(, SandboxTest, ::testing::Values(true, false),
-                         [](const ::testing::TestParamInfo<bool> &info) {
-                             return info.param ? "bubblewrap" : "rlimits";
-                         });
+INSTANTIATE_TEST_SUITE_P(, SandboxTest, ::testing::Values(true, false), [](const ::testing::TestParamInfo<bool> &info) {
+    return info.param ? "bubblewrap" : "rlimits";
+});
 
 TEST(SandboxDescription, SaysWhichProtectionsHold)
 {

@@ -6,16 +6,15 @@
 
 using std::vector;
 
-void MeshLoader::computeSmoothNormals(int nVerts, const vec3 *verts,
-    vec3 *normals, int nTris, const unsigned int *tris) const
+void MeshLoader::computeSmoothNormals(int nVerts, const vec3 *verts, vec3 *normals, int nTris,
+                                      const unsigned int *tris) const
 {
-    vec3 *faceNormals = new vec3[ nTris ]; // 各三角形の面法線ベクトルを格納
+    vec3 *faceNormals = new vec3[nTris]; // 各三角形の面法線ベクトルを格納
     // 各頂点について、その頂点を含む三角形のインデックスを格納
-    vector<int> *vertexFace = new vector<int>[ nVerts ];
+    vector<int> *vertexFace = new vector<int>[nVerts];
 
     // computing face normals and areas
-    for (int tri=0; tri<nTris; tri++)
-    {
+    for (int tri = 0; tri < nTris; tri++) {
         // BEGIN ASSIGNMENT face-normals
         // TODO: fill here
         // 三角形 tri の頂点インデックスは tris[3*tri], tris[3*tri+1], tris[3*tri+2]。
@@ -32,8 +31,7 @@ void MeshLoader::computeSmoothNormals(int nVerts, const vec3 *verts,
     }
 
     // computing vertex normals by averaging face normals
-    for (int v=0; v<nVerts; v++)
-    {
+    for (int v = 0; v < nVerts; v++) {
         // BEGIN ASSIGNMENT vertex-normals
         // TODO: fill here
         // vertexFace[v] に入っている三角形の faceNormals を足し合わせ、正規化して normals[v] に入れよう。
@@ -44,6 +42,6 @@ void MeshLoader::computeSmoothNormals(int nVerts, const vec3 *verts,
         // END ASSIGNMENT vertex-normals
     }
 
-    delete [] faceNormals;
-    delete [] vertexFace;
+    delete[] faceNormals;
+    delete[] vertexFace;
 }

@@ -15,12 +15,12 @@
 #endif
 
 // Expects two vec3 to agree component by component within tol.
-#define EXPECT_VEC3_NEAR(expected, actual, tol)                                                    \
-    do {                                                                                           \
-        const vec3 e_ = (expected), a_ = (actual);                                                 \
-        EXPECT_NEAR(e_.x, a_.x, tol) << "x";                                                       \
-        EXPECT_NEAR(e_.y, a_.y, tol) << "y";                                                       \
-        EXPECT_NEAR(e_.z, a_.z, tol) << "z";                                                       \
+#define EXPECT_VEC3_NEAR(expected, actual, tol)                                                                        \
+    do {                                                                                                               \
+        const vec3 e_ = (expected), a_ = (actual);                                                                     \
+        EXPECT_NEAR(e_.x, a_.x, tol) << "x";                                                                           \
+        EXPECT_NEAR(e_.y, a_.y, tol) << "y";                                                                           \
+        EXPECT_NEAR(e_.z, a_.z, tol) << "z";                                                                           \
     } while (0)
 
 // ---- The handout's scene block ---------------------------------------------------------

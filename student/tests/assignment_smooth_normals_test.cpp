@@ -20,8 +20,7 @@
 
 #include "geometry/MeshLoader.h"
 
-namespace
-{
+namespace {
 
 // Loose enough for an answer computed in float (about 1e-7 relative), tight enough
 // that every real mistake (a wrong weight, a missing normalisation) is far outside.
@@ -59,13 +58,11 @@ std::string diagnose(const vec3 &got)
     return "";
 }
 
-void expectNormal(const std::vector<vec3> &normals, int v, const vec3 &expected,
-                  const std::string &what)
+void expectNormal(const std::vector<vec3> &normals, int v, const vec3 &expected, const std::string &what)
 {
     const vec3 got = normals[v];
-    EXPECT_LT(glm::length(got - expected), kTol)
-        << what << ": normals[" << v << "] should be " << str(expected) << ", but it is "
-        << str(got) << "." << diagnose(got) << " " << kTodo;
+    EXPECT_LT(glm::length(got - expected), kTol) << what << ": normals[" << v << "] should be " << str(expected)
+                                                 << ", but it is " << str(got) << "." << diagnose(got) << " " << kTodo;
 }
 
 // --- An icosphere: an icosahedron whose triangles are split into four, `levels` times,
@@ -84,14 +81,13 @@ Mesh icosphere(int levels)
     // g the golden ratio, scaled to unit length.
     const Real g = (1 + std::sqrt(5.0)) / 2;
     Mesh m;
-    m.m_Verts = {{-1, g, 0}, {1, g, 0}, {-1, -g, 0}, {1, -g, 0}, {0, -1, g}, {0, 1, g},
-                 {0, -1, -g}, {0, 1, -g}, {g, 0, -1}, {g, 0, 1}, {-g, 0, -1}, {-g, 0, 1}};
+    m.m_Verts = {{-1, g, 0},  {1, g, 0},  {-1, -g, 0}, {1, -g, 0}, {0, -1, g},  {0, 1, g},
+                 {0, -1, -g}, {0, 1, -g}, {g, 0, -1},  {g, 0, 1},  {-g, 0, -1}, {-g, 0, 1}};
     for (vec3 &p : m.m_Verts)
         p = glm::normalize(p);
     // Its 20 faces, counter-clockwise seen from outside.
-    m.m_Tris = {0, 11, 5,  0, 5, 1,  0, 1, 7,  0, 7, 10, 0, 10, 11, 1, 5, 9,  5, 11, 4,
-                11, 10, 2, 10, 7, 6, 7, 1, 8,  3, 9, 4,  3, 4, 2,  3, 2, 6,  3, 6, 8,
-                3, 8, 9,   4, 9, 5,  2, 4, 11, 6, 2, 10, 8, 6, 7,  9, 8, 1};
+    m.m_Tris = {0, 11, 5, 0, 5, 1, 0, 1, 7, 0, 7, 10, 0, 10, 11, 1, 5, 9, 5, 11, 4,  11, 10, 2,  10, 7, 6, 7, 1, 8,
+                3, 9,  4, 3, 4, 2, 3, 2, 6, 3, 6, 8,  3, 8,  9,  4, 9, 5, 2, 4,  11, 6,  2,  10, 8,  6, 7, 9, 8, 1};
     for (int level = 0; level < levels; level++) {
         // One new vertex per edge, shared by the two triangles on either side.
         std::map<std::pair<unsigned int, unsigned int>, unsigned int> midpoints;
@@ -194,8 +190,7 @@ TEST(assignment_MeshLoader_computeSmoothNormals, icosphere_normals_point_radiall
 // one: (1,0,0).
 TEST(assignment_MeshLoader_computeSmoothNormals, weights_faces_by_area)
 {
-    const std::vector<vec3> verts = {vec3(0, 0, 0), vec3(4, 0, 0), vec3(0, 4, 0), vec3(0, 1, 0),
-                                     vec3(0, 0, 1)};
+    const std::vector<vec3> verts = {vec3(0, 0, 0), vec3(4, 0, 0), vec3(0, 4, 0), vec3(0, 1, 0), vec3(0, 0, 1)};
     const std::vector<unsigned int> tris = {0, 1, 2, 0, 3, 4};
     const std::vector<vec3> normals = smoothNormals(verts, tris);
 
@@ -208,8 +203,8 @@ TEST(assignment_MeshLoader_computeSmoothNormals, weights_faces_by_area)
     EXPECT_LT(glm::length(normals[0] - expected), kTol)
         << "vertex 0 = (0,0,0) is shared by a triangle of area 8 in the plane z = 0 (normal "
         << "(0,0,1)) and one of area 0.5 in the plane x = 0 (normal (1,0,0)): normals[0] should "
-        << "be normalize(8 (0,0,1) + 0.5 (1,0,0)) = " << str(expected) << ", but it is "
-        << str(normals[0]) << "." << hint << " " << kTodo;
+        << "be normalize(8 (0,0,1) + 0.5 (1,0,0)) = " << str(expected) << ", but it is " << str(normals[0]) << "."
+        << hint << " " << kTodo;
 
     const std::string what = "triangles (0,0,0),(4,0,0),(0,4,0) and (0,0,0),(0,1,0),(0,0,1)";
     expectNormal(normals, 1, vec3(0, 0, 1), what + ", vertex (4,0,0) of the big triangle only");
@@ -226,24 +221,21 @@ TEST(assignment_MeshLoader_computeSmoothNormals, weights_faces_by_area)
 TEST(assignment_MeshLoader_computeSmoothNormals, counter_clockwise_triangle_faces_plus_z)
 {
     {
-        const std::vector<vec3> normals =
-            smoothNormals({vec3(0, 0, 0), vec3(1, 0, 0), vec3(0, 1, 0)}, {0, 1, 2});
+        const std::vector<vec3> normals = smoothNormals({vec3(0, 0, 0), vec3(1, 0, 0), vec3(0, 1, 0)}, {0, 1, 2});
         for (int v = 0; v < 3; v++)
             expectNormal(normals, v, vec3(0, 0, 1),
                          "one triangle (0,0,0), (1,0,0), (0,1,0), counter-clockwise seen from +z "
                          "(so (v1 - v0) x (v2 - v0) = (0,0,1))");
     }
     {
-        const std::vector<vec3> normals =
-            smoothNormals({vec3(0, 0, 0), vec3(1, 0, 0), vec3(0, 1, 0)}, {0, 2, 1});
+        const std::vector<vec3> normals = smoothNormals({vec3(0, 0, 0), vec3(1, 0, 0), vec3(0, 1, 0)}, {0, 2, 1});
         for (int v = 0; v < 3; v++)
             expectNormal(normals, v, vec3(0, 0, -1),
                          "one triangle (0,0,0), (0,1,0), (1,0,0), clockwise seen from +z "
                          "(so (v1 - v0) x (v2 - v0) = (0,0,-1))");
     }
     {
-        const std::vector<vec3> normals =
-            smoothNormals({vec3(0, 1, 0), vec3(0, 0, 0), vec3(1, 0, 0)}, {1, 2, 0});
+        const std::vector<vec3> normals = smoothNormals({vec3(0, 1, 0), vec3(0, 0, 0), vec3(1, 0, 0)}, {1, 2, 0});
         for (int v = 0; v < 3; v++)
             expectNormal(normals, v, vec3(0, 0, 1),
                          "verts = [(0,1,0), (0,0,0), (1,0,0)], tris = {1, 2, 0}: the triangle "
@@ -263,10 +255,11 @@ TEST(assignment_MeshLoader_computeSmoothNormals, unused_vertex_gets_zero_used_on
     expectNormal(normals, 0, vec3(0, 0, 1), what);
     expectNormal(normals, 1, vec3(0, 0, 1), what);
     expectNormal(normals, 3, vec3(0, 0, 1), what);
-    EXPECT_EQ(normals[2], vec3(0))
-        << what << ": vertex 2 is used by no triangle, so normals[2] should be (0,0,0), but it is "
-        << str(normals[2]) << " (assignment/MeshLoader.cpp: when the sum has length 0, store "
-        << "vec3(0); never divide by a zero length).";
+    EXPECT_EQ(normals[2], vec3(0)) << what
+                                   << ": vertex 2 is used by no triangle, so normals[2] should be (0,0,0), but it is "
+                                   << str(normals[2])
+                                   << " (assignment/MeshLoader.cpp: when the sum has length 0, store "
+                                   << "vec3(0); never divide by a zero length).";
 }
 
 // Zero-area triangles add nothing: their cross product is (0,0,0). The mesh:
@@ -286,11 +279,12 @@ TEST(assignment_MeshLoader_computeSmoothNormals, zero_area_triangles_add_nothing
     for (int v = 0; v < 3; v++)
         expectNormal(normals, v, vec3(0, 0, 1), what);
     for (int v = 3; v < 6; v++) {
-        EXPECT_EQ(normals[v], vec3(0))
-            << what << ": vertex " << v << " belongs only to zero-area triangles, so its sum of "
-            << "face normals is (0,0,0) and normals[" << v << "] should be (0,0,0), but it is "
-            << str(normals[v]) << " (assignment/MeshLoader.cpp: when the sum has length 0, store "
-            << "vec3(0); never divide by a zero length).";
+        EXPECT_EQ(normals[v], vec3(0)) << what << ": vertex " << v
+                                       << " belongs only to zero-area triangles, so its sum of "
+                                       << "face normals is (0,0,0) and normals[" << v
+                                       << "] should be (0,0,0), but it is " << str(normals[v])
+                                       << " (assignment/MeshLoader.cpp: when the sum has length 0, store "
+                                       << "vec3(0); never divide by a zero length).";
     }
 }
 
@@ -306,8 +300,7 @@ TEST(assignment_MeshLoader_computeSmoothNormals, makeTriangles_smooth_gives_tria
     mesh.m_Indices = {0, 1, 2, 0, 3, 4};
 
     const vec3 shared = vec3(1, 0, 16) / std::sqrt(257.0);
-    const vec3 expected[2][3] = {{shared, vec3(0, 0, 1), vec3(0, 0, 1)},
-                                 {shared, vec3(1, 0, 0), vec3(1, 0, 0)}};
+    const vec3 expected[2][3] = {{shared, vec3(0, 0, 1), vec3(0, 0, 1)}, {shared, vec3(1, 0, 0), vec3(1, 0, 0)}};
     const vec3 face[2] = {vec3(0, 0, 1), vec3(1, 0, 0)};
 
     const std::vector<Triangle> smooth = MeshLoader().makeTriangles(mesh, ShadingType::Smooth, nullptr);
@@ -320,14 +313,12 @@ TEST(assignment_MeshLoader_computeSmoothNormals, makeTriangles_smooth_gives_tria
             const vec3 got = smooth[i].m_Normals[k];
             EXPECT_LT(glm::length(got - expected[i][k]), kTol)
                 << "makeTriangles(mesh, ShadingType::Smooth, nullptr) on the triangles "
-                << "(0,0,0),(4,0,0),(0,4,0) and (0,0,0),(0,1,0),(0,0,1): triangle " << i
-                << ".m_Normals[" << k << "] should be the vertex normal " << str(expected[i][k])
-                << " from computeSmoothNormals, but it is " << str(got) << "." << diagnose(got)
-                << " " << kTodo;
+                << "(0,0,0),(4,0,0),(0,4,0) and (0,0,0),(0,1,0),(0,0,1): triangle " << i << ".m_Normals[" << k
+                << "] should be the vertex normal " << str(expected[i][k]) << " from computeSmoothNormals, but it is "
+                << str(got) << "." << diagnose(got) << " " << kTodo;
             EXPECT_LT(glm::length(flat[i].m_Normals[k] - face[i]), kTol)
-                << "makeTriangles(mesh, ShadingType::Flat, nullptr): triangle " << i << ".m_Normals["
-                << k << "] should be its face normal " << str(face[i]) << ", but it is "
-                << str(flat[i].m_Normals[k]);
+                << "makeTriangles(mesh, ShadingType::Flat, nullptr): triangle " << i << ".m_Normals[" << k
+                << "] should be its face normal " << str(face[i]) << ", but it is " << str(flat[i].m_Normals[k]);
         }
     }
 }

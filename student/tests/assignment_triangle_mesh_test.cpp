@@ -40,8 +40,7 @@
 #include "geometry/TriangleMesh.h"
 #include "material/Material.h"
 
-namespace
-{
+namespace {
 
 const Real kInf = std::numeric_limits<Real>::infinity();
 // Loose enough for an answer computed in float (about 1e-7 relative), tight enough
@@ -54,10 +53,7 @@ class TagMaterial : public Material
 {
 public:
     explicit TagMaterial(const char *name) : m_Name(name) {}
-    vec3 shade(const Ray &, const HitRecord &, const RecursiveRayTracer &, int) const override
-    {
-        return vec3(0);
-    }
+    vec3 shade(const Ray &, const HitRecord &, const RecursiveRayTracer &, int) const override { return vec3(0); }
     const char *m_Name;
 };
 
@@ -82,10 +78,7 @@ std::string materialName(const Material *m)
     return "an unknown material";
 }
 
-std::string str(const Ray &r)
-{
-    return "origin " + str(r.m_Origin) + ", direction " + str(r.m_Direction);
-}
+std::string str(const Ray &r) { return "origin " + str(r.m_Origin) + ", direction " + str(r.m_Direction); }
 
 bool sameVec(const vec3 &a, const vec3 &b) { return glm::length(a - b) < kTol; }
 
@@ -125,16 +118,15 @@ void expectRecordOf(const Stacked &expected, const HitRecord &rec, const std::st
         << ". Keep the hit with the SMALLEST t, and copy a triangle's record into `record` "
            "only when it is nearer than every hit so far (assignment/TriangleMesh.cpp).";
     EXPECT_TRUE(sameVec(rec.m_HitPos, expected.m_HitPos))
-        << what << ": record.m_HitPos should be " << str(expected.m_HitPos) << ", but it is "
-        << str(rec.m_HitPos) << " (assignment/TriangleMesh.cpp: fill `record` from the nearest hit).";
+        << what << ": record.m_HitPos should be " << str(expected.m_HitPos) << ", but it is " << str(rec.m_HitPos)
+        << " (assignment/TriangleMesh.cpp: fill `record` from the nearest hit).";
     EXPECT_TRUE(sameVec(rec.m_Normal, expected.m_Normal))
         << what << ": record.m_Normal should be " << str(expected.m_Normal)
         << " (the face normal of the nearest triangle), but it is " << str(rec.m_Normal)
         << " (assignment/TriangleMesh.cpp: fill `record` from the nearest hit).";
     EXPECT_EQ(rec.m_pMaterial, expected.m_Material)
-        << what << ": record.m_pMaterial should be " << materialName(expected.m_Material)
-        << ", but it is " << materialName(rec.m_pMaterial)
-        << " (assignment/TriangleMesh.cpp: fill `record` from the nearest hit).";
+        << what << ": record.m_pMaterial should be " << materialName(expected.m_Material) << ", but it is "
+        << materialName(rec.m_pMaterial) << " (assignment/TriangleMesh.cpp: fill `record` from the nearest hit).";
 }
 
 std::string orderText(const std::vector<Stacked> &stacked, const std::vector<int> &order)
@@ -148,10 +140,8 @@ std::string orderText(const std::vector<Stacked> &stacked, const std::vector<int
     return s;
 }
 
-const char *kHitTodo =
-    "Is the TODO in assignment/TriangleMesh.cpp (TriangleMesh::hit) filled in?";
-const char *kShadowTodo =
-    "Is the TODO in assignment/TriangleMesh.cpp (TriangleMesh::shadowHit) filled in?";
+const char *kHitTodo = "Is the TODO in assignment/TriangleMesh.cpp (TriangleMesh::hit) filled in?";
+const char *kShadowTodo = "Is the TODO in assignment/TriangleMesh.cpp (TriangleMesh::shadowHit) filled in?";
 
 } // namespace
 
@@ -192,8 +182,7 @@ TEST(assignment_TriangleMesh_hit, misses_beside_and_away_but_hits_straight_on)
         HitRecord rec;
         const bool hit = mesh.hit(kDownRay, 0, kInf, rec);
         ASSERT_TRUE(hit) << "TriangleMesh::hit returned false for the ray " << str(kDownRay)
-                         << " aimed straight at three triangles (at t = 1, 2, 3), expected true. "
-                         << kHitTodo;
+                         << " aimed straight at three triangles (at t = 1, 2, 3), expected true. " << kHitTodo;
         expectRecordOf(stacked[0], rec, "ray " + str(kDownRay) + " aimed at the stacked triangles");
     }
 
@@ -215,8 +204,8 @@ TEST(assignment_TriangleMesh_hit, misses_beside_and_away_but_hits_straight_on)
     for (int i = 0; i < 3; i++) {
         HitRecord rec;
         EXPECT_FALSE(mesh.hit(misses[i], 0, kInf, rec))
-            << "TriangleMesh::hit returned true (t = " << rec.m_ParamT << ") for the ray "
-            << str(misses[i]) << ", expected false: " << why[i]
+            << "TriangleMesh::hit returned true (t = " << rec.m_ParamT << ") for the ray " << str(misses[i])
+            << ", expected false: " << why[i]
             << ". Only report a hit when some triangle's hit function returned true "
                "(assignment/TriangleMesh.cpp).";
     }
@@ -249,21 +238,21 @@ TEST(assignment_TriangleMesh_hit, only_hits_inside_tmin_tmax_and_nearest_there)
     };
     for (const Case &c : cases) {
         std::ostringstream what;
-        what << "ray " << str(kDownRay) << ", triangles at t=3, 1, 2, tmin = " << c.m_Tmin
-             << ", tmax = " << c.m_Tmax;
+        what << "ray " << str(kDownRay) << ", triangles at t=3, 1, 2, tmin = " << c.m_Tmin << ", tmax = " << c.m_Tmax;
         HitRecord rec;
         const bool hit = mesh.hit(kDownRay, c.m_Tmin, c.m_Tmax, rec);
         if (c.m_Expected < 0) {
-            EXPECT_FALSE(hit) << what.str() << ": TriangleMesh::hit returned true with t = "
-                              << rec.m_ParamT << ", expected false (" << c.m_Why
+            EXPECT_FALSE(hit) << what.str() << ": TriangleMesh::hit returned true with t = " << rec.m_ParamT
+                              << ", expected false (" << c.m_Why
                               << "). Hits with t <= tmin or t >= tmax do not count: pass tmin "
                                  "and tmax (or the nearest t so far) on to each triangle's hit "
                                  "(assignment/TriangleMesh.cpp).";
             continue;
         }
         if (!hit) {
-            ADD_FAILURE() << what.str() << ": TriangleMesh::hit returned false, expected the hit at t = "
-                          << stacked[c.m_Expected].m_T << " (" << c.m_Why << "). " << kHitTodo;
+            ADD_FAILURE() << what.str()
+                          << ": TriangleMesh::hit returned false, expected the hit at t = " << stacked[c.m_Expected].m_T
+                          << " (" << c.m_Why << "). " << kHitTodo;
             continue;
         }
         expectRecordOf(stacked[c.m_Expected], rec, what.str() + " (" + c.m_Why + ")");
@@ -279,22 +268,21 @@ TEST(assignment_TriangleMesh_hit, ray_parallel_to_a_triangle_passes_it)
     // z = -t): (v1-v0) = (0,3,0) and (v2-v0) = (0,0,-1) span it together with the
     // direction (0,0,-1), so the ray is parallel to this triangle and, though it runs
     // across it at t = 0.5..1.5 in its plane, the ray-triangle test reports no hit.
-    const Triangle edgeOn(vec3(0.25, -1, -0.5), vec3(0.25, 2, -0.5), vec3(0.25, -1, -1.5),
-                          &kOtherMaterial);
+    const Triangle edgeOn(vec3(0.25, -1, -0.5), vec3(0.25, 2, -0.5), vec3(0.25, -1, -1.5), &kOtherMaterial);
 
     TriangleMesh onlyEdgeOn({edgeOn});
     HitRecord rec;
     EXPECT_FALSE(onlyEdgeOn.hit(kDownRay, 0, kInf, rec))
         << "ray " << str(kDownRay) << " lies in the plane x = 0.25 of the only triangle, "
-        << "so it is parallel to it and must not hit; TriangleMesh::hit returned true with t = "
-        << rec.m_ParamT << " (assignment/TriangleMesh.cpp: report a hit only when a "
+        << "so it is parallel to it and must not hit; TriangleMesh::hit returned true with t = " << rec.m_ParamT
+        << " (assignment/TriangleMesh.cpp: report a hit only when a "
         << "triangle's hit returned true).";
 
     // With the t = 2 triangle behind it, the mesh hits that one.
     TriangleMesh mesh({edgeOn, stacked[1].m_Triangle});
     HitRecord rec2;
-    const std::string what = "ray " + str(kDownRay) +
-                             " past an edge-on triangle (parallel to the ray) onto a triangle at t=2";
+    const std::string what =
+        "ray " + str(kDownRay) + " past an edge-on triangle (parallel to the ray) onto a triangle at t=2";
     ASSERT_TRUE(mesh.hit(kDownRay, 0, kInf, rec2))
         << what << ": TriangleMesh::hit returned false, expected the hit at t = 2. " << kHitTodo;
     expectRecordOf(stacked[1], rec2, what);
@@ -305,8 +293,8 @@ TEST(assignment_TriangleMesh_hit, ray_parallel_to_a_triangle_passes_it)
     HitRecord rec3;
     EXPECT_FALSE(onlyMiddle.hit(inPlane, 0, kInf, rec3))
         << "ray " << str(inPlane) << " runs inside the plane z = -2 of the only triangle "
-        << "(parallel to it), expected no hit; TriangleMesh::hit returned true with t = "
-        << rec3.m_ParamT << " (assignment/TriangleMesh.cpp).";
+        << "(parallel to it), expected no hit; TriangleMesh::hit returned true with t = " << rec3.m_ParamT
+        << " (assignment/TriangleMesh.cpp).";
 }
 
 // A mesh without triangles hits nothing; the same ray on a one-triangle mesh hits.
@@ -324,8 +312,7 @@ TEST(assignment_TriangleMesh_hit, empty_mesh_hits_nothing_one_triangle_does)
     HitRecord rec1;
     ASSERT_TRUE(one.hit(kDownRay, 0, kInf, rec1))
         << "TriangleMesh::hit returned false for the ray " << str(kDownRay)
-        << " aimed straight at the only triangle (in the plane z = -1), expected a hit at t = 1. "
-        << kHitTodo;
+        << " aimed straight at the only triangle (in the plane z = -1), expected a hit at t = 1. " << kHitTodo;
     expectRecordOf(stacked[0], rec1, "ray " + str(kDownRay) + " on a one-triangle mesh");
 }
 
@@ -335,8 +322,7 @@ TEST(assignment_TriangleMesh_hit, empty_mesh_hits_nothing_one_triangle_does)
 // is the light), so r.at(t) = (0.25, 0.25, -4t): the plane z = -c is met at t = c/4.
 // The interval is tmin = 0.1, tmax = 1 (the light).
 
-namespace
-{
+namespace {
 
 const Ray kShadowRay(vec3(0.25, 0.25, 0), vec3(0, 0, -4));
 const Real kShadowTmin = 0.1;
@@ -392,23 +378,25 @@ TEST(assignment_TriangleMesh_shadowHit, ignores_triangles_beyond_the_light_or_be
         {{kBeyondLight}, false, "one triangle at t = 1.25", "it is behind the light (t >= tmax)"},
         {{kBeforeTmin}, false, "one triangle at t = 0.05", "it is before tmin"},
         {{kBehindPoint}, false, "one triangle at t = -0.25", "it is behind the shadow ray's origin"},
-        {{kBeyondLight, kBeforeTmin, kBehindPoint}, false, "triangles at t = 1.25, 0.05, -0.25",
+        {{kBeyondLight, kBeforeTmin, kBehindPoint},
+         false,
+         "triangles at t = 1.25, 0.05, -0.25",
          "none of them is inside (tmin, tmax)"},
-        {{kBeyondLight, kBeforeTmin, kBlocker, kBehindPoint}, true,
-         "triangles at t = 1.25, 0.05, 0.5, -0.25", "the one at t = 0.5 is inside (tmin, tmax)"},
+        {{kBeyondLight, kBeforeTmin, kBlocker, kBehindPoint},
+         true,
+         "triangles at t = 1.25, 0.05, 0.5, -0.25",
+         "the one at t = 0.5 is inside (tmin, tmax)"},
     };
     for (const Case &c : cases) {
         const TriangleMesh mesh(c.m_Triangles);
         const bool blocked = mesh.shadowHit(kShadowRay, kShadowTmin, kShadowTmax);
         if (c.m_Expected) {
-            EXPECT_TRUE(blocked) << shadowWhat(c.m_What)
-                                 << ": TriangleMesh::shadowHit returned false, expected true ("
+            EXPECT_TRUE(blocked) << shadowWhat(c.m_What) << ": TriangleMesh::shadowHit returned false, expected true ("
                                  << c.m_Why << "). " << kShadowTodo;
         } else {
-            EXPECT_FALSE(blocked)
-                << shadowWhat(c.m_What) << ": TriangleMesh::shadowHit returned true, expected false ("
-                << c.m_Why << "). Pass tmin and tmax on to each triangle's shadowHit "
-                << "(assignment/TriangleMesh.cpp).";
+            EXPECT_FALSE(blocked) << shadowWhat(c.m_What) << ": TriangleMesh::shadowHit returned true, expected false ("
+                                  << c.m_Why << "). Pass tmin and tmax on to each triangle's shadowHit "
+                                  << "(assignment/TriangleMesh.cpp).";
         }
     }
 }
@@ -441,6 +429,6 @@ TEST(assignment_TriangleMesh_shadowHit, empty_mesh_casts_no_shadow_one_triangle_
 
     const TriangleMesh one({kBlocker});
     EXPECT_TRUE(one.shadowHit(kShadowRay, kShadowTmin, kShadowTmax))
-        << shadowWhat("one triangle at t = 0.5")
-        << ": TriangleMesh::shadowHit returned false, expected true. " << kShadowTodo;
+        << shadowWhat("one triangle at t = 0.5") << ": TriangleMesh::shadowHit returned false, expected true. "
+        << kShadowTodo;
 }

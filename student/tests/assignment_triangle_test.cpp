@@ -30,8 +30,7 @@
 #include "geometry/Triangle.h"
 #include "material/Material.h"
 
-namespace
-{
+namespace {
 
 // Loose enough for an answer computed in float (about 1e-7 relative), tight enough
 // that every real mistake (a wrong weight, a missing normalisation) is far outside.
@@ -40,10 +39,7 @@ const Real kTol = 1e-5;
 class TagMaterial : public Material
 {
 public:
-    vec3 shade(const Ray &, const HitRecord &, const RecursiveRayTracer &, int) const override
-    {
-        return vec3(0);
-    }
+    vec3 shade(const Ray &, const HitRecord &, const RecursiveRayTracer &, int) const override { return vec3(0); }
 };
 
 const TagMaterial kMaterial;
@@ -103,10 +99,8 @@ std::string diagnoseNormal(const vec3 &got, const vec3 &w, const vec3 n[3])
         return " It equals alpha n0 + beta n1 + gamma n2 before normalising: normalise it "
                "(glm::normalize).";
     const vec3 swapped[] = {
-        w.x * n[0] + w.z * n[1] + w.y * n[2],
-        w.y * n[0] + w.x * n[1] + w.z * n[2],
-        w.z * n[0] + w.y * n[1] + w.x * n[2],
-        w.y * n[0] + w.z * n[1] + w.x * n[2],
+        w.x * n[0] + w.z * n[1] + w.y * n[2], w.y * n[0] + w.x * n[1] + w.z * n[2],
+        w.z * n[0] + w.y * n[1] + w.x * n[2], w.y * n[0] + w.z * n[1] + w.x * n[2],
         w.z * n[0] + w.x * n[1] + w.y * n[2],
     };
     for (const vec3 &s : swapped) {
@@ -125,13 +119,12 @@ void expectSmoothHit(const vec3 &w)
     const Ray r = rayAt(w);
     const vec3 p = w.x * kV0 + w.y * kV1 + w.z * kV2;
     const std::string what = "ray from " + str(r.m_Origin) + " along " + str(r.m_Direction) +
-                             " onto the triangle v0 = (1,0,0), v1 = (3,0,0), v2 = (1,2,0) at " +
-                             str(p) + ", " + weightsText(w) +
-                             ", vertex normals n0 = (1,0,0), n1 = (0,1,0), n2 = (0,0,1)";
+                             " onto the triangle v0 = (1,0,0), v1 = (3,0,0), v2 = (1,2,0) at " + str(p) + ", " +
+                             weightsText(w) + ", vertex normals n0 = (1,0,0), n1 = (0,1,0), n2 = (0,0,1)";
     HitRecord rec;
-    ASSERT_TRUE(tri.hit(r, 0, 100, rec))
-        << what << ": Triangle::hit returned false, expected a hit at t = 2 (the part of "
-        << "Triangle::hit before the TODO decides this: leave it as it is).";
+    ASSERT_TRUE(tri.hit(r, 0, 100, rec)) << what
+                                         << ": Triangle::hit returned false, expected a hit at t = 2 (the part of "
+                                         << "Triangle::hit before the TODO decides this: leave it as it is).";
 
     EXPECT_NEAR(rec.m_ParamT, 2, kTol) << what << ": record.m_ParamT";
     EXPECT_LT(glm::length(rec.m_HitPos - p), kTol)
@@ -143,12 +136,12 @@ void expectSmoothHit(const vec3 &w)
     const vec3 n[3] = {kN0, kN1, kN2};
     EXPECT_LT(glm::length(rec.m_Normal - expected), kTol)
         << what << ": record.m_Normal should be normalize(alpha n0 + beta n1 + gamma n2) = "
-        << "normalize" << str(w) << " = " << str(expected) << ", but it is " << str(rec.m_Normal)
-        << "." << diagnoseNormal(rec.m_Normal, w, n)
+        << "normalize" << str(w) << " = " << str(expected) << ", but it is " << str(rec.m_Normal) << "."
+        << diagnoseNormal(rec.m_Normal, w, n)
         << " Is the TODO in assignment/Triangle.cpp (Triangle::hit, eq. 6) filled in?";
     EXPECT_NEAR(glm::length(rec.m_Normal), 1, kTol)
-        << what << ": record.m_Normal = " << str(rec.m_Normal) << " has length "
-        << glm::length(rec.m_Normal) << ", expected a unit vector: normalise the interpolated "
+        << what << ": record.m_Normal = " << str(rec.m_Normal) << " has length " << glm::length(rec.m_Normal)
+        << ", expected a unit vector: normalise the interpolated "
         << "normal (assignment/Triangle.cpp).";
 }
 
@@ -198,7 +191,8 @@ TEST(assignment_Triangle_hit, interpolates_texcoords_linearly_with_the_same_weig
         const Ray r = rayAt(c.m_Weights);
         const std::string what = "ray from " + str(r.m_Origin) + " along " + str(r.m_Direction) +
                                  " onto the triangle with texcoords uv0 = (0.1,0.9), uv1 = "
-                                 "(0.7,0.2), uv2 = (0.4,0.4), " + weightsText(c.m_Weights);
+                                 "(0.7,0.2), uv2 = (0.4,0.4), " +
+                                 weightsText(c.m_Weights);
         HitRecord rec;
         if (!tri.hit(r, 0, 100, rec)) {
             ADD_FAILURE() << what << ": Triangle::hit returned false, expected a hit at t = 2 "
@@ -212,8 +206,8 @@ TEST(assignment_Triangle_hit, interpolates_texcoords_linearly_with_the_same_weig
             hint = " It is the right value normalised: texture coordinates are not directions, "
                    "do not normalise them.";
         EXPECT_LT(glm::length(rec.m_Texcoord - c.m_Expected), kTol)
-            << what << ": record.m_Texcoord should be alpha uv0 + beta uv1 + gamma uv2 = "
-            << str(c.m_Expected) << ", but it is " << str(rec.m_Texcoord) << "." << hint
+            << what << ": record.m_Texcoord should be alpha uv0 + beta uv1 + gamma uv2 = " << str(c.m_Expected)
+            << ", but it is " << str(rec.m_Texcoord) << "." << hint
             << " Is the TODO in assignment/Triangle.cpp (Triangle::hit, texture coordinates) "
                "filled in?";
     }
@@ -245,8 +239,7 @@ TEST(assignment_Triangle_hit, flat_triangle_keeps_face_normal_smooth_one_interpo
         << "the flat triangle (1,0,0), (0,1,0), (0,0,1) has all three m_Normals equal to its "
         << "face normal " << str(faceNormal) << "; hit at " << str(p)
         << " (alpha, beta, gamma) = (0.2, 0.3, 0.5), record.m_Normal should be that face normal, "
-        << "but it is " << str(rec.m_Normal)
-        << " (assignment/Triangle.cpp: normalise alpha n0 + beta n1 + gamma n2).";
+        << "but it is " << str(rec.m_Normal) << " (assignment/Triangle.cpp: normalise alpha n0 + beta n1 + gamma n2).";
 
     expectSmoothHit(vec3(0.25, 0.25, 0.5)); // normalize(0.25, 0.25, 0.5) = (0.408, 0.408, 0.816)
 }

@@ -39,8 +39,7 @@
 #define RAYLAB_SHARED_MODELS_DIR "../shared/models"
 #endif
 
-namespace
-{
+namespace {
 
 constexpr Real kInf = std::numeric_limits<Real>::infinity();
 constexpr Real kPi = 3.14159265358979323846;
@@ -130,7 +129,8 @@ std::vector<Triangle> uvSphere(int rings, int sectors)
         const Real theta = kPi * i / rings;
         for (int j = 0; j < sectors; j++) {
             const Real phi = 2 * kPi * j / sectors;
-            m.m_Positions.emplace_back(std::sin(theta) * std::cos(phi), std::cos(theta), std::sin(theta) * std::sin(phi));
+            m.m_Positions.emplace_back(std::sin(theta) * std::cos(phi), std::cos(theta),
+                                       std::sin(theta) * std::sin(phi));
         }
     }
     for (int i = 0; i < rings; i++)
@@ -156,10 +156,17 @@ std::vector<Triangle> triangleSoup(size_t count, unsigned seed)
         const vec3 b = c + size * vec3(u(rng), u(rng), u(rng));
         vec3 d = c + size * vec3(u(rng), u(rng), u(rng));
         switch (tris.size() % 20) {
-        case 0: d = a + (b - a) * 0.5; break;                 // collinear: zero area
-        case 1: d = b; break;                                 // two equal vertices
-        case 2: d = a + (b - a) * 3.0 + vec3(0, 0, 1e-6); break; // a sliver
-        default: break;
+        case 0:
+            d = a + (b - a) * 0.5;
+            break; // collinear: zero area
+        case 1:
+            d = b;
+            break; // two equal vertices
+        case 2:
+            d = a + (b - a) * 3.0 + vec3(0, 0, 1e-6);
+            break; // a sliver
+        default:
+            break;
         }
         tris.emplace_back(a, b, d, nullptr);
         if (tris.size() % 25 == 0 && tris.size() < count)
@@ -253,9 +260,15 @@ public:
             const int k = int(i % 3);
             vec3 target;
             switch ((i / 3) % 3) {
-            case 0: target = t.m_Vertices[k]; break;
-            case 1: target = (t.m_Vertices[k] + t.m_Vertices[(k + 1) % 3]) * Real(0.5); break;
-            default: target = (t.m_Vertices[0] + t.m_Vertices[1] + t.m_Vertices[2]) / Real(3); break;
+            case 0:
+                target = t.m_Vertices[k];
+                break;
+            case 1:
+                target = (t.m_Vertices[k] + t.m_Vertices[(k + 1) % 3]) * Real(0.5);
+                break;
+            default:
+                target = (t.m_Vertices[0] + t.m_Vertices[1] + t.m_Vertices[2]) / Real(3);
+                break;
             }
             if (i % 4 == 3) {
                 vec3 dir(0);
@@ -356,10 +369,11 @@ struct Checked
                           << ray.m_Ray.m_Origin.y << ", " << ray.m_Ray.m_Origin.z << "; direction "
                           << ray.m_Ray.m_Direction.x << ", " << ray.m_Ray.m_Direction.y << ", "
                           << ray.m_Ray.m_Direction.z << "; t in " << ray.m_TMin << " .. " << ray.m_TMax
-                          << "): brute force " << (expected.m_Hit ? "hits triangle " + std::to_string(expected.m_Index) : "misses")
+                          << "): brute force "
+                          << (expected.m_Hit ? "hits triangle " + std::to_string(expected.m_Index) : "misses")
                           << " at t = " << expected.m_ParamT << "; the " << m_Name << " "
-                          << (gotHit ? "hits triangle " + std::to_string(got.m_Triangle) : "misses") << " at t = "
-                          << got.m_ParamT << " (hit(): " << recHit << ", shadowHit(): " << blocked << ")";
+                          << (gotHit ? "hits triangle " + std::to_string(got.m_Triangle) : "misses")
+                          << " at t = " << got.m_ParamT << " (hit(): " << recHit << ", shadowHit(): " << blocked << ")";
         }
     }
 };
@@ -377,7 +391,8 @@ void expectSameAsBruteForce(const TaggedMesh &mesh, const std::vector<TestRay> &
         grid.check(mesh, i, rays[i], expected);
     }
     EXPECT_EQ(bvh.m_Wrong, 0u) << mesh.m_Name << ": " << bvh.m_Wrong << " of " << rays.size() << " rays differ (BVH)";
-    EXPECT_EQ(grid.m_Wrong, 0u) << mesh.m_Name << ": " << grid.m_Wrong << " of " << rays.size() << " rays differ (grid)";
+    EXPECT_EQ(grid.m_Wrong, 0u) << mesh.m_Name << ": " << grid.m_Wrong << " of " << rays.size()
+                                << " rays differ (grid)";
     const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::printf("  %s: %zu triangles, %zu rays (%zu hit), BVH and grid (%d x %d x %d cells) compared with brute "
                 "force in %.2f s\n",
@@ -385,8 +400,7 @@ void expectSameAsBruteForce(const TaggedMesh &mesh, const std::vector<TestRay> &
                 grid.m_Structure.resolution(1), grid.m_Structure.resolution(2), secs);
 }
 
-void expectSameAsBruteForce(const std::string &name, std::vector<Triangle> tris, size_t raysPerKind,
-                            unsigned seed = 1)
+void expectSameAsBruteForce(const std::string &name, std::vector<Triangle> tris, size_t raysPerKind, unsigned seed = 1)
 {
     const TaggedMesh mesh(name, std::move(tris));
     expectSameAsBruteForce(mesh, allKindsOfRays(mesh.m_Triangles, raysPerKind, seed));
@@ -460,8 +474,7 @@ TEST(framework_AcceleratorAgreement, ScannedMeshes)
 // The same small cases for both structures.
 template <class Accelerator>
 class framework_Accelerator : public ::testing::Test
-{
-};
+{};
 using Accelerators = ::testing::Types<BvhMesh, GridMesh>;
 // The empty last argument (the default name generator) keeps clang's -Wpedantic quiet.
 TYPED_TEST_SUITE(framework_Accelerator, Accelerators, );

@@ -18,8 +18,7 @@
 #include "geometry/TriangleIntersection.h"
 #include "material/DebugMaterials.h"
 
-namespace
-{
+namespace {
 
 constexpr Real kInf = std::numeric_limits<Real>::infinity();
 constexpr Real kTol = 1e-12;
@@ -87,8 +86,7 @@ TEST(framework_intersectTriangle, BothFacesAreHit)
     // the ray sees the back face; it is still a hit, at the same t and barycentrics.
     TriangleIntersection front, back;
     ASSERT_TRUE(intersectTriangle(downOnto(0.25, 0.5), kV0, kV1, kV2, 0, kInf, front));
-    ASSERT_TRUE(intersectTriangle(Ray(vec3(0.25, 0.5, -1), vec3(0, 0, 1)), kV0, kV1, kV2, 0,
-                                  kInf, back));
+    ASSERT_TRUE(intersectTriangle(Ray(vec3(0.25, 0.5, -1), vec3(0, 0, 1)), kV0, kV1, kV2, 0, kInf, back));
     EXPECT_NEAR(back.m_ParamT, 1.0, kTol);
     EXPECT_NEAR(back.m_Alpha, front.m_Alpha, kTol);
     EXPECT_NEAR(back.m_Beta, front.m_Beta, kTol);
@@ -114,11 +112,9 @@ TEST(framework_intersectTriangle, ZeroAreaTrianglesMiss)
     TriangleIntersection isect;
     // Three collinear points on the x axis; the ray goes through (0.5, 0, 0), which is on
     // the "triangle" (a segment), but a triangle without area never counts as hit.
-    EXPECT_FALSE(intersectTriangle(downOnto(0.5, 0), vec3(0, 0, 0), vec3(1, 0, 0),
-                                   vec3(2, 0, 0), 0, kInf, isect));
+    EXPECT_FALSE(intersectTriangle(downOnto(0.5, 0), vec3(0, 0, 0), vec3(1, 0, 0), vec3(2, 0, 0), 0, kInf, isect));
     // Two equal vertices.
-    EXPECT_FALSE(intersectTriangle(downOnto(0.5, 0), vec3(0, 0, 0), vec3(1, 0, 0),
-                                   vec3(1, 0, 0), 0, kInf, isect));
+    EXPECT_FALSE(intersectTriangle(downOnto(0.5, 0), vec3(0, 0, 0), vec3(1, 0, 0), vec3(1, 0, 0), 0, kInf, isect));
     // All three equal, the ray through that point.
     EXPECT_FALSE(intersectTriangle(downOnto(0, 0), vec3(0), vec3(0), vec3(0), 0, kInf, isect));
 }
@@ -151,13 +147,13 @@ TEST(framework_intersectTriangle, EdgesAndVerticesAreHit)
 TEST(framework_intersectTriangle, JustOutsideMisses)
 {
     const Real e = 1e-9;
-    EXPECT_FALSE(hitsUnitTriangle(downOnto(0.5 + e, 0.5)));  // beta + gamma = 1 + e > 1
-    EXPECT_FALSE(hitsUnitTriangle(downOnto(0.5, 0.5 + e)));  // beta + gamma = 1 + e > 1
-    EXPECT_FALSE(hitsUnitTriangle(downOnto(-e, 0.25)));      // beta = -e < 0
-    EXPECT_FALSE(hitsUnitTriangle(downOnto(0.25, -e)));      // gamma = -e < 0
-    EXPECT_FALSE(hitsUnitTriangle(downOnto(1 + e, 0)));      // beyond vertex v1
-    EXPECT_FALSE(hitsUnitTriangle(downOnto(-e, -e)));        // beyond vertex v0
-    EXPECT_FALSE(hitsUnitTriangle(downOnto(2, 2)));          // far away
+    EXPECT_FALSE(hitsUnitTriangle(downOnto(0.5 + e, 0.5))); // beta + gamma = 1 + e > 1
+    EXPECT_FALSE(hitsUnitTriangle(downOnto(0.5, 0.5 + e))); // beta + gamma = 1 + e > 1
+    EXPECT_FALSE(hitsUnitTriangle(downOnto(-e, 0.25)));     // beta = -e < 0
+    EXPECT_FALSE(hitsUnitTriangle(downOnto(0.25, -e)));     // gamma = -e < 0
+    EXPECT_FALSE(hitsUnitTriangle(downOnto(1 + e, 0)));     // beyond vertex v1
+    EXPECT_FALSE(hitsUnitTriangle(downOnto(-e, -e)));       // beyond vertex v0
+    EXPECT_FALSE(hitsUnitTriangle(downOnto(2, 2)));         // far away
     // ... while the same distance inside still hits.
     EXPECT_TRUE(hitsUnitTriangle(downOnto(0.5 - e, 0.5)));
     EXPECT_TRUE(hitsUnitTriangle(downOnto(e, 0.25)));
@@ -214,10 +210,8 @@ TEST(framework_Triangle, ConstructorMakesAFlatTriangle)
     EXPECT_EQ(tri.m_pMaterial, &material);
     // The face normal is unit length even for a big triangle: (4,0,0) x (0,0,-4) = (0,16,0)
     // -> (0,1,0). Reversed order flips it.
-    EXPECT_VEC3_NEAR(vec3(0, 1, 0),
-                     Triangle(vec3(0), vec3(4, 0, 0), vec3(0, 0, -4), nullptr).faceNormal(), kTol);
-    EXPECT_VEC3_NEAR(vec3(0, -1, 0),
-                     Triangle(vec3(0), vec3(0, 0, -4), vec3(4, 0, 0), nullptr).faceNormal(), kTol);
+    EXPECT_VEC3_NEAR(vec3(0, 1, 0), Triangle(vec3(0), vec3(4, 0, 0), vec3(0, 0, -4), nullptr).faceNormal(), kTol);
+    EXPECT_VEC3_NEAR(vec3(0, -1, 0), Triangle(vec3(0), vec3(0, 0, -4), vec3(4, 0, 0), nullptr).faceNormal(), kTol);
     // Degenerate: the zero vector, not NaN.
     EXPECT_EQ(Triangle(vec3(0), vec3(1, 0, 0), vec3(2, 0, 0), nullptr).faceNormal(), vec3(0));
 }
@@ -299,10 +293,10 @@ TEST(framework_Sphere, TmaxIsExclusive)
 {
     const Sphere sphere(kCenter, 1, nullptr);
     HitRecord rec;
-    EXPECT_FALSE(sphere.hit(kAlongMinusZ, 0, 4, rec));     // entry at t = 4 == tmax
+    EXPECT_FALSE(sphere.hit(kAlongMinusZ, 0, 4, rec)); // entry at t = 4 == tmax
     EXPECT_TRUE(sphere.hit(kAlongMinusZ, 0, 4.001, rec));
-    EXPECT_FALSE(sphere.hit(kAlongMinusZ, 4.5, 6, rec));   // exit at t = 6 == tmax
-    EXPECT_FALSE(sphere.hit(kAlongMinusZ, 6, kInf, rec));  // both roots <= tmin
+    EXPECT_FALSE(sphere.hit(kAlongMinusZ, 4.5, 6, rec));  // exit at t = 6 == tmax
+    EXPECT_FALSE(sphere.hit(kAlongMinusZ, 6, kInf, rec)); // both roots <= tmin
 }
 
 TEST(framework_Sphere, MissesAndGrazes)
@@ -339,9 +333,9 @@ TEST(framework_Sphere, NormalIsUnitAndOutwardEverywhere)
                 continue;
             hits++;
             EXPECT_NEAR(glm::length(rec.m_Normal), 1.0, 1e-12);
-            EXPECT_NEAR(glm::distance(rec.m_HitPos, c), radius, 1e-9); // on the surface
+            EXPECT_NEAR(glm::distance(rec.m_HitPos, c), radius, 1e-9);           // on the surface
             EXPECT_NEAR(glm::dot(rec.m_Normal, rec.m_HitPos - c), radius, 1e-9); // outward
-            EXPECT_LT(glm::dot(rec.m_Normal, aim - eye), 0); // the entry faces the ray
+            EXPECT_LT(glm::dot(rec.m_Normal, aim - eye), 0);                     // the entry faces the ray
         }
     }
     EXPECT_EQ(hits, 49); // every aim point is within 1.5*sqrt(2) < 2.5 of the centre
@@ -370,10 +364,10 @@ TEST(framework_Sphere, ShadowHitRespectsBounds)
     const Sphere sphere(kCenter, 1, nullptr);
     EXPECT_TRUE(sphere.shadowHit(kAlongMinusZ, 0, kInf));
     EXPECT_TRUE(sphere.shadowHit(kAlongMinusZ, 0, 4.1));
-    EXPECT_FALSE(sphere.shadowHit(kAlongMinusZ, 0, 4));    // exclusive
-    EXPECT_FALSE(sphere.shadowHit(kAlongMinusZ, 0, 3.9));  // stops short of the sphere
+    EXPECT_FALSE(sphere.shadowHit(kAlongMinusZ, 0, 4));     // exclusive
+    EXPECT_FALSE(sphere.shadowHit(kAlongMinusZ, 0, 3.9));   // stops short of the sphere
     EXPECT_FALSE(sphere.shadowHit(kAlongMinusZ, 4.5, 5.5)); // inside, no surface crossed
-    EXPECT_TRUE(sphere.shadowHit(kAlongMinusZ, 4.5, 7));   // the exit at t = 6
+    EXPECT_TRUE(sphere.shadowHit(kAlongMinusZ, 4.5, 7));    // the exit at t = 6
     EXPECT_FALSE(sphere.shadowHit(kAlongMinusZ, 6, kInf));
     EXPECT_FALSE(sphere.shadowHit(Ray(vec3(2, 0, 0), vec3(0, 0, -1)), 0, kInf));
 }

@@ -98,7 +98,8 @@ std::string errorFrom(F f)
 
 TEST(framework_malformed, corpus_lists_every_file_and_has_at_least_40)
 {
-    ASSERT_TRUE(fs::is_directory(platform::pathFromUtf8(kCorpusDir))) << kCorpusDir << " (RAYLAB_SOURCE_DIR is " << RAYLAB_SOURCE_DIR << ")";
+    ASSERT_TRUE(fs::is_directory(platform::pathFromUtf8(kCorpusDir)))
+        << kCorpusDir << " (RAYLAB_SOURCE_DIR is " << RAYLAB_SOURCE_DIR << ")";
     const std::map<std::string, std::string> expected = readExpected();
     EXPECT_GE(expected.size(), 40u);
 
@@ -153,7 +154,8 @@ TEST(framework_malformed, ply_face_with_more_than_65536_corners_is_refused)
     bytes += std::string(count, '\0');
     EXPECT_EQ(errorFrom([&] { parsePly(bytes, "big.ply"); }),
               "big.ply: error: element 'face' #0 of 1: a face may have at most 65536 vertices, found 65537 "
-              "(at byte offset " + std::to_string(countOffset) + ")");
+              "(at byte offset " +
+                  std::to_string(countOffset) + ")");
 }
 
 TEST(framework_malformed, file_of_5_gib_is_refused_from_its_size_before_reading)
@@ -168,7 +170,9 @@ TEST(framework_malformed, file_of_5_gib_is_refused_from_its_size_before_reading)
     // system allows it (Linux, macOS); NTFS reserves the space, once, without writing it.
     fs::path file = dir / "huge.obj";
     std::error_code error;
-    { std::ofstream create(file, std::ios::binary); }
+    {
+        std::ofstream create(file, std::ios::binary);
+    }
     fs::resize_file(file, size, error);
     if (error) {
         std::error_code ignored;

@@ -62,7 +62,7 @@ TEST(framework_obj, index_form_v_vt)
     const MeshData m = obj(kTriangle + "vt 0.25 0.5\nvt 0.75 1\nf 1/2 2/1 3/2\n");
     EXPECT_EQ(m.m_Indices, indices({0, 1, 2}));
     ASSERT_EQ(m.m_CornerTexcoords.size(), 3u);
-    EXPECT_EQ(m.m_CornerTexcoords[0], vec2(0.75, 1)); // corner 0 uses vt 2
+    EXPECT_EQ(m.m_CornerTexcoords[0], vec2(0.75, 1));   // corner 0 uses vt 2
     EXPECT_EQ(m.m_CornerTexcoords[1], vec2(0.25, 0.5)); // corner 1 uses vt 1
     EXPECT_EQ(m.m_CornerTexcoords[2], vec2(0.75, 1));
     EXPECT_TRUE(m.m_CornerNormals.empty());
@@ -86,9 +86,9 @@ TEST(framework_obj, index_form_v_vt_vn)
     EXPECT_EQ(m.m_Indices, indices({2, 0, 1}));
     ASSERT_EQ(m.m_CornerTexcoords.size(), 3u);
     ASSERT_EQ(m.m_CornerNormals.size(), 3u);
-    EXPECT_EQ(m.m_CornerTexcoords[0], vec2(0, 0)); // vt 1
-    EXPECT_EQ(m.m_CornerTexcoords[1], vec2(1, 0)); // vt 2
-    EXPECT_EQ(m.m_CornerTexcoords[2], vec2(0, 1)); // vt 3
+    EXPECT_EQ(m.m_CornerTexcoords[0], vec2(0, 0));  // vt 1
+    EXPECT_EQ(m.m_CornerTexcoords[1], vec2(1, 0));  // vt 2
+    EXPECT_EQ(m.m_CornerTexcoords[2], vec2(0, 1));  // vt 3
     EXPECT_EQ(m.m_CornerNormals[0], vec3(0, 0, 1)); // vn 2
     EXPECT_EQ(m.m_CornerNormals[2], vec3(1, 0, 0)); // vn 1
 }
@@ -176,11 +176,11 @@ TEST(framework_obj, missing_texcoords_and_normals_are_zero_when_other_faces_have
 
 TEST(framework_obj, vertex_w_and_colours_and_texcoord_w_are_ignored)
 {
-    const MeshData m = obj("v 1 2 3 0.5\n"             // w
-                           "v 4 5 6 0.1 0.2 0.3\n"     // colour
-                           "v 7 8 9 1 0.1 0.2 0.3\n"   // w and colour
-                           "vt 0.5\n"                  // v defaults to 0
-                           "vt 0.25 0.75 1\n"          // w ignored
+    const MeshData m = obj("v 1 2 3 0.5\n"           // w
+                           "v 4 5 6 0.1 0.2 0.3\n"   // colour
+                           "v 7 8 9 1 0.1 0.2 0.3\n" // w and colour
+                           "vt 0.5\n"                // v defaults to 0
+                           "vt 0.25 0.75 1\n"        // w ignored
                            "f 1/1 2/2 3/2\n");
     EXPECT_EQ(m.m_Positions[0], vec3(1, 2, 3));
     EXPECT_EQ(m.m_Positions[1], vec3(4, 5, 6));
@@ -243,11 +243,11 @@ TEST(framework_obj, unknown_statements_are_skipped)
                            "o object name\n"
                            "g group1 group2\n"
                            "s off\n"
-                           "usemtl red\n"
-                           + kTriangle +
+                           "usemtl red\n" +
+                           kTriangle +
                            "vp 0.5 0.5\n"
-                           "l 1 2\n"           // a line, not a face
-                           "p 3\n"             // a point
+                           "l 1 2\n" // a line, not a face
+                           "p 3\n"   // a point
                            "curv 0 1 1 2\n"
                            "cstype bspline\n"
                            "f 1 2 3\n");
@@ -347,7 +347,8 @@ TEST(framework_obj, error_nan_and_infinite_coordinates)
 
 TEST(framework_obj, error_malformed_corner)
 {
-    expectObjError(kTriangle + "f 1/x 2 3\n", "4:3", "expected a vertex reference (v, v/vt, v//vn or v/vt/vn) in 'f', found '1/x'");
+    expectObjError(kTriangle + "f 1/x 2 3\n", "4:3",
+                   "expected a vertex reference (v, v/vt, v//vn or v/vt/vn) in 'f', found '1/x'");
     expectObjError(kTriangle + "f 1 2 3/1/1/1\n", "4:7", "found '3/1/1/1'");
     expectObjError(kTriangle + "f 1 2 a\n", "4:7", "found 'a'");
     expectObjError(kTriangle + "f 1 2 99999999999999999999\n", "4:7", "too large");

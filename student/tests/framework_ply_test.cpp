@@ -24,12 +24,7 @@
 
 namespace {
 
-enum class Enc
-{
-    Ascii,
-    Little,
-    Big
-};
+enum class Enc { Ascii, Little, Big };
 
 const Enc kAllEncodings[] = {Enc::Ascii, Enc::Little, Enc::Big};
 
@@ -134,7 +129,10 @@ std::string referencePly(Enc enc)
     w.line("property float x").line("property float y").line("property float z");
     w.line("element face 2").line("property list uchar int vertex_indices");
     for (const vec3 &v : kVertices)
-        w.put<float>(static_cast<float>(v.x)).put<float>(static_cast<float>(v.y)).put<float>(static_cast<float>(v.z)).end();
+        w.put<float>(static_cast<float>(v.x))
+            .put<float>(static_cast<float>(v.y))
+            .put<float>(static_cast<float>(v.z))
+            .end();
     putFaces(w);
     return w.str();
 }
@@ -209,22 +207,38 @@ struct TypeCase
     int id;
 };
 
-const TypeCase kTypes[] = {{"char", "int8", 0},    {"uchar", "uint8", 1}, {"short", "int16", 2},
-                           {"ushort", "uint16", 3}, {"int", "int32", 4},   {"uint", "uint32", 5},
+const TypeCase kTypes[] = {{"char", "int8", 0},     {"uchar", "uint8", 1},   {"short", "int16", 2},
+                           {"ushort", "uint16", 3}, {"int", "int32", 4},     {"uint", "uint32", 5},
                            {"float", "float32", 6}, {"double", "float64", 7}};
 
 // Writes value as type id.
 void putAs(PlyWriter &w, int id, double value)
 {
     switch (id) {
-    case 0: w.put(static_cast<int8_t>(value)); break;
-    case 1: w.put(static_cast<uint8_t>(value)); break;
-    case 2: w.put(static_cast<int16_t>(value)); break;
-    case 3: w.put(static_cast<uint16_t>(value)); break;
-    case 4: w.put(static_cast<int32_t>(value)); break;
-    case 5: w.put(static_cast<uint32_t>(value)); break;
-    case 6: w.put(static_cast<float>(value)); break;
-    default: w.put(value); break;
+    case 0:
+        w.put(static_cast<int8_t>(value));
+        break;
+    case 1:
+        w.put(static_cast<uint8_t>(value));
+        break;
+    case 2:
+        w.put(static_cast<int16_t>(value));
+        break;
+    case 3:
+        w.put(static_cast<uint16_t>(value));
+        break;
+    case 4:
+        w.put(static_cast<int32_t>(value));
+        break;
+    case 5:
+        w.put(static_cast<uint32_t>(value));
+        break;
+    case 6:
+        w.put(static_cast<float>(value));
+        break;
+    default:
+        w.put(value);
+        break;
     }
 }
 
@@ -293,7 +307,10 @@ TEST(framework_ply, face_element_before_vertex_element)
         w.line("element vertex 5").line("property float x").line("property float y").line("property float z");
         putFaces(w);
         for (const vec3 &v : kVertices)
-            w.put<float>(static_cast<float>(v.x)).put<float>(static_cast<float>(v.y)).put<float>(static_cast<float>(v.z)).end();
+            w.put<float>(static_cast<float>(v.x))
+                .put<float>(static_cast<float>(v.y))
+                .put<float>(static_cast<float>(v.z))
+                .end();
         expectReferenceMesh(ply(w.str()));
     }
 }
@@ -381,7 +398,12 @@ TEST(framework_ply, per_vertex_normals_are_expanded_to_corners)
     w.line("element face 1").line("property list uchar int vertex_indices");
     // Vertex i at (i,0,0) with normal (0, 0, i).
     for (int i = 0; i < 4; ++i)
-        w.put<float>(static_cast<float>(i)).put<float>(0).put<float>(0).put<float>(0).put<float>(0).put<float>(static_cast<float>(i));
+        w.put<float>(static_cast<float>(i))
+            .put<float>(0)
+            .put<float>(0)
+            .put<float>(0)
+            .put<float>(0)
+            .put<float>(static_cast<float>(i));
     w.put<uint8_t>(4).put<int32_t>(3).put<int32_t>(2).put<int32_t>(1).put<int32_t>(0);
     const MeshData m = ply(w.str());
     // Quad 3 2 1 0 fans to (3,2,1) (3,1,0).
@@ -508,7 +530,8 @@ TEST(framework_ply, error_header_structure)
     expectPlyError("ply\nformat ascii 1.0\nelement vertex 1\n", ":3:1", "no 'end_header'");
     expectPlyError("ply\nelement vertex 0\nend_header\n", ":3:1", "no 'format' line");
     expectPlyError("ply\nformat ascii 2.0\nend_header\n", ":2:14", "unsupported PLY version");
-    expectPlyError("ply\nformat ascii 1.0\nCreated by a program\nend_header\n", ":3:1", "unknown header keyword 'Created'");
+    expectPlyError("ply\nformat ascii 1.0\nCreated by a program\nend_header\n", ":3:1",
+                   "unknown header keyword 'Created'");
     // "property list float int vertex_indices": the count type is at column 15.
     expectPlyError("ply\nformat ascii 1.0\nelement face 0\nproperty list float int vertex_indices\nend_header\n",
                    ":4:15", "list count type must be an integer type");
@@ -517,8 +540,8 @@ TEST(framework_ply, error_header_structure)
 TEST(framework_ply, error_missing_or_wrong_properties)
 {
     // The element name "vertex" is at column 9 of line 3.
-    expectPlyError("ply\nformat ascii 1.0\nelement vertex 0\nproperty float x\nproperty float y\nend_header\n",
-                   ":3:9", "no property 'z'");
+    expectPlyError("ply\nformat ascii 1.0\nelement vertex 0\nproperty float x\nproperty float y\nend_header\n", ":3:9",
+                   "no property 'z'");
     expectPlyError("ply\nformat ascii 1.0\nelement face 0\nproperty int flags\nend_header\n", ":3:9",
                    "no list property 'vertex_indices'");
     expectPlyError("ply\nformat ascii 1.0\nelement face 0\nproperty list uchar float vertex_indices\nend_header\n",
@@ -540,7 +563,8 @@ TEST(framework_ply, error_truncated_binary)
         const size_t countOffset = bytes.size() - 12;
         expectPlyError(bytes, "",
                        "element 'face' #1 of 2: list 'vertex_indices' claims 3 entries of 4 bytes, more than the 11 "
-                       "bytes left in the file (at byte offset " + std::to_string(countOffset) + ")");
+                       "bytes left in the file (at byte offset " +
+                           std::to_string(countOffset) + ")");
     }
     // A cut in a scalar: 12 vertex bytes, then two faces of 1+4*4 index bytes and a
     // 4-byte flag (21 bytes each): 54 bytes; the header's minimum is 12 + 2*17 = 46.
@@ -553,7 +577,8 @@ TEST(framework_ply, error_truncated_binary)
     for (int f = 0; f < 2; ++f)
         w.put<uint8_t>(4).put<int32_t>(0).put<int32_t>(1).put<int32_t>(2).put<int32_t>(3).put<int32_t>(0);
     const std::string cut = w.str().substr(0, w.header().size() + 52);
-    expectPlyError(cut, "", "file ends inside element 'face' #1 of 2 (at byte offset " + std::to_string(cut.size()) + ")");
+    expectPlyError(cut, "",
+                   "file ends inside element 'face' #1 of 2 (at byte offset " + std::to_string(cut.size()) + ")");
 
     // Cut inside the vertices (30 body bytes): the header check already sees that
     // 5 vertices of 12 bytes cannot fit; line 4 "element vertex 5", count at column 16.
@@ -589,7 +614,8 @@ TEST(framework_ply, error_binary_counts_that_lie)
             w.put<int32_t>(i);
     }
     const std::string bytes = w.str();
-    expectPlyError(bytes, "", "file ends inside element 'face' #2 of 3 (at byte offset " + std::to_string(bytes.size()) + ")");
+    expectPlyError(bytes, "",
+                   "file ends inside element 'face' #2 of 3 (at byte offset " + std::to_string(bytes.size()) + ")");
 
     // The reference mesh claiming 3 faces needs 60 + 3*13 = 99 bytes but has 90:
     // refused at the count in the header (line 8 "element face 3", column 14).
@@ -769,10 +795,7 @@ TEST(framework_ply, every_truncation_fails_cleanly)
 
 namespace {
 
-bool skipWithoutModels(const std::filesystem::path &dir)
-{
-    return !std::filesystem::is_directory(dir);
-}
+bool skipWithoutModels(const std::filesystem::path &dir) { return !std::filesystem::is_directory(dir); }
 
 bool allFinite(const MeshData &m)
 {
@@ -822,7 +845,8 @@ TEST(framework_ply_real, stanford_bunny_loads)
         if (!entry.is_regular_file() || name.find("bunny") == std::string::npos || (ext != ".ply" && ext != ".obj"))
             continue;
         ++bunnies;
-        const MeshData m = ext == ".ply" ? readPly(platform::pathToUtf8(entry.path())) : readObj(platform::pathToUtf8(entry.path()));
+        const MeshData m =
+            ext == ".ply" ? readPly(platform::pathToUtf8(entry.path())) : readObj(platform::pathToUtf8(entry.path()));
         EXPECT_GT(m.numTriangles(), 0u) << name;
         EXPECT_TRUE(allFinite(m)) << name;
     }

@@ -34,8 +34,7 @@
 #include "scene/Camera.h"
 #include "scene/Scene.h"
 
-namespace
-{
+namespace {
 
 namespace fs = std::filesystem;
 
@@ -48,15 +47,13 @@ class ConstantMaterial : public Material
 {
 public:
     explicit ConstantMaterial(const vec3 &color) : m_Color(color) {}
-    vec3 shade(const Ray &, const HitRecord &, const RecursiveRayTracer &, int) const override
-    {
-        return m_Color;
-    }
+    vec3 shade(const Ray &, const HitRecord &, const RecursiveRayTracer &, int) const override { return m_Color; }
     vec3 m_Color;
 };
 
 // Adds a material to the scene (which owns it) and returns it.
-template <class M, class... Args> const M *addMaterial(Scene &scene, Args &&...args)
+template <class M, class... Args>
+const M *addMaterial(Scene &scene, Args &&...args)
 {
     auto m = std::make_unique<M>(std::forward<Args>(args)...);
     const M *p = m.get();
@@ -77,9 +74,8 @@ public:
     {
         const auto stamp = std::chrono::steady_clock::now().time_since_epoch().count();
         const ::testing::TestInfo *info = ::testing::UnitTest::GetInstance()->current_test_info();
-        m_Path = fs::temp_directory_path() /
-                 ("raylab_render_test_" + std::string(info ? info->name() : "x") + "_" +
-                  std::to_string(platform::processId()) + "_" + std::to_string(stamp));
+        m_Path = fs::temp_directory_path() / ("raylab_render_test_" + std::string(info ? info->name() : "x") + "_" +
+                                              std::to_string(platform::processId()) + "_" + std::to_string(stamp));
         fs::create_directories(m_Path);
     }
     ~TempDir()
@@ -206,8 +202,7 @@ TEST(framework_materials, PseudoNormalColourIsHalfNormalPlusHalf)
     EXPECT_EQ(m.shade(r, hitAt(vec3(0), vec3(0, 0, 1)), tracer, 0), vec3(0.5, 0.5, 1));
     EXPECT_EQ(m.shade(r, hitAt(vec3(0), vec3(0, 0, -1)), tracer, 0), vec3(0.5, 0.5, 0));
     // (0.6, 0, -0.8) -> (0.8, 0.5, 0.1).
-    EXPECT_VEC3_NEAR(vec3(0.8, 0.5, 0.1), m.shade(r, hitAt(vec3(0), vec3(0.6, 0, -0.8)), tracer, 0),
-                     kTol);
+    EXPECT_VEC3_NEAR(vec3(0.8, 0.5, 0.1), m.shade(r, hitAt(vec3(0), vec3(0.6, 0, -0.8)), tracer, 0), kTol);
 }
 
 TEST(framework_materials, PseudoTexcoordColourIsUV0Clamped)
@@ -249,8 +244,7 @@ struct PhongSetup
         light.m_Position = vec3(0, 2, 2);
         light.m_Intensity = vec3(1, 0.5, 2);
         scene.m_Lights.push_back(light);
-        material = addMaterial<PhongMaterial>(scene, vec3(0.5), vec3(0.2, 0.4, 0.6),
-                                              vec3(1, 0.5, 0), 2);
+        material = addMaterial<PhongMaterial>(scene, vec3(0.5), vec3(0.2, 0.4, 0.6), vec3(1, 0.5, 0), 2);
         const Real s = 1 / std::sqrt(Real(2));
         lit = ambientOnly + vec3(0.2, 0.2, 1.2) * s + vec3(0.5, 0.125, 0);
     }
@@ -308,17 +302,16 @@ TEST(framework_materials, PhongTriangleOccluderCastsAShadow)
 {
     // A flat triangle in the plane z = 1 around (0,1,1), where the segment crosses it.
     PhongSetup s;
-    s.scene.m_Objects.push_back(std::make_unique<Triangle>(vec3(-1, 0, 1), vec3(1, 0, 1),
-                                                           vec3(0, 2, 1), s.material));
+    s.scene.m_Objects.push_back(std::make_unique<Triangle>(vec3(-1, 0, 1), vec3(1, 0, 1), vec3(0, 2, 1), s.material));
     EXPECT_VEC3_NEAR(s.ambientOnly, s.shade(vec3(0, 0, 1)), 1e-12);
 }
 
 TEST(framework_materials, PhongObjectsOffTheSegmentDoNotShadow)
 {
     PhongSetup s;
-    addSphere(s.scene, vec3(0, 4, 4), 0.5, s.material);  // beyond the light, on the same line
-    addSphere(s.scene, vec3(3, 1, 1), 0.5, s.material);  // beside the segment
-    addSphere(s.scene, vec3(0, 0, -2), 1, s.material);   // under the surface point
+    addSphere(s.scene, vec3(0, 4, 4), 0.5, s.material); // beyond the light, on the same line
+    addSphere(s.scene, vec3(3, 1, 1), 0.5, s.material); // beside the segment
+    addSphere(s.scene, vec3(0, 0, -2), 1, s.material);  // under the surface point
     EXPECT_VEC3_NEAR(s.lit, s.shade(vec3(0, 0, 1)), 1e-12);
 }
 
@@ -336,8 +329,7 @@ TEST(framework_materials, TexturedPhongMultipliesTheDiffuseByTheTexture)
     // no ambient the colour is I * kd * (1/sqrt2).
     PhongSetup s;
     auto texture = std::make_shared<Texture>(1, 1, std::vector<vec3>{vec3(0.5, 1, 0.25)});
-    const auto *m = addMaterial<TexturedPhongMaterial>(s.scene, vec3(0), vec3(0.2, 0.4, 0.6),
-                                                        vec3(0), 2, texture);
+    const auto *m = addMaterial<TexturedPhongMaterial>(s.scene, vec3(0), vec3(0.2, 0.4, 0.6), vec3(0), 2, texture);
     const RecursiveRayTracer tracer(s.scene);
     const vec3 c = m->shade(s.view, hitAt(vec3(0), vec3(0, 0, 1), m), tracer, 0);
     EXPECT_VEC3_NEAR(vec3(0.1, 0.2, 0.3) / std::sqrt(Real(2)), c, 1e-12);
@@ -374,8 +366,8 @@ TEST(framework_materials, MirrorReflectsWithItsReflectance)
     // Reflected away from the sphere (coming in along (-1,0,-1), leaving along (-1,0,1)):
     // the background (0.3,0.3,0.3) times the reflectance.
     const RecursiveRayTracer tracer(s.scene);
-    const vec3 c = s.mirror->shade(Ray(vec3(1, 0, 1), vec3(-1, 0, -1)),
-                                   hitAt(vec3(0), vec3(0, 0, 1), s.mirror), tracer, 0);
+    const vec3 c =
+        s.mirror->shade(Ray(vec3(1, 0, 1), vec3(-1, 0, -1)), hitAt(vec3(0), vec3(0, 0, 1), s.mirror), tracer, 0);
     EXPECT_VEC3_NEAR(vec3(0.15, 0.075, 0.3), c, 1e-12);
 }
 
@@ -386,7 +378,7 @@ TEST(framework_materials, MirrorRespectsMaxDepth)
     MirrorSetup s;
     s.scene.m_MaxDepth = 3;
     EXPECT_VEC3_NEAR(vec3(0.4, 0.15, 0.4), s.shade(2), 1e-12); // reflected ray at depth 3: fine
-    EXPECT_EQ(s.shade(3), vec3(0));                              // reflected ray at depth 4
+    EXPECT_EQ(s.shade(3), vec3(0));                            // reflected ray at depth 4
     s.scene.m_MaxDepth = 0;
     EXPECT_EQ(s.shade(0), vec3(0));
 }
@@ -461,10 +453,7 @@ TEST(framework_RecursiveRayTracer, InShadowStopsAtTheLight)
 // 2 x 2 texels, row 0 at the top:   red   green
 //                                   blue  white
 // Texel (x, y) has its centre at u = (x + 0.5) / 2, v = 1 - (y + 0.5) / 2.
-Texture fourColours()
-{
-    return Texture(2, 2, {vec3(1, 0, 0), vec3(0, 1, 0), vec3(0, 0, 1), vec3(1, 1, 1)});
-}
+Texture fourColours() { return Texture(2, 2, {vec3(1, 0, 0), vec3(0, 1, 0), vec3(0, 0, 1), vec3(1, 1, 1)}); }
 
 TEST(framework_Texture, TexelCentresReturnTheTexel)
 {
@@ -569,9 +558,8 @@ void buildBusyScene(Scene &scene)
     const auto *blue = addMaterial<PhongMaterial>(scene, vec3(0.1), vec3(0.2, 0.2, 0.8), vec3(0.5), 50);
     addSphere(scene, vec3(-0.5, 0, 0), 0.5, red);
     addSphere(scene, vec3(0.6, 0.2, -0.5), 0.6, blue);
-    scene.m_Objects.push_back(std::make_unique<Triangle>(
-        vec3(-3, -0.5, 2), vec3(3, -0.5, 2), vec3(0, -0.5, -4),
-        addMaterial<MirrorMaterial>(scene, vec3(0.7))));
+    scene.m_Objects.push_back(std::make_unique<Triangle>(vec3(-3, -0.5, 2), vec3(3, -0.5, 2), vec3(0, -0.5, -4),
+                                                         addMaterial<MirrorMaterial>(scene, vec3(0.7))));
     scene.m_Lights.push_back(PointLight{});
     PointLight second;
     second.m_Position = vec3(-3, 2, 1);
@@ -638,8 +626,7 @@ class BrokenMaterial : public Material
 public:
     vec3 shade(const Ray &, const HitRecord &, const RecursiveRayTracer &, int) const override
     {
-        return vec3(std::numeric_limits<Real>::quiet_NaN(), std::numeric_limits<Real>::infinity(),
-                    0.25);
+        return vec3(std::numeric_limits<Real>::quiet_NaN(), std::numeric_limits<Real>::infinity(), 0.25);
     }
 };
 
@@ -687,15 +674,15 @@ TEST(framework_Image, ToRgb8ClampsAndRounds)
 {
     // Each channel: clamp to [0,1], times 255, round to nearest (halves away from zero).
     Image img(3, 2);
-    img.at(0, 0) = vec3(-0.5, 0, 1);         // -> 0, 0, 255
-    img.at(1, 0) = vec3(2, kNaN, 0.5);       // -> 255, 0 (NaN), 128 (127.5 rounds up)
-    img.at(2, 0) = vec3(kInf, -kInf, 0.2);   // -> 255, 0, 51 (0.2*255 = 51)
-    img.at(0, 1) = vec3(0.0019, 0.002, 0.999); // 0.4845 -> 0, 0.51 -> 1, 254.745 -> 255
+    img.at(0, 0) = vec3(-0.5, 0, 1);                            // -> 0, 0, 255
+    img.at(1, 0) = vec3(2, kNaN, 0.5);                          // -> 255, 0 (NaN), 128 (127.5 rounds up)
+    img.at(2, 0) = vec3(kInf, -kInf, 0.2);                      // -> 255, 0, 51 (0.2*255 = 51)
+    img.at(0, 1) = vec3(0.0019, 0.002, 0.999);                  // 0.4845 -> 0, 0.51 -> 1, 254.745 -> 255
     img.at(1, 1) = vec3(100.0 / 255, 100.4 / 255, 100.6 / 255); // -> 100, 100, 101
     img.at(2, 1) = vec3(1.0 / 255, 254.0 / 255, 0.998);         // -> 1, 254, 254 (254.49)
     const std::vector<unsigned char> expected = {
-        0, 0, 255,   255, 0, 128,   255, 0, 51,    // row 0 (the top), left to right
-        0, 1, 255,   100, 100, 101, 1, 254, 254,   // row 1
+        0, 0, 255, 255, 0,   128, 255, 0,   51,  // row 0 (the top), left to right
+        0, 1, 255, 100, 100, 101, 1,   254, 254, // row 1
     };
     EXPECT_EQ(img.toRgb8(), expected);
 }

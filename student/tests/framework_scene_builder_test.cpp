@@ -35,8 +35,7 @@
 
 namespace fs = std::filesystem;
 
-namespace
-{
+namespace {
 
 constexpr Real kTol = 1e-12;
 
@@ -71,10 +70,7 @@ std::string handoutWith(const std::string &block, const std::string &extra)
     return replaceOnce(block, "shading_type = flat;\n", "shading_type = flat;\n" + extra);
 }
 
-bool contains(const std::string &text, const std::string &part)
-{
-    return text.find(part) != std::string::npos;
-}
+bool contains(const std::string &text, const std::string &part) { return text.find(part) != std::string::npos; }
 
 const TriangleMesh *onlyMesh(const Scene &scene)
 {
@@ -123,10 +119,10 @@ protected:
     void SetUp() override
     {
         const auto stamp = std::chrono::steady_clock::now().time_since_epoch().count();
-        m_Dir = fs::temp_directory_path() /
-                ("raylab_scene_builder_test_" +
-                 std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "_" +
-                 std::to_string(platform::processId()) + "_" + std::to_string(stamp));
+        m_Dir =
+            fs::temp_directory_path() / ("raylab_scene_builder_test_" +
+                                         std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) +
+                                         "_" + std::to_string(platform::processId()) + "_" + std::to_string(stamp));
         ASSERT_TRUE(fs::create_directories(m_Dir));
         write("bunny_409.obj", kTinyObj);
     }
@@ -147,15 +143,12 @@ protected:
         return platform::pathToUtf8(path);
     }
 
-    Scene load(const std::string &name, const std::string &text)
-    {
-        return loadScene(write(name, text));
-    }
+    Scene load(const std::string &name, const std::string &text) { return loadScene(write(name, text)); }
 
     // The error that loading the scene text throws (name "scene.cfg"). Fails the test if
     // it loads, or if the error does not name the file at line:column and hold every part.
-    void expectError(const std::string &text, long line, long column,
-                     std::initializer_list<std::string> parts, const std::string &name = "scene.cfg")
+    void expectError(const std::string &text, long line, long column, std::initializer_list<std::string> parts,
+                     const std::string &name = "scene.cfg")
     {
         const std::string path = write(name, text);
         try {
@@ -254,8 +247,7 @@ TEST_F(framework_scene_builder, SmoothShadingLoadsTheSameGeometry)
         return;
     // `shading_type = smooth;` changes only the normals (the assignment's part, not
     // checked here); the vertices are the same as with flat.
-    const Scene scene = load("smooth.cfg", replaceOnce(block, "shading_type = flat;",
-                                                       "shading_type = smooth;"));
+    const Scene scene = load("smooth.cfg", replaceOnce(block, "shading_type = flat;", "shading_type = smooth;"));
     const TriangleMesh *mesh = onlyMesh(scene);
     ASSERT_NE(mesh, nullptr);
     ASSERT_EQ(mesh->m_Triangles.size(), 4u);
@@ -283,8 +275,7 @@ TEST_F(framework_scene_builder, NormalizeFalseKeepsTheCoordinates)
 
 // Triangle 0 (f 1 3 2) of a loaded mesh: where the file's v1 = (2,1,-1) and
 // v2 = (6,1,-1) ended up, and its first normal.
-namespace
-{
+namespace {
 
 struct TwoVertices
 {
@@ -293,9 +284,7 @@ struct TwoVertices
 
 TwoVertices transformed(const Scene &scene)
 {
-    const auto *mesh = scene.m_Objects.empty()
-                           ? nullptr
-                           : dynamic_cast<const TriangleMesh *>(scene.m_Objects[0].get());
+    const auto *mesh = scene.m_Objects.empty() ? nullptr : dynamic_cast<const TriangleMesh *>(scene.m_Objects[0].get());
     EXPECT_NE(mesh, nullptr);
     if (!mesh || mesh->m_Triangles.empty())
         return {};
@@ -351,7 +340,8 @@ TEST_F(framework_scene_builder, NormaliseComesBeforeTheTransformAndNormalsFollow
     // Normalised v1 = (-0.5,-0.25,-0.25); scale 2 -> (-1,-0.5,-0.5); rotate y 90 ->
     // (z, y, -x) = (-0.5,-0.5,1); translate (0,0,-1) -> (-0.5,-0.5,0).
     // The flat normal (0,0,-1) of triangle 0 turns with the mesh to (-1,0,0).
-    const Scene scene = load("scene.cfg", handoutWith(block, "scale = 2;\nrotate = (0,90,0);\ntranslate = (0,0,-1);\n"));
+    const Scene scene =
+        load("scene.cfg", handoutWith(block, "scale = 2;\nrotate = (0,90,0);\ntranslate = (0,0,-1);\n"));
     const TwoVertices t = transformed(scene);
     EXPECT_VEC3_NEAR(vec3(-0.5, -0.5, 0), t.v1, 1e-12);
     EXPECT_VEC3_NEAR(vec3(-0.5, -0.5, -2), t.v2, 1e-12); // (1,-0.5,-0.5) -> (-0.5,-0.5,-1) - z
@@ -511,8 +501,7 @@ TEST_F(framework_scene_builder, MeshPathsResolveRelativeToTheSceneFile)
     EXPECT_EQ(mesh->m_Triangles.size(), 4u);
     // An absolute path works as it is.
     const std::string absolute = platform::pathToUtf8(m_Dir / "meshes" / "tiny.obj");
-    const Scene scene2 = load("elsewhere/scene.cfg",
-                              replaceOnce(block, "\"bunny_409.obj\"", "\"" + absolute + "\""));
+    const Scene scene2 = load("elsewhere/scene.cfg", replaceOnce(block, "\"bunny_409.obj\"", "\"" + absolute + "\""));
     ASSERT_NE(onlyMesh(scene2), nullptr);
 }
 
@@ -525,8 +514,7 @@ TEST_F(framework_scene_builder, MeshPathsFallBackToTheModelsFolder)
     write("models_here/only_in_models.obj", kTinyObj);
     const EnvironmentVariable models("RAYLAB_MODELS_DIR", platform::pathToUtf8(m_Dir / "models_here"));
     try {
-        const Scene scene = load("scenes/scene.cfg", replaceOnce(block, "bunny_409.obj",
-                                                                 "only_in_models.obj"));
+        const Scene scene = load("scenes/scene.cfg", replaceOnce(block, "bunny_409.obj", "only_in_models.obj"));
         const TriangleMesh *mesh = onlyMesh(scene);
         ASSERT_NE(mesh, nullptr);
         EXPECT_EQ(mesh->m_Triangles.size(), 4u);
@@ -624,11 +612,9 @@ TEST_F(framework_scene_builder, MissingMeshFileIsReportedAtTheFilename)
     if (!readHandoutBlock(block))
         return;
     // "filename = " is 11 characters: the value starts at column 12 of line 15.
-    expectError(replaceOnce(block, "bunny_409.obj", "no_such_mesh.obj"), 15, 12,
-                {"no_such_mesh.obj", "not found"});
+    expectError(replaceOnce(block, "bunny_409.obj", "no_such_mesh.obj"), 15, 12, {"no_such_mesh.obj", "not found"});
     // A missing absolute path: same place.
-    expectError(replaceOnce(block, "\"bunny_409.obj\"", "\"/no/such/dir/mesh.obj\""), 15, 12,
-                {"not found"});
+    expectError(replaceOnce(block, "\"bunny_409.obj\"", "\"/no/such/dir/mesh.obj\""), 15, 12, {"not found"});
 }
 
 TEST_F(framework_scene_builder, ValueOfTheWrongKind)
@@ -661,8 +647,7 @@ TEST_F(framework_scene_builder, SameKeyTwice)
     if (!readHandoutBlock(block))
         return;
     // The second radius, line 3 column 3; the first was on line 2.
-    expectError("sphere {\n  radius = 1;\n  radius = 2;\n}\n", 3, 3,
-                {"'radius' is given twice in sphere", "line 2"});
+    expectError("sphere {\n  radius = 1;\n  radius = 2;\n}\n", 3, 3, {"'radius' is given twice in sphere", "line 2"});
     // Repeated top-level blocks are fine (several spheres), repeated keys in a mesh are not.
     expectError(handoutWith(block, "shading_type = smooth;\n"), 14, 1, {"given twice"});
 }
@@ -672,8 +657,7 @@ TEST_F(framework_scene_builder, TwoMaterialsInOneObject)
     std::string block;
     if (!readHandoutBlock(block))
         return;
-    expectError("sphere {\n  pseudo_normal_color_material;\n  mirror_material;\n}\n", 3, 3,
-                {"one material", "line 2"});
+    expectError("sphere {\n  pseudo_normal_color_material;\n  mirror_material;\n}\n", 3, 3, {"one material", "line 2"});
     // The handout block with its phong_material un-commented: lines 4 ("/*") and 11
     // ("*/") become empty, so phong_material on line 5 is the second material.
     std::string both = replaceOnce(block, "/*\n", "\n");
@@ -687,8 +671,7 @@ TEST_F(framework_scene_builder, MeshWithoutFilename)
     if (!readHandoutBlock(block))
         return;
     // The error points at the block's name, line 1 column 1.
-    expectError(replaceOnce(block, "filename = \"bunny_409.obj\";", ""), 1, 1,
-                {"needs a mesh file"});
+    expectError(replaceOnce(block, "filename = \"bunny_409.obj\";", ""), 1, 1, {"needs a mesh file"});
 }
 
 TEST_F(framework_scene_builder, BadCameraIsRefused)
@@ -755,8 +738,8 @@ TEST_F(framework_scene_builder, MeshPathThatIsAFolderIsAnError)
         return;
     // A folder named like a mesh, given by absolute path: an InputError, not a crash.
     fs::create_directory(m_Dir / "d.obj");
-    const std::string path = write("scene.cfg", replaceOnce(block, "bunny_409.obj",
-                                                            platform::pathToUtf8(m_Dir / "d.obj")));
+    const std::string path =
+        write("scene.cfg", replaceOnce(block, "bunny_409.obj", platform::pathToUtf8(m_Dir / "d.obj")));
     EXPECT_THROW(loadScene(path), InputError);
 }
 

@@ -18,8 +18,7 @@
 #include "scene/SceneSyntax.h"
 #include "scene/Suggest.h"
 
-namespace
-{
+namespace {
 
 using Kind = SceneStatement::Kind;
 using ValueKind = SceneValue::Kind;
@@ -232,12 +231,12 @@ TEST(framework_scene_parser, empty_and_comment_only_files)
 // Nested blocks may end with ';' or not; `light { }` is an empty block.
 TEST(framework_scene_parser, nested_blocks_with_and_without_semicolon)
 {
-    const SceneSyntax syntax = parse("scene {\n"                           // line 1
-                                     "  camera { fov = 40; };\n"           // line 2: ';' after '}'
-                                     "  light { }\n"                       // line 3: no ';'
+    const SceneSyntax syntax = parse("scene {\n"                             // line 1
+                                     "  camera { fov = 40; };\n"             // line 2: ';' after '}'
+                                     "  light { }\n"                         // line 3: no ';'
                                      "  group { inner { x = 1; }; more; }\n" // line 4
-                                     "};\n"                                // line 5: top level with ';'
-                                     "after;\n");                          // line 6
+                                     "};\n"                                  // line 5: top level with ';'
+                                     "after;\n");                            // line 6
     ASSERT_EQ(syntax.m_Statements.size(), 2u);
     const SceneStatement &scene = syntax.m_Statements[0];
     EXPECT_EQ(scene.m_Kind, Kind::Block);
@@ -436,8 +435,7 @@ TEST(framework_scene_parser, error_missing_semicolon_after_value)
 // column 3, so column 4.
 TEST(framework_scene_parser, error_missing_semicolon_after_tuple)
 {
-    EXPECT_EQ(errorOf("t = (1,\n 2)\nx = 1;"),
-              "test.cfg:2:4: error: expected ';' after the value of 't', found 'x'");
+    EXPECT_EQ(errorOf("t = (1,\n 2)\nx = 1;"), "test.cfg:2:4: error: expected ';' after the value of 't', found 'x'");
 }
 
 // "a = 1" is 5 characters; the ';' belongs at column 6.
@@ -659,8 +657,7 @@ TEST(framework_scene_parser, error_parts)
 // ---------------------------------------------------------------------------
 // Suggestions
 
-namespace
-{
+namespace {
 const std::vector<std::string> kMeshKeys = {"shading_type", "filename", "transform", "material"};
 }
 

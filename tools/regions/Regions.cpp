@@ -202,9 +202,9 @@ RegionFile parseRegions(const std::string &text, const std::string &path)
             throw InputError(pos, "END ASSIGNMENT " + m.m_Name + " without a '// BEGIN ASSIGNMENT " + m.m_Name +
                                       "' before it");
         } else if (m.m_Name != open->m_Name) {
-            throw InputError(pos, "END ASSIGNMENT " + m.m_Name + " closes region " + open->m_Name +
-                                      " (begun at line " + std::to_string(open->m_BeginLine) +
-                                      "): expected '// END ASSIGNMENT " + open->m_Name + "'");
+            throw InputError(pos, "END ASSIGNMENT " + m.m_Name + " closes region " + open->m_Name + " (begun at line " +
+                                      std::to_string(open->m_BeginLine) + "): expected '// END ASSIGNMENT " +
+                                      open->m_Name + "'");
         } else {
             open->m_EndLine = static_cast<int>(number);
             open = nullptr;

@@ -37,9 +37,9 @@ struct Region
 // A file cut at its markers.
 struct RegionFile
 {
-    std::string m_Path;                // as given, for messages
-    std::vector<std::string> m_Lines;  // the whole text split at '\n' (the last piece may be "")
-    std::vector<Region> m_Regions;     // in the order they appear
+    std::string m_Path;               // as given, for messages
+    std::vector<std::string> m_Lines; // the whole text split at '\n' (the last piece may be "")
+    std::vector<Region> m_Regions;    // in the order they appear
 
     // The region called name, or nullptr.
     const Region *find(const std::string &name) const;

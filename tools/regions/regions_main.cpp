@@ -52,8 +52,8 @@ int run(const std::vector<std::string> &args)
         const std::size_t at = onlyChanges ? 3 : 2;
         const regions::RegionFile base = regions::readRegionFile(args[at]);
         const regions::RegionFile bodies = regions::readBodiesFile(args[at + 1]);
-        const std::string out = regions::splice(
-            base, bodies, onlyChanges ? regions::Unchanged::Refuse : regions::Unchanged::Allow);
+        const std::string out =
+            regions::splice(base, bodies, onlyChanges ? regions::Unchanged::Refuse : regions::Unchanged::Allow);
         std::string error;
         if (!writeTextFileAtomically(args[at + 2], out, error)) {
             std::fprintf(stderr, "%s: error: %s\n", args[at + 2].c_str(), error.c_str());

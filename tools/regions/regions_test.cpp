@@ -44,8 +44,7 @@ std::string spliceError(const std::string &base, const std::string &bodies,
                         regions::Unchanged unchanged = regions::Unchanged::Allow)
 {
     try {
-        regions::splice(regions::parseRegions(base, "base.cpp"), regions::parseBodies(bodies, "b.regions"),
-                        unchanged);
+        regions::splice(regions::parseRegions(base, "base.cpp"), regions::parseBodies(bodies, "b.regions"), unchanged);
     } catch (const InputError &e) {
         return e.what();
     }
@@ -113,7 +112,8 @@ TEST(regions, near_markers_are_errors)
     EXPECT_EQ(errorOf("// BEGIN  ASSIGNMENT a\n"), "f.cpp:1:1: error: expected '// BEGIN ASSIGNMENT <name>' " + form);
     EXPECT_EQ(errorOf("// BEGIN ASSIGNMENT  a\n"), "f.cpp:1:1: error: expected '// BEGIN ASSIGNMENT <name>' " + form);
     // "// BEGIN ASSIGNMENT" is 19 bytes: the name would start at column 20.
-    EXPECT_EQ(errorOf("// BEGIN ASSIGNMENT\n"), "f.cpp:1:20: error: expected a region name after '// BEGIN ASSIGNMENT'");
+    EXPECT_EQ(errorOf("// BEGIN ASSIGNMENT\n"),
+              "f.cpp:1:20: error: expected a region name after '// BEGIN ASSIGNMENT'");
     EXPECT_EQ(errorOf("// BEGIN ASSIGNMENT two words\n"),
               "f.cpp:1:21: error: expected a region name of one word, found 'two words'");
     EXPECT_EQ(errorOf("x = 1; // BEGIN ASSIGNMENT a\n"),

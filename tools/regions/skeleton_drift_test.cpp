@@ -44,24 +44,27 @@ void expectSameOutsideRegions(const std::string &file)
     for (size_t i = 0; i < common; i++) {
         if (a[i].m_Text != b[i].m_Text) {
             ADD_FAILURE() << file << " differs outside the assignment regions:\n  " << skeletonPath << ":"
-                          << a[i].m_Number << ": " << a[i].m_Text << "\n  " << solutionPath << ":"
-                          << b[i].m_Number << ": " << b[i].m_Text;
+                          << a[i].m_Number << ": " << a[i].m_Text << "\n  " << solutionPath << ":" << b[i].m_Number
+                          << ": " << b[i].m_Text;
             return;
         }
     }
     if (a.size() != b.size()) {
         const bool skeletonLonger = a.size() > b.size();
         const regions::NumberedLine &extra = skeletonLonger ? a[common] : b[common];
-        ADD_FAILURE() << file << " differs outside the assignment regions: "
-                      << (skeletonLonger ? solutionPath : skeletonPath) << " ends where "
-                      << (skeletonLonger ? skeletonPath : solutionPath) << " goes on with line " << extra.m_Number
-                      << ": " << extra.m_Text;
+        ADD_FAILURE() << file
+                      << " differs outside the assignment regions: " << (skeletonLonger ? solutionPath : skeletonPath)
+                      << " ends where " << (skeletonLonger ? skeletonPath : solutionPath) << " goes on with line "
+                      << extra.m_Number << ": " << extra.m_Text;
     }
 }
 
 } // namespace
 
-TEST(skeleton_drift, TriangleMesh_cpp_matches_solution_outside_regions) { expectSameOutsideRegions("TriangleMesh.cpp"); }
+TEST(skeleton_drift, TriangleMesh_cpp_matches_solution_outside_regions)
+{
+    expectSameOutsideRegions("TriangleMesh.cpp");
+}
 
 TEST(skeleton_drift, MeshLoader_cpp_matches_solution_outside_regions) { expectSameOutsideRegions("MeshLoader.cpp"); }
 

@@ -39,6 +39,7 @@ std::string autolabOutput(const ResultModel &m)
     nlohmann::ordered_json scores = nlohmann::ordered_json::object();
     for (const auto &[group, sum] : sums)
         scores[group] = std::round(sum * 1e4) / 1e4; // an even split of points need not add up exactly
-    return text + nlohmann::ordered_json{{"scores", scores}}.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) +
+    return text +
+           nlohmann::ordered_json{{"scores", scores}}.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) +
            "\n";
 }

@@ -46,7 +46,7 @@ std::string imageLabel(const ResultModel &m, const std::string &scene, ResultIma
 // The images of one failing test, decoded once.
 struct SceneImages
 {
-    size_t m_Test = 0; // index into tests[]
+    size_t m_Test = 0;                                      // index into tests[]
     std::vector<std::pair<std::string, RgbImage>> m_Images; // label, pixels
 };
 
@@ -99,11 +99,11 @@ json prairieLearnResults(const ResultModel &m, const std::string &resultsDir, si
     std::string message;
     if (m.m_Outcome == ResultModel::Outcome::BuildFailed)
         message = say(m, "Compilation errors, please fix and try again.\n\n",
-                      "コンパイルエラーがあります。直してからもう一度提出してください。\n\n") + m.m_BuildLog;
+                      "コンパイルエラーがあります。直してからもう一度提出してください。\n\n") +
+                  m.m_BuildLog;
     else if (m.m_Outcome == ResultModel::Outcome::GraderFailed)
         message = m.m_Output;
-    else
-    {
+    else {
         char score[64];
         std::snprintf(score, sizeof score, "%.2f / %g", m.m_Score, m.m_MaxScore);
         message = say(m, "Graded: ", "採点結果: ") + score;
@@ -119,7 +119,7 @@ json prairieLearnResults(const ResultModel &m, const std::string &resultsDir, si
         j["tests"].push_back({{"name", t.m_Name},
                               {"points", t.m_Score},
                               {"max_points", t.m_MaxScore},
-                              {"message", !shown ? withheld(m, t.m_Visibility)
+                              {"message", !shown       ? withheld(m, t.m_Visibility)
                                           : t.m_Passed ? say(m, "Passed.", "合格です。")
                                                        : firstLine(t.m_Output)},
                               {"output", shown ? t.m_Output : ""}});
@@ -148,17 +148,19 @@ json prairieLearnResults(const ResultModel &m, const std::string &resultsDir, si
         attach(j, scenes, count, factor);
         std::string note;
         if (factor > 1 && count > 0)
-            note += "\n" + say(m, "The images are shown at 1/" + std::to_string(factor) +
-                                      " of their size to keep these results under PrairieLearn's 1 MB limit.",
+            note += "\n" + say(m,
+                               "The images are shown at 1/" + std::to_string(factor) +
+                                   " of their size to keep these results under PrairieLearn's 1 MB limit.",
                                "結果を PrairieLearn の上限 1 MB に収めるため、画像は 1/" + std::to_string(factor) +
                                    " の大きさで表示しています。");
         if (count < scenes.size()) {
             std::string left;
             for (size_t s = count; s < scenes.size(); s++)
                 left += (left.empty() ? "" : ", ") + sceneNames[s];
-            note += "\n" + say(m, "The images of " + left +
-                                      " are left out to keep these results under PrairieLearn's 1 MB limit.",
-                               "結果を PrairieLearn の上限 1 MB に収めるため、" + left + " の画像は載せていません。");
+            note +=
+                "\n" +
+                say(m, "The images of " + left + " are left out to keep these results under PrairieLearn's 1 MB limit.",
+                    "結果を PrairieLearn の上限 1 MB に収めるため、" + left + " の画像は載せていません。");
         }
         j["message"] = baseMessage + note;
         return dumpedSize(j) < maxBytes;

@@ -24,9 +24,9 @@ struct TestResult
     double m_Score = 0;
     double m_MaxScore = 0;
     bool m_Passed = false;
-    std::string m_Output;                   // feedback in the grading's language
-    std::string m_Visibility = "visible";   // the rubric's: visible | after_due_date | after_published | hidden
-    std::vector<ResultImage> m_Images;      // images only: reference, submission, difference
+    std::string m_Output;                 // feedback in the grading's language
+    std::string m_Visibility = "visible"; // the rubric's: visible | after_due_date | after_published | hidden
+    std::vector<ResultImage> m_Images;    // images only: reference, submission, difference
 };
 
 struct ResultModel
@@ -37,13 +37,13 @@ struct ResultModel
         GraderFailed // the grader itself could not grade; m_Output says why
     };
     Outcome m_Outcome = Outcome::Graded;
-    Lang m_Lang = Lang::En;     // the language of the feedback
-    std::string m_Submission;   // its name
+    Lang m_Lang = Lang::En;   // the language of the feedback
+    std::string m_Submission; // its name
     double m_Score = 0;
     double m_MaxScore = 100;
     double m_Seconds = 0;
-    std::string m_Output;       // the summary: what was graded, isolation, limits
-    std::string m_BuildLog;     // BuildFailed: the compiler's messages
+    std::string m_Output;   // the summary: what was graded, isolation, limits
+    std::string m_BuildLog; // BuildFailed: the compiler's messages
     std::vector<TestResult> m_Tests;
     nlohmann::json m_Extra = nlohmann::json::object(); // for instructors (limits, isolation)
 };

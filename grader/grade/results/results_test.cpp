@@ -57,7 +57,12 @@ protected:
         m_Model.m_Output = "Graded alice";
         m_Model.m_Extra = {{"limits", {{"x", 1}}}};
         m_Model.m_Tests.push_back({"suite/a", 5, 5, true, "", "visible", {}});
-        m_Model.m_Tests.push_back({"image/scene", 2.5, 5, false, "FAILURE: 12%\nmore", "visible",
+        m_Model.m_Tests.push_back({"image/scene",
+                                   2.5,
+                                   5,
+                                   false,
+                                   "FAILURE: 12%\nmore",
+                                   "visible",
                                    {{ResultImage::Kind::Reference, "images/scene.reference.png"},
                                     {ResultImage::Kind::Submission, "images/scene.png"},
                                     {ResultImage::Kind::Difference, "images/scene.diff.png"}}});
@@ -112,9 +117,13 @@ RgbImage decodeUrl(const std::string &url)
 TEST(EmbeddedPng, Base64IsRfc4648s)
 {
     // RFC 4648, section 10.
-    const std::vector<std::pair<std::string, std::string>> vectors = {
-        {"", ""}, {"f", "Zg=="}, {"fo", "Zm8="}, {"foo", "Zm9v"},
-        {"foob", "Zm9vYg=="}, {"fooba", "Zm9vYmE="}, {"foobar", "Zm9vYmFy"}};
+    const std::vector<std::pair<std::string, std::string>> vectors = {{"", ""},
+                                                                      {"f", "Zg=="},
+                                                                      {"fo", "Zm8="},
+                                                                      {"foo", "Zm9v"},
+                                                                      {"foob", "Zm9vYg=="},
+                                                                      {"fooba", "Zm9vYmE="},
+                                                                      {"foobar", "Zm9vYmFy"}};
     for (const auto &[plain, encoded] : vectors)
         EXPECT_EQ(base64(std::vector<unsigned char>(plain.begin(), plain.end())), encoded) << plain;
 }

@@ -25,21 +25,20 @@ namespace {
 
 int usage()
 {
-    std::fprintf(stderr,
-                 "usage: misbehave MODE\n"
-                 "  echo-answer | echo-out        copy stdin to fd 3 / to stdout\n"
-                 "  spin | spin-catch             burn CPU (spin-catch ignores SIGXCPU)\n"
-                 "  alloc MIB                     allocate and touch MIB MiB\n"
-                 "  flood BYTES                   print BYTES bytes\n"
-                 "  sleep SECONDS                 sleep\n"
-                 "  forks                         fork until refused; print how many\n"
-                 "  forkbomb TOKEN                every process forks, for ever\n"
-                 "  orphan TOKEN [hold]           leave a detached grandchild sleeping\n"
-                 "  kill-parent [only]            SIGKILL the parent (only) and everything visible\n"
-                 "  write-file NAME BYTES         write a file in the working directory\n"
-                 "  segv | exit CODE              crash / exit with CODE\n"
-                 "  env | fds | whoami            print the environment / open fds / uid\n"
-                 "  read PATH | net               try to read PATH / to reach the network\n");
+    std::fprintf(stderr, "usage: misbehave MODE\n"
+                         "  echo-answer | echo-out        copy stdin to fd 3 / to stdout\n"
+                         "  spin | spin-catch             burn CPU (spin-catch ignores SIGXCPU)\n"
+                         "  alloc MIB                     allocate and touch MIB MiB\n"
+                         "  flood BYTES                   print BYTES bytes\n"
+                         "  sleep SECONDS                 sleep\n"
+                         "  forks                         fork until refused; print how many\n"
+                         "  forkbomb TOKEN                every process forks, for ever\n"
+                         "  orphan TOKEN [hold]           leave a detached grandchild sleeping\n"
+                         "  kill-parent [only]            SIGKILL the parent (only) and everything visible\n"
+                         "  write-file NAME BYTES         write a file in the working directory\n"
+                         "  segv | exit CODE              crash / exit with CODE\n"
+                         "  env | fds | whoami            print the environment / open fds / uid\n"
+                         "  read PATH | net               try to read PATH / to reach the network\n");
     return 2;
 }
 
@@ -177,7 +176,7 @@ int tryRead(const char *path)
 int tryNetwork()
 {
     const int sock = socket(AF_INET, SOCK_DGRAM, 0);
-    sockaddr_in address {};
+    sockaddr_in address{};
     address.sin_family = AF_INET;
     address.sin_port = htons(53);
     inet_pton(AF_INET, "1.1.1.1", &address.sin_addr);

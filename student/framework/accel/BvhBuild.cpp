@@ -26,8 +26,8 @@ namespace {
 
 constexpr int kBins = 16;
 constexpr unsigned kMaxLeafSize = BvhMesh::kMaxLeafSize; // a node with more is always split
-constexpr float kTraversalCost = 1.0f; // cost of visiting a node, in units of ...
-constexpr float kTriangleCost = 1.0f;  // ... one ray-triangle test
+constexpr float kTraversalCost = 1.0f;                   // cost of visiting a node, in units of ...
+constexpr float kTriangleCost = 1.0f;                    // ... one ray-triangle test
 
 constexpr float kInf = std::numeric_limits<float>::infinity();
 
@@ -122,8 +122,8 @@ struct Binning
 
     Binning(const Box &centres, std::uint32_t triangles)
         // Small nodes get fewer bins: as good a split, for less work.
-        : m_Count(static_cast<int>(std::min<std::uint32_t>(kBins, 4 + triangles / 2))),
-          m_Origin(centres.m_Lo), m_Last(float(m_Count - 1))
+        : m_Count(static_cast<int>(std::min<std::uint32_t>(kBins, 4 + triangles / 2))), m_Origin(centres.m_Lo),
+          m_Last(float(m_Count - 1))
     {
         const Float4 extent = centres.m_Hi - centres.m_Lo;
         float scale[3];
@@ -244,7 +244,7 @@ private:
                 node.m_Hi[a][c] = c < n ? m_Nodes[kids[c]].m_Bounds[3 + a] : -kInf;
             }
             node.m_First[c] = c < n && m_Nodes[kids[c]].isLeaf() ? m_Nodes[kids[c]].m_First : 0;
-            node.m_Count[c] = c >= n ? 0
+            node.m_Count[c] = c >= n                      ? 0
                               : m_Nodes[kids[c]].isLeaf() ? static_cast<std::uint8_t>(m_Nodes[kids[c]].m_Count)
                                                           : BvhNode::kNode;
         }
@@ -360,8 +360,8 @@ private:
                 if (leftN == 0 || rightCount[b] == 0)
                     continue;
                 const float cost = kTraversalCost + kTriangleCost * invArea *
-                                   (leftAcc.halfArea() * static_cast<float>(leftN) +
-                                    rightArea[b] * static_cast<float>(rightCount[b]));
+                                                        (leftAcc.halfArea() * static_cast<float>(leftN) +
+                                                         rightArea[b] * static_cast<float>(rightCount[b]));
                 if (cost < best.m_Cost) {
                     best.m_Cost = cost;
                     best.m_Axis = a;
@@ -403,8 +403,7 @@ private:
     {
         int axis = 0;
         for (int a = 1; a < 3; a++)
-            if (task.m_Centres.m_Hi[a] - task.m_Centres.m_Lo[a] >
-                task.m_Centres.m_Hi[axis] - task.m_Centres.m_Lo[axis])
+            if (task.m_Centres.m_Hi[a] - task.m_Centres.m_Lo[a] > task.m_Centres.m_Hi[axis] - task.m_Centres.m_Lo[axis])
                 axis = a;
         // Sort positions rather than boxes, then apply the order to both arrays.
         std::vector<std::uint32_t> order(task.m_End - task.m_Begin);
@@ -484,15 +483,12 @@ private:
     BvhMesh &m_Mesh;
     CacheAlignedVector<BinaryNode> m_Nodes; // the binary tree, m_Nodes[0] its root
     // Per triangle still to be placed, in the order of the leaves once built:
-    CacheAlignedVector<Box> m_Boxes;          // its widened box
+    CacheAlignedVector<Box> m_Boxes;           // its widened box
     CacheAlignedVector<std::uint32_t> m_Index; // its index in m_Mesh.m_Triangles
-    std::vector<std::uint32_t> m_Thin;          // the thin triangles' indices
+    std::vector<std::uint32_t> m_Thin;         // the thin triangles' indices
 };
 
-BvhMesh::BvhMesh(std::vector<Triangle> triangles) : AcceleratedMesh(std::move(triangles))
-{
-    BvhBuilder(*this).build();
-}
+BvhMesh::BvhMesh(std::vector<Triangle> triangles) : AcceleratedMesh(std::move(triangles)) { BvhBuilder(*this).build(); }
 
 std::size_t BvhMesh::memoryBytes() const
 {

@@ -44,11 +44,26 @@ struct Float4
     {
         return Float4(f(a.m_V[0], b.m_V[0]), f(a.m_V[1], b.m_V[1]), f(a.m_V[2], b.m_V[2]), f(a.m_V[3], b.m_V[3]));
     }
-    friend Float4 operator+(Float4 a, Float4 b) { return lanes(a, b, [](float x, float y) { return x + y; }); }
-    friend Float4 operator-(Float4 a, Float4 b) { return lanes(a, b, [](float x, float y) { return x - y; }); }
-    friend Float4 operator*(Float4 a, Float4 b) { return lanes(a, b, [](float x, float y) { return x * y; }); }
-    friend Float4 min(Float4 a, Float4 b) { return lanes(a, b, [](float x, float y) { return y < x ? y : x; }); }
-    friend Float4 max(Float4 a, Float4 b) { return lanes(a, b, [](float x, float y) { return x < y ? y : x; }); }
+    friend Float4 operator+(Float4 a, Float4 b)
+    {
+        return lanes(a, b, [](float x, float y) { return x + y; });
+    }
+    friend Float4 operator-(Float4 a, Float4 b)
+    {
+        return lanes(a, b, [](float x, float y) { return x - y; });
+    }
+    friend Float4 operator*(Float4 a, Float4 b)
+    {
+        return lanes(a, b, [](float x, float y) { return x * y; });
+    }
+    friend Float4 min(Float4 a, Float4 b)
+    {
+        return lanes(a, b, [](float x, float y) { return y < x ? y : x; });
+    }
+    friend Float4 max(Float4 a, Float4 b)
+    {
+        return lanes(a, b, [](float x, float y) { return x < y ? y : x; });
+    }
     void toInt(int out[4]) const
     {
         for (int i = 0; i < 4; i++)

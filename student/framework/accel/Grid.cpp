@@ -146,8 +146,7 @@ void GridMesh::walk(const Ray &r, Real tmin, Real tmax, Visit visit) const
         const int a = tNext[0] < tNext[1] ? (tNext[0] < tNext[2] ? 0 : 2) : (tNext[1] < tNext[2] ? 1 : 2);
         const std::size_t c = cellIndex(cell[0], cell[1], cell[2]);
         // Done when told so, or when the ray ends (or never leaves) in this cell.
-        if (visit(m_CellStart[c], m_CellStart[c + 1], std::min(tNext[a], t1)) || !(tNext[a] <= t1) ||
-            step[a] == 0)
+        if (visit(m_CellStart[c], m_CellStart[c + 1], std::min(tNext[a], t1)) || !(tNext[a] <= t1) || step[a] == 0)
             return;
         cell[a] += step[a];
         if (cell[a] < 0 || cell[a] >= m_Resolution[a])

@@ -50,7 +50,7 @@ private:
         return (static_cast<std::size_t>(z) * m_Resolution[1] + y) * m_Resolution[0] + x;
     }
 
-    vec3 m_Lo{0}, m_Hi{0};    // the grid's box
+    vec3 m_Lo{0}, m_Hi{0}; // the grid's box
     vec3 m_CellSize{1};
     int m_Resolution[3] = {0, 0, 0}; // cells along x, y, z (0: no cells)
     // Cell c lists m_CellTriangles[m_CellStart[c] .. m_CellStart[c + 1]).

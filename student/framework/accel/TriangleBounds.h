@@ -14,8 +14,7 @@
 
 #include "geometry/Triangle.h"
 
-enum class TriangleKind
-{
+enum class TriangleKind {
     Never, // can never be hit: leave it out
     Thin,  // test it on every ray
     Boxed, // hit only inside its widened box

@@ -12,23 +12,22 @@
 
 namespace {
 
-const char *kUsage =
-    "usage: raytracer SCENE.cfg [-o out.png] [--width W] [--height H] [--spp N] [--threads N]\n"
-    "\n"
-    "Renders the scene file SCENE.cfg to a PNG image.\n"
-    "\n"
-    "  -o, --output FILE  the image to write (default: the scene's image.m_Output,\n"
-    "                     else the scene file's name with .png)\n"
-    "  --width W          image width in pixels (default: the scene's, else 512)\n"
-    "  --height H         image height in pixels (default: the scene's, else 512)\n"
-    "  --spp N            samples per pixel (default: the scene's, else 1)\n"
-    "  --threads N        render threads (default: one per CPU); the image is the same\n"
-    "                     for any number of threads\n"
-    "  -q, --quiet        no progress or summary on stderr\n"
-    "  -h, --help         show this help\n"
-    "\n"
-    "Exit status: 0 on success, 2 for bad arguments or a bad scene/mesh file,\n"
-    "1 when the image cannot be written.\n";
+const char *kUsage = "usage: raytracer SCENE.cfg [-o out.png] [--width W] [--height H] [--spp N] [--threads N]\n"
+                     "\n"
+                     "Renders the scene file SCENE.cfg to a PNG image.\n"
+                     "\n"
+                     "  -o, --output FILE  the image to write (default: the scene's image.m_Output,\n"
+                     "                     else the scene file's name with .png)\n"
+                     "  --width W          image width in pixels (default: the scene's, else 512)\n"
+                     "  --height H         image height in pixels (default: the scene's, else 512)\n"
+                     "  --spp N            samples per pixel (default: the scene's, else 1)\n"
+                     "  --threads N        render threads (default: one per CPU); the image is the same\n"
+                     "                     for any number of threads\n"
+                     "  -q, --quiet        no progress or summary on stderr\n"
+                     "  -h, --help         show this help\n"
+                     "\n"
+                     "Exit status: 0 on success, 2 for bad arguments or a bad scene/mesh file,\n"
+                     "1 when the image cannot be written.\n";
 
 struct Args
 {
@@ -48,8 +47,8 @@ int positiveInt(const char *option, const std::string &text, int max)
     char *end = nullptr;
     const long v = std::strtol(text.c_str(), &end, 10);
     if (end == text.c_str() || *end != '\0' || v < 1 || v > max)
-        usageError(std::string(option) + " expects a whole number from 1 to " + std::to_string(max) +
-                   ", got '" + text + "'");
+        usageError(std::string(option) + " expects a whole number from 1 to " + std::to_string(max) + ", got '" + text +
+                   "'");
     return static_cast<int>(v);
 }
 

@@ -22,8 +22,7 @@ struct CacheAlignedAllocator
     CacheAlignedAllocator() = default;
     template <class U>
     CacheAlignedAllocator(const CacheAlignedAllocator<U> &) noexcept
-    {
-    }
+    {}
 
     T *allocate(std::size_t n) { return static_cast<T *>(allocateCacheAligned(n * sizeof(T))); }
     void deallocate(T *p, std::size_t n) noexcept { freeCacheAligned(p, n * sizeof(T)); }

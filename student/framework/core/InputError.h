@@ -30,8 +30,7 @@ class InputError : public std::runtime_error
 public:
     InputError(const SourcePos &pos, const std::string &message)
         : std::runtime_error(pos.str() + ": error: " + message), m_Pos(pos), m_Message(message)
-    {
-    }
+    {}
 
     const SourcePos &pos() const { return m_Pos; }
     const std::string &message() const { return m_Message; } // without the position

@@ -182,10 +182,7 @@ fs::path pathFromUtf8(const std::string &utf8) { return fs::path(widen(utf8)); }
 
 std::string pathToUtf8(const fs::path &path) { return narrow(path.generic_wstring()); }
 
-std::FILE *openFile(const fs::path &path, const char *mode)
-{
-    return _wfopen(path.c_str(), widen(mode).c_str());
-}
+std::FILE *openFile(const fs::path &path, const char *mode) { return _wfopen(path.c_str(), widen(mode).c_str()); }
 
 std::string errorText(int errnoValue)
 {
@@ -205,10 +202,7 @@ bool stderrIsTerminal() { return ::isatty(STDERR_FILENO) != 0; }
 
 long processId() { return static_cast<long>(::getpid()); }
 
-std::vector<std::string> utf8Arguments(int argc, char **argv)
-{
-    return std::vector<std::string>(argv, argv + argc);
-}
+std::vector<std::string> utf8Arguments(int argc, char **argv) { return std::vector<std::string>(argv, argv + argc); }
 
 void useUtf8Console() {}
 

@@ -34,8 +34,7 @@ MeshData MeshLoader::read(const std::string &path) const
         return readObj(path);
     if (ext == "ply")
         return readPly(path);
-    throw InputError(SourcePos{path}, "unsupported mesh format '." + ext +
-                                          "'; expected a .obj or .ply file");
+    throw InputError(SourcePos{path}, "unsupported mesh format '." + ext + "'; expected a .obj or .ply file");
 }
 
 std::vector<Triangle> MeshLoader::makeTriangles(const MeshData &mesh, ShadingType shading,
@@ -45,16 +44,16 @@ std::vector<Triangle> MeshLoader::makeTriangles(const MeshData &mesh, ShadingTyp
     const size_t nVerts = mesh.m_Positions.size();
     // computeSmoothNormals takes int counts (the handout's signature).
     if (nVerts > static_cast<size_t>(INT_MAX) || nTris > static_cast<size_t>(INT_MAX))
-        throw std::length_error("mesh too large: " + std::to_string(nTris) + " triangles, " +
-                                std::to_string(nVerts) + " vertices (at most 2^31-1 each)");
+        throw std::length_error("mesh too large: " + std::to_string(nTris) + " triangles, " + std::to_string(nVerts) +
+                                " vertices (at most 2^31-1 each)");
 
     // Vertex normals start as zero so that an unfinished computeSmoothNormals leaves
     // defined values behind.
     std::vector<vec3> vertexNormals;
     if (shading == ShadingType::Smooth) {
         vertexNormals.assign(nVerts, vec3(0));
-        computeSmoothNormals(static_cast<int>(nVerts), mesh.m_Positions.data(),
-                             vertexNormals.data(), static_cast<int>(nTris), mesh.m_Indices.data());
+        computeSmoothNormals(static_cast<int>(nVerts), mesh.m_Positions.data(), vertexNormals.data(),
+                             static_cast<int>(nTris), mesh.m_Indices.data());
     }
 
     const bool hasTexcoords = mesh.m_CornerTexcoords.size() == mesh.m_Indices.size();
@@ -62,8 +61,7 @@ std::vector<Triangle> MeshLoader::makeTriangles(const MeshData &mesh, ShadingTyp
     triangles.reserve(nTris);
     for (size_t i = 0; i < nTris; i++) {
         const unsigned int *idx = &mesh.m_Indices[3 * i];
-        Triangle tri(mesh.m_Positions[idx[0]], mesh.m_Positions[idx[1]], mesh.m_Positions[idx[2]],
-                     material);
+        Triangle tri(mesh.m_Positions[idx[0]], mesh.m_Positions[idx[1]], mesh.m_Positions[idx[2]], material);
         for (int k = 0; k < 3; k++) {
             if (shading == ShadingType::Smooth)
                 tri.m_Normals[k] = vertexNormals[idx[k]];

@@ -34,8 +34,8 @@ bool Sphere::hit(const Ray &r, Real tmin, Real tmax, HitRecord &record) const
     // Longitude/latitude texture coordinates, u around the y axis, v from bottom to top.
     const vec3 n = record.m_Normal;
     const Real pi = 3.14159265358979323846;
-    record.m_Texcoord = vec2(0.5 + std::atan2(n.x, n.z) / (2 * pi),
-                             0.5 + std::asin(glm::clamp(n.y, Real(-1), Real(1))) / pi);
+    record.m_Texcoord =
+        vec2(0.5 + std::atan2(n.x, n.z) / (2 * pi), 0.5 + std::asin(glm::clamp(n.y, Real(-1), Real(1))) / pi);
     record.m_pMaterial = m_pMaterial;
     return true;
 }

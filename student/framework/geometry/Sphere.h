@@ -8,8 +8,7 @@ class Sphere : public GeometricObject
 public:
     Sphere(const vec3 &center, Real radius, const Material *material)
         : m_Center(center), m_Radius(radius), m_pMaterial(material)
-    {
-    }
+    {}
 
     bool hit(const Ray &r, Real tmin, Real tmax, HitRecord &record) const override;
     bool shadowHit(const Ray &r, Real tmin, Real tmax) const override;

@@ -22,8 +22,8 @@ public:
     // The unit face normal, from the counter-clockwise vertex order (0 if degenerate).
     vec3 faceNormal() const;
 
-    vec3 m_Vertices[3]{vec3(0), vec3(0), vec3(0)};   // counter-clockwise seen from the front
-    vec3 m_Normals[3]{vec3(0), vec3(0), vec3(0)};    // vertex normals n0, n1, n2
-    vec2 m_Texcoords[3]{vec2(0), vec2(0), vec2(0)};  // vertex texture coordinates
+    vec3 m_Vertices[3]{vec3(0), vec3(0), vec3(0)};  // counter-clockwise seen from the front
+    vec3 m_Normals[3]{vec3(0), vec3(0), vec3(0)};   // vertex normals n0, n1, n2
+    vec2 m_Texcoords[3]{vec2(0), vec2(0), vec2(0)}; // vertex texture coordinates
     const Material *m_pMaterial = nullptr;
 };

@@ -23,8 +23,8 @@ struct TriangleIntersection
 //
 // Solves  o + t d = v0 + beta e1 + gamma e2  by Cramer's rule (the Moller-Trumbore
 // arrangement of the determinants).
-inline bool intersectTriangleEdges(const Ray &r, const vec3 &v0, const vec3 &e1, const vec3 &e2, Real tmin,
-                                   Real tmax, TriangleIntersection &out)
+inline bool intersectTriangleEdges(const Ray &r, const vec3 &v0, const vec3 &e1, const vec3 &e2, Real tmin, Real tmax,
+                                   TriangleIntersection &out)
 {
     const vec3 p = glm::cross(r.m_Direction, e2);
     const Real det = glm::dot(e1, p);

@@ -7,14 +7,12 @@
 class PseudoNormalColorMaterial : public Material
 {
 public:
-    vec3 shade(const Ray &r, const HitRecord &rec, const RecursiveRayTracer &tracer,
-               int depth) const override;
+    vec3 shade(const Ray &r, const HitRecord &rec, const RecursiveRayTracer &tracer, int depth) const override;
 };
 
 // Shows the texture coordinate (u, v) as the colour (u, v, 0), each clamped to [0, 1].
 class PseudoTexcoordColorMaterial : public Material
 {
 public:
-    vec3 shade(const Ray &r, const HitRecord &rec, const RecursiveRayTracer &tracer,
-               int depth) const override;
+    vec3 shade(const Ray &r, const HitRecord &rec, const RecursiveRayTracer &tracer, int depth) const override;
 };

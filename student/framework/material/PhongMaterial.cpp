@@ -4,8 +4,7 @@
 
 #include "render/RecursiveRayTracer.h"
 
-vec3 PhongMaterial::shade(const Ray &r, const HitRecord &rec, const RecursiveRayTracer &tracer,
-                          int) const
+vec3 PhongMaterial::shade(const Ray &r, const HitRecord &rec, const RecursiveRayTracer &tracer, int) const
 {
     const Scene &scene = tracer.scene();
     const vec3 v = -glm::normalize(r.m_Direction); // towards the viewer

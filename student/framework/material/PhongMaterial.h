@@ -11,13 +11,11 @@ class PhongMaterial : public Material
 public:
     PhongMaterial(const vec3 &ambient, const vec3 &diffuse, const vec3 &specular, Real shininess)
         : m_Ambient(ambient), m_Diffuse(diffuse), m_Specular(specular), m_Shininess(shininess)
-    {
-    }
+    {}
 
     // ambient * (scene ambient light)
     //   + sum over lights not in shadow: intensity * (kd * max(0, n.l) + ks * max(0, r.v)^shininess)
-    vec3 shade(const Ray &r, const HitRecord &rec, const RecursiveRayTracer &tracer,
-               int depth) const override;
+    vec3 shade(const Ray &r, const HitRecord &rec, const RecursiveRayTracer &tracer, int depth) const override;
 
     vec3 m_Ambient, m_Diffuse, m_Specular;
     Real m_Shininess;
@@ -31,11 +29,10 @@ protected:
 class TexturedPhongMaterial : public PhongMaterial
 {
 public:
-    TexturedPhongMaterial(const vec3 &ambient, const vec3 &diffuse, const vec3 &specular,
-                          Real shininess, std::shared_ptr<const Texture> texture)
+    TexturedPhongMaterial(const vec3 &ambient, const vec3 &diffuse, const vec3 &specular, Real shininess,
+                          std::shared_ptr<const Texture> texture)
         : PhongMaterial(ambient, diffuse, specular, shininess), m_pTexture(std::move(texture))
-    {
-    }
+    {}
 
     std::shared_ptr<const Texture> m_pTexture;
 

@@ -18,8 +18,7 @@ Texture Texture::load(const std::string &path)
     unsigned char *data = stbi_load_from_memory(reinterpret_cast<const stbi_uc *>(bytes.data()),
                                                 static_cast<int>(bytes.size()), &w, &h, &channels, 3);
     if (!data)
-        throw InputError(SourcePos{path}, std::string("cannot read texture image: ") +
-                                              stbi_failure_reason());
+        throw InputError(SourcePos{path}, std::string("cannot read texture image: ") + stbi_failure_reason());
     std::vector<vec3> texels(static_cast<size_t>(w) * h);
     for (size_t i = 0; i < texels.size(); i++)
         texels[i] = vec3(data[3 * i], data[3 * i + 1], data[3 * i + 2]) / Real(255);
@@ -29,8 +28,7 @@ Texture Texture::load(const std::string &path)
 
 Texture::Texture(int width, int height, std::vector<vec3> texels)
     : m_Width(width), m_Height(height), m_Texels(std::move(texels))
-{
-}
+{}
 
 vec3 Texture::texel(int x, int y) const
 {

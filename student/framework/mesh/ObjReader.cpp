@@ -63,8 +63,7 @@ class ObjParser
 public:
     ObjParser(std::string_view text, const std::string &fileName)
         : m_P(text.data()), m_End(text.data() + text.size()), m_LineStart(m_P), m_File(fileName)
-    {
-    }
+    {}
 
     MeshData parse();
 
@@ -92,10 +91,7 @@ private:
     }
     [[noreturn]] void fail(const char *p, const std::string &message) const { fail(posOf(p), message); }
 
-    bool isContinuation(const char *p) const
-    {
-        return *p == '\\' && (p + 1 == m_End || isLineEnd(p[1]));
-    }
+    bool isContinuation(const char *p) const { return *p == '\\' && (p + 1 == m_End || isLineEnd(p[1])); }
     bool atTokenEnd(const char *p) const
     {
         return p == m_End || isBlank(*p) || isLineEnd(*p) || *p == '#' || isContinuation(p);
@@ -432,8 +428,8 @@ void ObjParser::checkForward(const IndexKind &kind, size_t defined) const
 {
     if (kind.m_AnyForward && kind.m_MaxForward >= defined)
         fail(kind.m_MaxForwardPos, std::string(kind.m_Name) + " index " + std::to_string(kind.m_MaxForward + 1ULL) +
-                                     " is out of range: the file defines only " + std::to_string(defined) + " '" +
-                                     kind.m_Keyword + "'");
+                                       " is out of range: the file defines only " + std::to_string(defined) + " '" +
+                                       kind.m_Keyword + "'");
 }
 
 // Runs after checkForward, so every pending index is in range.
@@ -447,10 +443,7 @@ void ObjParser::fillPendingAttributes()
 
 } // namespace
 
-MeshData parseObj(std::string_view text, const std::string &fileName)
-{
-    return ObjParser(text, fileName).parse();
-}
+MeshData parseObj(std::string_view text, const std::string &fileName) { return ObjParser(text, fileName).parse(); }
 
 MeshData readObj(const std::string &path)
 {

@@ -14,11 +14,11 @@ struct TypeName
 };
 
 const TypeName kTypeNames[] = {
-    {"char", PlyType::Int8},     {"int8", PlyType::Int8},       {"uchar", PlyType::UInt8},
-    {"uint8", PlyType::UInt8},   {"short", PlyType::Int16},     {"int16", PlyType::Int16},
-    {"ushort", PlyType::UInt16}, {"uint16", PlyType::UInt16},   {"int", PlyType::Int32},
-    {"int32", PlyType::Int32},   {"uint", PlyType::UInt32},     {"uint32", PlyType::UInt32},
-    {"float", PlyType::Float32}, {"float32", PlyType::Float32}, {"double", PlyType::Float64},
+    {"char", PlyType::Int8},       {"int8", PlyType::Int8},       {"uchar", PlyType::UInt8},
+    {"uint8", PlyType::UInt8},     {"short", PlyType::Int16},     {"int16", PlyType::Int16},
+    {"ushort", PlyType::UInt16},   {"uint16", PlyType::UInt16},   {"int", PlyType::Int32},
+    {"int32", PlyType::Int32},     {"uint", PlyType::UInt32},     {"uint32", PlyType::UInt32},
+    {"float", PlyType::Float32},   {"float32", PlyType::Float32}, {"double", PlyType::Float64},
     {"float64", PlyType::Float64},
 };
 
@@ -128,7 +128,7 @@ PlyHeader HeaderParser::parse()
             break;
         } else {
             fail(m_Tokens[0].m_Column, "unknown header keyword " + found(0) +
-                                         ": expected format, comment, obj_info, element, property or end_header");
+                                           ": expected format, comment, obj_info, element, property or end_header");
         }
     }
     if (!m_HaveFormat)
@@ -176,8 +176,8 @@ void HeaderParser::parseElement()
 
     const std::string_view count = m_Tokens[2].m_Text;
     if (!count.empty() && count[0] == '-')
-        fail(m_Tokens[2].m_Column, "the number of '" + element.m_Name + "' elements must not be negative, found " +
-                                     found(2));
+        fail(m_Tokens[2].m_Column,
+             "the number of '" + element.m_Name + "' elements must not be negative, found " + found(2));
     std::from_chars_result r = std::from_chars(count.data(), count.data() + count.size(), element.m_Count);
     if (r.ec == std::errc::result_out_of_range)
         fail(m_Tokens[2].m_Column, "the number of '" + element.m_Name + "' elements is too large: " + found(2));
@@ -199,8 +199,8 @@ PlyType HeaderParser::parseType(size_t i) const
         if (m_Tokens[i].m_Text == t.m_Name)
             return t.m_Type;
     fail(m_Tokens[i].m_Column, "unknown property type " + found(i) +
-                                 ": expected char, uchar, short, ushort, int, uint, float, double, int8, uint8, "
-                                 "int16, uint16, int32, uint32, float32 or float64");
+                                   ": expected char, uchar, short, ushort, int, uint, float, double, int8, uint8, "
+                                   "int16, uint16, int32, uint32, float32 or float64");
 }
 
 void HeaderParser::parseProperty()

@@ -7,24 +7,9 @@
 #include <string_view>
 #include <vector>
 
-enum class PlyFormat
-{
-    Ascii,
-    BinaryLittleEndian,
-    BinaryBigEndian
-};
+enum class PlyFormat { Ascii, BinaryLittleEndian, BinaryBigEndian };
 
-enum class PlyType : unsigned char
-{
-    Int8,
-    UInt8,
-    Int16,
-    UInt16,
-    Int32,
-    UInt32,
-    Float32,
-    Float64
-};
+enum class PlyType : unsigned char { Int8, UInt8, Int16, UInt16, Int32, UInt32, Float32, Float64 };
 
 // Size in bytes of one value in binary encodings.
 inline size_t plyTypeSize(PlyType type)

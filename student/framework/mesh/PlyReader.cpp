@@ -37,20 +37,7 @@ constexpr bool kHostBigEndian = false;
 
 // What the reader does with a property. X..V double as indices (minus 1) into
 // the per-record value slots.
-enum class Role : unsigned char
-{
-    Skip,
-    X,
-    Y,
-    Z,
-    NX,
-    NY,
-    NZ,
-    U,
-    V,
-    Indices,
-    FaceTexcoords
-};
+enum class Role : unsigned char { Skip, X, Y, Z, NX, NY, NZ, U, V, Indices, FaceTexcoords };
 
 constexpr int kValueSlots = 8;
 
@@ -86,7 +73,8 @@ int findScalar(const PlyElement &element, const char *name, const std::string &f
     const int i = findProperty(element, name);
     if (i >= 0 && element.m_Properties[i].m_IsList)
         failHeader(file, element.m_Properties[i].m_Line, element.m_Properties[i].m_NameColumn,
-                   "property '" + std::string(name) + "' of element '" + element.m_Name + "' must be a scalar, not a list");
+                   "property '" + std::string(name) + "' of element '" + element.m_Name +
+                       "' must be a scalar, not a list");
     return i;
 }
 
@@ -135,7 +123,8 @@ void assignFaceRoles(const PlyElement &element, std::vector<Role> &roles, Layout
         failHeader(file, indices.m_Line, indices.m_NameColumn, "property '" + indices.m_Name + "' must be a list");
     if (!plyTypeIsInteger(indices.m_Type))
         failHeader(file, indices.m_Line, indices.m_NameColumn,
-                   "the vertex indices must have an integer type, not '" + std::string(plyTypeName(indices.m_Type)) + "'");
+                   "the vertex indices must have an integer type, not '" + std::string(plyTypeName(indices.m_Type)) +
+                       "'");
     roles[i] = Role::Indices;
 
     const int t = findProperty(element, "texcoord");
@@ -273,8 +262,7 @@ public:
 
     BinarySource(std::string_view bytes, size_t bodyOffset, const std::string &file)
         : m_Begin(bytes.data()), m_P(bytes.data() + bodyOffset), m_End(bytes.data() + bytes.size()), m_File(file)
-    {
-    }
+    {}
 
     void beginRecord(const PlyElement &element, uint64_t record)
     {
@@ -296,9 +284,9 @@ public:
         const size_t itemSize = plyTypeSize(p.m_Type);
         const size_t left = static_cast<size_t>(m_End - m_P);
         if (static_cast<uint64_t>(n) > left / itemSize)
-            failAt(lastMark(), recordName() + ": list '" + p.m_Name + "' claims " + std::to_string(n) +
-                                   " entries of " + std::to_string(itemSize) + " bytes, more than the " +
-                                   std::to_string(left) + " bytes left in the file");
+            failAt(lastMark(), recordName() + ": list '" + p.m_Name + "' claims " + std::to_string(n) + " entries of " +
+                                   std::to_string(itemSize) + " bytes, more than the " + std::to_string(left) +
+                                   " bytes left in the file");
         return static_cast<uint64_t>(n);
     }
     void skipList(const PlyProperty &p)
@@ -372,8 +360,7 @@ public:
     AsciiSource(std::string_view bytes, size_t bodyOffset, long bodyLine, const std::string &file)
         : m_P(bytes.data() + bodyOffset), m_End(bytes.data() + bytes.size()), m_LineStart(m_P), m_Line(bodyLine),
           m_File(file)
-    {
-    }
+    {}
 
     void beginRecord(const PlyElement &element, uint64_t record)
     {
@@ -548,9 +535,9 @@ private:
             for (const Field &f : fields) {
                 v[f.m_Slot] = loadAs<double, Source::kSwap>(record + f.m_Offset, f.m_Type);
                 if (!std::isfinite(v[f.m_Slot]))
-                    m_Src.failAt(Mark{record + f.m_Offset, 0, nullptr},
-                                 recordName(&element, r) + ": property '" + *f.m_Name + "' is not a finite number (" +
-                                     std::to_string(v[f.m_Slot]) + ")");
+                    m_Src.failAt(Mark{record + f.m_Offset, 0, nullptr}, recordName(&element, r) + ": property '" +
+                                                                            *f.m_Name + "' is not a finite number (" +
+                                                                            std::to_string(v[f.m_Slot]) + ")");
             }
             addVertex(v);
         }
@@ -604,8 +591,7 @@ private:
     {
         if (index < 0 || static_cast<uint64_t>(index) >= m_VertexCount)
             m_Src.failAt(mark, m_Src.recordName() + ": vertex index " + std::to_string(index) +
-                                   " is out of range: the file has " + std::to_string(m_VertexCount) +
-                                   " vertices" +
+                                   " is out of range: the file has " + std::to_string(m_VertexCount) + " vertices" +
                                    (m_VertexCount > 0 ? " (indices 0 to " + std::to_string(m_VertexCount - 1) + ")"
                                                       : std::string()));
     }
@@ -614,8 +600,8 @@ private:
     {
         const uint64_t n = m_Src.readListCount(p);
         if (n < 3)
-            m_Src.failAt(m_Src.lastMark(), m_Src.recordName() + ": a face needs at least 3 vertices, found " +
-                                               std::to_string(n));
+            m_Src.failAt(m_Src.lastMark(),
+                         m_Src.recordName() + ": a face needs at least 3 vertices, found " + std::to_string(n));
         if (n > kMaxFaceCorners)
             m_Src.failAt(m_Src.lastMark(), m_Src.recordName() + ": a face may have at most " +
                                                std::to_string(kMaxFaceCorners) + " vertices, found " +

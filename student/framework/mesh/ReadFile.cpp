@@ -29,9 +29,9 @@ struct FileCloser
 void checkInputFileSize(const std::string &path, std::uint64_t size)
 {
     if (size > kMaxInputFileBytes)
-        throw InputError(SourcePos{path, 0, 0}, "the file is too large: " + std::to_string(size) +
-                                                    " bytes, more than the 2 GiB (" +
-                                                    std::to_string(kMaxInputFileBytes) + " bytes) an input file may have");
+        throw InputError(SourcePos{path, 0, 0},
+                         "the file is too large: " + std::to_string(size) + " bytes, more than the 2 GiB (" +
+                             std::to_string(kMaxInputFileBytes) + " bytes) an input file may have");
 }
 
 std::string readWholeFile(const std::string &path, const std::string &what)

@@ -38,8 +38,7 @@ vec3 renderPixel(const Scene &scene, const RecursiveRayTracer &tracer, int x, in
     vec3 sum(0);
     for (int i = 0; i < n; i++) {
         const vec2 s = samplePosition(i, n);
-        const Ray r = scene.m_Camera.ray((x + s.x) / scene.m_Image.m_Width,
-                                         (y + s.y) / scene.m_Image.m_Height);
+        const Ray r = scene.m_Camera.ray((x + s.x) / scene.m_Image.m_Width, (y + s.y) / scene.m_Image.m_Height);
         vec3 c = tracer.traceRec(r, 0);
         // A NaN or infinity from a material never reaches the image.
         for (int k = 0; k < 3; k++)
@@ -76,8 +75,7 @@ Image render(const Scene &scene, const RenderOptions &options)
         }
     };
 
-    int threads = options.m_Threads > 0 ? options.m_Threads
-                                        : static_cast<int>(std::thread::hardware_concurrency());
+    int threads = options.m_Threads > 0 ? options.m_Threads : static_cast<int>(std::thread::hardware_concurrency());
     threads = std::max(1, std::min(threads, numTiles));
     std::vector<std::thread> pool;
     for (int i = 1; i < threads; i++)
@@ -94,8 +92,7 @@ Image render(const Scene &scene, const RenderOptions &options)
         std::thread progress([&]() {
             while (tilesDone.load() < numTiles) {
                 std::this_thread::sleep_for(std::chrono::milliseconds(200));
-                const double secs = std::chrono::duration<double>(
-                                        std::chrono::steady_clock::now() - start).count();
+                const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
                 if (secs > 1.0) {
                     std::fprintf(stderr, "\rrendering %3d%%  %.1f s", 100 * tilesDone.load() / numTiles, secs);
                     printed = true;

@@ -6,7 +6,7 @@
 
 struct RenderOptions
 {
-    int m_Threads = 0;         // 0: one per hardware thread
+    int m_Threads = 0;          // 0: one per hardware thread
     bool m_ShowProgress = true; // on stderr, only when it is a terminal and the render is slow
 };
 

@@ -2,8 +2,7 @@
 
 #include <cmath>
 
-void Camera::setup(const vec3 &position, const vec3 &target, const vec3 &up, Real fovY,
-                   Real aspect)
+void Camera::setup(const vec3 &position, const vec3 &target, const vec3 &up, Real fovY, Real aspect)
 {
     m_Position = position;
     m_Target = target;

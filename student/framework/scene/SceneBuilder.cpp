@@ -37,18 +37,19 @@ std::string withForwardSlashes(std::string path)
     return path;
 }
 
-[[noreturn]] void fail(const SourcePos &pos, const std::string &message)
-{
-    throw InputError(pos, message);
-}
+[[noreturn]] void fail(const SourcePos &pos, const std::string &message) { throw InputError(pos, message); }
 
 std::string kindName(const SceneValue &v)
 {
     switch (v.m_Kind) {
-    case SceneValue::Kind::Number: return "a number";
-    case SceneValue::Kind::String: return "a string";
-    case SceneValue::Kind::Identifier: return "'" + v.m_Text + "'";
-    case SceneValue::Kind::Tuple: return "a tuple of " + std::to_string(v.m_Tuple.size());
+    case SceneValue::Kind::Number:
+        return "a number";
+    case SceneValue::Kind::String:
+        return "a string";
+    case SceneValue::Kind::Identifier:
+        return "'" + v.m_Text + "'";
+    case SceneValue::Kind::Tuple:
+        return "a tuple of " + std::to_string(v.m_Tuple.size());
     }
     return "a value";
 }
@@ -93,8 +94,7 @@ vec3 tuple3(const SceneStatement &s)
 {
     const SceneValue &v = valueOf(s, "(x, y, z)");
     if (v.m_Kind != SceneValue::Kind::Tuple || v.m_Tuple.size() != 3)
-        fail(v.m_Pos, "expected a tuple of 3 numbers (x, y, z) for '" + s.m_Name + "', found " +
-                          kindName(v));
+        fail(v.m_Pos, "expected a tuple of 3 numbers (x, y, z) for '" + s.m_Name + "', found " + kindName(v));
     for (double x : v.m_Tuple)
         if (!std::isfinite(x))
             fail(v.m_Pos, "'" + s.m_Name + "' must be finite");
@@ -120,8 +120,8 @@ std::string choice(const SceneStatement &s, const std::vector<std::string> &allo
     for (const auto &a : allowed)
         if (v.m_Text == a)
             return a;
-    fail(v.m_Pos, "expected " + list + " for '" + s.m_Name + "', found '" + v.m_Text + "'" +
-                      didYouMean(v.m_Text, allowed));
+    fail(v.m_Pos,
+         "expected " + list + " for '" + s.m_Name + "', found '" + v.m_Text + "'" + didYouMean(v.m_Text, allowed));
 }
 
 bool boolean(const SceneStatement &s) { return choice(s, {"true", "false"}) == "true"; }
@@ -135,8 +135,7 @@ void expectBlock(const SceneStatement &s)
 void expectBareOrBlock(const SceneStatement &s)
 {
     if (s.m_Kind == SceneStatement::Kind::Assignment)
-        fail(s.m_Pos, "'" + s.m_Name + "' takes no value: write " + s.m_Name + "; or " + s.m_Name +
-                          " { ... }");
+        fail(s.m_Pos, "'" + s.m_Name + "' takes no value: write " + s.m_Name + "; or " + s.m_Name + " { ... }");
 }
 
 // ---- blocks ----------------------------------------------------------------
@@ -185,12 +184,13 @@ public:
         std::map<std::string, Handler> top;
         top["camera"] = [&](const SceneStatement &s) {
             expectBlock(s);
-            dispatch(s.m_Children, "camera", {
-                {"position", [&](const SceneStatement &c) { camPos = tuple3(c); }},
-                {"target", [&](const SceneStatement &c) { camTarget = tuple3(c); }},
-                {"up", [&](const SceneStatement &c) { camUp = tuple3(c); }},
-                {"fov", [&](const SceneStatement &c) { fov = number(c, 1, 179); }},
-            });
+            dispatch(s.m_Children, "camera",
+                     {
+                         {"position", [&](const SceneStatement &c) { camPos = tuple3(c); }},
+                         {"target", [&](const SceneStatement &c) { camTarget = tuple3(c); }},
+                         {"up", [&](const SceneStatement &c) { camUp = tuple3(c); }},
+                         {"fov", [&](const SceneStatement &c) { fov = number(c, 1, 179); }},
+                     });
             if (glm::length(glm::cross(camTarget - camPos, camUp)) == 0)
                 fail(s.m_Pos, "camera: position, target and up must not be in line "
                               "(the view direction must differ from 'up')");
@@ -198,12 +198,14 @@ public:
         top["image"] = [&](const SceneStatement &s) {
             expectBlock(s);
             ImageSettings &img = m_Scene.m_Image;
-            dispatch(s.m_Children, "image", {
-                {"width", [&](const SceneStatement &c) { img.m_Width = integer(c, 1, 16384); }},
-                {"height", [&](const SceneStatement &c) { img.m_Height = integer(c, 1, 16384); }},
-                {"samples_per_pixel", [&](const SceneStatement &c) { img.m_SamplesPerPixel = integer(c, 1, 4096); }},
-                {"output", [&](const SceneStatement &c) { img.m_Output = withForwardSlashes(string(c)); }},
-            });
+            dispatch(s.m_Children, "image",
+                     {
+                         {"width", [&](const SceneStatement &c) { img.m_Width = integer(c, 1, 16384); }},
+                         {"height", [&](const SceneStatement &c) { img.m_Height = integer(c, 1, 16384); }},
+                         {"samples_per_pixel",
+                          [&](const SceneStatement &c) { img.m_SamplesPerPixel = integer(c, 1, 4096); }},
+                         {"output", [&](const SceneStatement &c) { img.m_Output = withForwardSlashes(string(c)); }},
+                     });
         };
         top["background"] = [&](const SceneStatement &s) { m_Scene.m_Background = tuple3(s); };
         top["ambient_light"] = [&](const SceneStatement &s) { m_Scene.m_AmbientLight = tuple3(s); };
@@ -211,10 +213,11 @@ public:
         top["point_light"] = [&](const SceneStatement &s) {
             expectBlock(s);
             PointLight light;
-            dispatch(s.m_Children, "point_light", {
-                {"position", [&](const SceneStatement &c) { light.m_Position = tuple3(c); }},
-                {"intensity", [&](const SceneStatement &c) { light.m_Intensity = tuple3(c); }},
-            });
+            dispatch(s.m_Children, "point_light",
+                     {
+                         {"position", [&](const SceneStatement &c) { light.m_Position = tuple3(c); }},
+                         {"intensity", [&](const SceneStatement &c) { light.m_Intensity = tuple3(c); }},
+                     });
             m_Scene.m_Lights.push_back(light);
             anyLight = true;
         };
@@ -227,19 +230,16 @@ public:
             m_Scene.m_Lights.push_back(PointLight{}); // above, right and in front
         if (m_Scene.m_Image.m_Output.empty())
             m_Scene.m_Image.m_Output = platform::pathToUtf8(platform::pathFromUtf8(m_Syntax.m_File).stem()) + ".png";
-        m_Scene.m_Camera.setup(camPos, camTarget, camUp, fov,
-                               Real(m_Scene.m_Image.m_Width) / m_Scene.m_Image.m_Height);
+        m_Scene.m_Camera.setup(camPos, camTarget, camUp, fov, Real(m_Scene.m_Image.m_Width) / m_Scene.m_Image.m_Height);
         return std::move(m_Scene);
     }
 
 private:
     // The material handlers shared by every object block; the last material wins is
     // not allowed: an object has one material.
-    void addMaterialHandlers(std::map<std::string, Handler> &h, const Material *&material,
-                             SourcePos &materialPos)
+    void addMaterialHandlers(std::map<std::string, Handler> &h, const Material *&material, SourcePos &materialPos)
     {
-        auto set = [&material, &materialPos](const SceneStatement &s, std::unique_ptr<Material> m,
-                                             Scene &scene) {
+        auto set = [&material, &materialPos](const SceneStatement &s, std::unique_ptr<Material> m, Scene &scene) {
             if (material)
                 fail(s.m_Pos, "an object has one material, and one was already given at line " +
                                   std::to_string(materialPos.m_Line));
@@ -279,9 +279,10 @@ private:
         h["mirror_material"] = [&, set](const SceneStatement &s) {
             expectBareOrBlock(s);
             vec3 reflectance(0.9);
-            dispatch(s.m_Children, "mirror_material", {
-                {"reflectance", [&](const SceneStatement &c) { reflectance = tuple3(c); }},
-            });
+            dispatch(s.m_Children, "mirror_material",
+                     {
+                         {"reflectance", [&](const SceneStatement &c) { reflectance = tuple3(c); }},
+                     });
             set(s, std::make_unique<MirrorMaterial>(reflectance), m_Scene);
         };
     }
@@ -340,16 +341,23 @@ private:
         // BvhMesh, GridMesh.
         std::string accelerator = "none";
         std::map<std::string, Handler> keys = {
-            {"accelerator", [&](const SceneStatement &c) { accelerator = choice(c, {"none", "bvh", "grid"}); }},
-            {"shading_type", [&](const SceneStatement &c) {
-                 shading = choice(c, {"flat", "smooth"}) == "smooth" ? ShadingType::Smooth
-                                                                     : ShadingType::Flat;
+            {"accelerator",
+             [&](const SceneStatement &c) {
+                 accelerator = choice(c, {"none", "bvh", "grid"});
              }},
-            {"filename", [&](const SceneStatement &c) { filename = string(c); filenameStatement = &c; }},
+            {"shading_type",
+             [&](const SceneStatement &c) {
+                 shading = choice(c, {"flat", "smooth"}) == "smooth" ? ShadingType::Smooth : ShadingType::Flat;
+             }},
+            {"filename",
+             [&](const SceneStatement &c) {
+                 filename = string(c);
+                 filenameStatement = &c;
+             }},
             {"normalize", [&](const SceneStatement &c) { normalize = boolean(c); }},
-            {"scale", [&](const SceneStatement &c) {
-                 if (c.m_Kind == SceneStatement::Kind::Assignment &&
-                     c.m_Value.m_Kind == SceneValue::Kind::Number)
+            {"scale",
+             [&](const SceneStatement &c) {
+                 if (c.m_Kind == SceneStatement::Kind::Assignment && c.m_Value.m_Kind == SceneValue::Kind::Number)
                      scale = vec3(number(c, -1e12, 1e12));
                  else
                      scale = tuple3(c);
@@ -366,8 +374,8 @@ private:
 
         const std::string ext = platform::pathToUtf8(platform::pathFromUtf8(withForwardSlashes(filename)).extension());
         if (ext != ".obj" && ext != ".ply" && ext != ".OBJ" && ext != ".PLY")
-            fail(filenameStatement->m_Value.m_Pos, "unsupported mesh format of '" + filename +
-                                                       "'; expected a .obj or .ply file");
+            fail(filenameStatement->m_Value.m_Pos,
+                 "unsupported mesh format of '" + filename + "'; expected a .obj or .ply file");
         const MeshLoader loader;
         MeshData mesh = loader.read(resolve(*filenameStatement, filename));
         transformMesh(mesh, normalize, scale, rotate, translate);

@@ -22,24 +22,17 @@
 
 #include "mesh/ReadFile.h"
 
-namespace
-{
+namespace {
 
 constexpr int kMaxBlockDepth = 64;
 
-bool isNameStart(char c)
-{
-    return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || c == '_';
-}
+bool isNameStart(char c) { return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || c == '_'; }
 
 bool isDigit(char c) { return c >= '0' && c <= '9'; }
 
 bool isNameChar(char c) { return isNameStart(c) || isDigit(c); }
 
-bool isSpace(char c)
-{
-    return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v';
-}
+bool isSpace(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v'; }
 
 // UTF-8 continuation bytes (10xxxxxx) belong to the character before them, so
 // they do not move the column.
@@ -100,11 +93,19 @@ char asciiLookalike(std::uint32_t cp)
     case 0x3000: // ideographic (full-width) space
     case 0x00A0: // no-break space, often pasted from web pages
         return ' ';
-    case 0x3001: return ','; // 、
-    case 0x3002: return '.'; // 。
-    case 0x201C: case 0x201D: return '"'; // curly double quotes
-    case 0x2212: case 0x2013: case 0x2014: return '-'; // minus sign, dashes
-    default: return 0;
+    case 0x3001:
+        return ','; // 、
+    case 0x3002:
+        return '.'; // 。
+    case 0x201C:
+    case 0x201D:
+        return '"'; // curly double quotes
+    case 0x2212:
+    case 0x2013:
+    case 0x2014:
+        return '-'; // minus sign, dashes
+    default:
+        return 0;
     }
 }
 
@@ -121,22 +122,18 @@ std::string describeNonAscii(std::string_view rest)
     const DecodedChar decoded = decodeUtf8(rest);
     if (decoded.m_Length == 0) {
         const auto byte = static_cast<unsigned char>(rest[0]);
-        return "unexpected byte 0x" + hex(byte, 2) +
-               ", which is not valid UTF-8 (save the scene file as UTF-8)";
+        return "unexpected byte 0x" + hex(byte, 2) + ", which is not valid UTF-8 (save the scene file as UTF-8)";
     }
     const std::string shown(rest.substr(0, decoded.m_Length));
     const std::string code = "U+" + hex(decoded.m_CodePoint, 4);
     const char ascii = asciiLookalike(decoded.m_CodePoint);
-    const bool fullWidth = decoded.m_CodePoint == 0x3000 ||
-                           (decoded.m_CodePoint >= 0xFF01 && decoded.m_CodePoint <= 0xFF5E);
+    const bool fullWidth =
+        decoded.m_CodePoint == 0x3000 || (decoded.m_CodePoint >= 0xFF01 && decoded.m_CodePoint <= 0xFF5E);
     if (fullWidth)
-        return "unexpected full-width character '" + shown + "' (" + code + "); use " +
-               describeAsciiChar(ascii);
+        return "unexpected full-width character '" + shown + "' (" + code + "); use " + describeAsciiChar(ascii);
     if (ascii != 0)
-        return "unexpected character '" + shown + "' (" + code + "); use " +
-               describeAsciiChar(ascii);
-    return "unexpected character '" + shown + "' (" + code +
-           "); only ASCII is allowed outside comments and strings";
+        return "unexpected character '" + shown + "' (" + code + "); use " + describeAsciiChar(ascii);
+    return "unexpected character '" + shown + "' (" + code + "); only ASCII is allowed outside comments and strings";
 }
 
 std::string describeAsciiByte(char c)
@@ -168,16 +165,26 @@ std::string describe(const Token &token)
 {
     switch (token.m_Kind) {
     case Token::Kind::Name:
-    case Token::Kind::Number: return "'" + token.m_Text + "'";
-    case Token::Kind::String: return "a string";
-    case Token::Kind::LBrace: return "'{'";
-    case Token::Kind::RBrace: return "'}'";
-    case Token::Kind::Semicolon: return "';'";
-    case Token::Kind::Equals: return "'='";
-    case Token::Kind::LParen: return "'('";
-    case Token::Kind::RParen: return "')'";
-    case Token::Kind::Comma: return "','";
-    case Token::Kind::End: return "end of file";
+    case Token::Kind::Number:
+        return "'" + token.m_Text + "'";
+    case Token::Kind::String:
+        return "a string";
+    case Token::Kind::LBrace:
+        return "'{'";
+    case Token::Kind::RBrace:
+        return "'}'";
+    case Token::Kind::Semicolon:
+        return "';'";
+    case Token::Kind::Equals:
+        return "'='";
+    case Token::Kind::LParen:
+        return "'('";
+    case Token::Kind::RParen:
+        return "')'";
+    case Token::Kind::Comma:
+        return "','";
+    case Token::Kind::End:
+        return "end of file";
     }
     return "?";
 }
@@ -220,10 +227,7 @@ private:
     bool atEnd() const { return m_Index >= m_Text.size(); }
 
     // The byte `ahead` places on, or '\0' past the end.
-    char peek(std::size_t ahead = 0) const
-    {
-        return m_Index + ahead < m_Text.size() ? m_Text[m_Index + ahead] : '\0';
-    }
+    char peek(std::size_t ahead = 0) const { return m_Index + ahead < m_Text.size() ? m_Text[m_Index + ahead] : '\0'; }
 
     SourcePos here() const { return SourcePos{m_File, m_Line, m_Column}; }
 
@@ -239,10 +243,7 @@ private:
         }
     }
 
-    [[noreturn]] void fail(const SourcePos &pos, const std::string &message) const
-    {
-        throw InputError(pos, message);
-    }
+    [[noreturn]] void fail(const SourcePos &pos, const std::string &message) const { throw InputError(pos, message); }
 
     void skipSpaceAndComments()
     {
@@ -291,14 +292,22 @@ private:
     Token lexPunctuation()
     {
         switch (peek()) {
-        case '{': return punctuation(Token::Kind::LBrace, 1);
-        case '}': return punctuation(Token::Kind::RBrace, 1);
-        case ';': return punctuation(Token::Kind::Semicolon, 1);
-        case '=': return punctuation(Token::Kind::Equals, 1);
-        case '(': return punctuation(Token::Kind::LParen, 1);
-        case ')': return punctuation(Token::Kind::RParen, 1);
-        case ',': return punctuation(Token::Kind::Comma, 1);
-        default: break;
+        case '{':
+            return punctuation(Token::Kind::LBrace, 1);
+        case '}':
+            return punctuation(Token::Kind::RBrace, 1);
+        case ';':
+            return punctuation(Token::Kind::Semicolon, 1);
+        case '=':
+            return punctuation(Token::Kind::Equals, 1);
+        case '(':
+            return punctuation(Token::Kind::LParen, 1);
+        case ')':
+            return punctuation(Token::Kind::RParen, 1);
+        case ',':
+            return punctuation(Token::Kind::Comma, 1);
+        default:
+            break;
         }
         if (peek() == '*' && peek(1) == '/')
             fail(here(), "unexpected '*/' with no comment open");
@@ -377,8 +386,8 @@ private:
         if (!isNameChar(c) && c != '.')
             return;
         std::size_t end = m_Index;
-        while (end < m_Text.size() && (isNameChar(m_Text[end]) || m_Text[end] == '.' ||
-                                       m_Text[end] == '+' || m_Text[end] == '-'))
+        while (end < m_Text.size() &&
+               (isNameChar(m_Text[end]) || m_Text[end] == '.' || m_Text[end] == '+' || m_Text[end] == '-'))
             ++end;
         fail(pos, "malformed number '" + std::string(m_Text.substr(begin, end - begin)) + "'");
     }
@@ -421,14 +430,14 @@ private:
         Token token;
         token.m_Kind = Token::Kind::String;
         token.m_Pos = here();
-        advance(); // opening quote
+        advance();                 // opening quote
         bool escapedQuote = false; // a \" was read: perhaps meant as a path's last backslash
         while (peek() != '"') {
             if (atEnd() || peek() == '\n' || peek() == '\r')
                 fail(token.m_Pos, std::string("unterminated string: missing closing '\"' before the end of the line") +
-                                    (escapedQuote ? " (\\\" is a quote inside the string; write a backslash "
-                                                    "just before the closing quote as \\\\)"
-                                                  : ""));
+                                      (escapedQuote ? " (\\\" is a quote inside the string; write a backslash "
+                                                      "just before the closing quote as \\\\)"
+                                                    : ""));
             if (peek() == '\\' && (peek(1) == '"' || peek(1) == '\\')) {
                 escapedQuote = escapedQuote || peek(1) == '"';
                 advance(); // the backslash; the character it escapes follows
@@ -472,10 +481,7 @@ private:
 
     bool peekIs(Token::Kind kind) { return peek().m_Kind == kind; }
 
-    [[noreturn]] static void fail(const SourcePos &pos, const std::string &message)
-    {
-        throw InputError(pos, message);
-    }
+    [[noreturn]] static void fail(const SourcePos &pos, const std::string &message) { throw InputError(pos, message); }
 
     // The block whose statements are being read, for the error when its '}' is missing.
     struct OpenBlock
@@ -494,7 +500,7 @@ private:
                 if (block == nullptr)
                     return statements;
                 fail(peek().m_Pos, "expected '}' to close block '" + block->m_Name + "' opened at line " +
-                                     std::to_string(block->m_BraceLine) + ", found end of file");
+                                       std::to_string(block->m_BraceLine) + ", found end of file");
             }
             if (peekIs(Token::Kind::RBrace)) {
                 if (block == nullptr)
@@ -515,8 +521,12 @@ private:
         statement.m_Name = name.m_Text;
         statement.m_Pos = name.m_Pos;
         switch (peek().m_Kind) {
-        case Token::Kind::LBrace: parseBlockRest(statement, depth + 1); break;
-        case Token::Kind::Equals: parseAssignmentRest(statement); break;
+        case Token::Kind::LBrace:
+            parseBlockRest(statement, depth + 1);
+            break;
+        case Token::Kind::Equals:
+            parseAssignmentRest(statement);
+            break;
         case Token::Kind::Semicolon:
             take();
             statement.m_Kind = SceneStatement::Kind::Bare;
@@ -551,8 +561,7 @@ private:
         statement.m_Value = parseValue(statement.m_Name, valueEnd);
         if (!peekIs(Token::Kind::Semicolon))
             // Placed just after the value, where the ';' belongs.
-            fail(valueEnd, "expected ';' after the value of '" + statement.m_Name + "', found " +
-                               describe(peek()));
+            fail(valueEnd, "expected ';' after the value of '" + statement.m_Name + "', found " + describe(peek()));
         take();
     }
 
@@ -561,16 +570,22 @@ private:
         SceneValue value;
         value.m_Pos = peek().m_Pos;
         switch (peek().m_Kind) {
-        case Token::Kind::Number: value.m_Kind = SceneValue::Kind::Number; break;
-        case Token::Kind::String: value.m_Kind = SceneValue::Kind::String; break;
-        case Token::Kind::Name: value.m_Kind = SceneValue::Kind::Identifier; break;
+        case Token::Kind::Number:
+            value.m_Kind = SceneValue::Kind::Number;
+            break;
+        case Token::Kind::String:
+            value.m_Kind = SceneValue::Kind::String;
+            break;
+        case Token::Kind::Name:
+            value.m_Kind = SceneValue::Kind::Identifier;
+            break;
         case Token::Kind::LParen:
             value.m_Kind = SceneValue::Kind::Tuple;
             value.m_Tuple = parseTuple(end);
             return value;
         default:
             fail(peek().m_Pos, "expected a value after '=' for '" + key +
-                                 "' (a number, \"string\", identifier or (tuple)), found " + describe(peek()));
+                                   "' (a number, \"string\", identifier or (tuple)), found " + describe(peek()));
         }
         Token token = take();
         value.m_Number = token.m_Number;
@@ -611,7 +626,4 @@ SceneSyntax parseSceneText(std::string_view text, const std::string &fileName)
     return syntax;
 }
 
-SceneSyntax parseSceneFile(const std::string &path)
-{
-    return parseSceneText(readWholeFile(path, "scene file"), path);
-}
+SceneSyntax parseSceneFile(const std::string &path) { return parseSceneText(readWholeFile(path, "scene file"), path); }

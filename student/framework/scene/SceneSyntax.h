@@ -28,10 +28,10 @@ struct SceneValue
     enum class Kind { Number, String, Identifier, Tuple };
 
     Kind m_Kind = Kind::Number;
-    double m_Number = 0;          // Kind::Number
-    std::string m_Text;           // Kind::String (unquoted, escapes resolved) or Kind::Identifier
-    std::vector<double> m_Tuple;  // Kind::Tuple
-    SourcePos m_Pos;              // where the value starts
+    double m_Number = 0;         // Kind::Number
+    std::string m_Text;          // Kind::String (unquoted, escapes resolved) or Kind::Identifier
+    std::vector<double> m_Tuple; // Kind::Tuple
+    SourcePos m_Pos;             // where the value starts
 };
 
 struct SceneStatement
@@ -39,15 +39,15 @@ struct SceneStatement
     enum class Kind { Block, Assignment, Bare };
 
     Kind m_Kind = Kind::Bare;
-    std::string m_Name;                    // the identifier that starts the statement
-    SourcePos m_Pos;                       // where m_Name starts
-    SceneValue m_Value;                    // Kind::Assignment
+    std::string m_Name;                     // the identifier that starts the statement
+    SourcePos m_Pos;                        // where m_Name starts
+    SceneValue m_Value;                     // Kind::Assignment
     std::vector<SceneStatement> m_Children; // Kind::Block
 };
 
 struct SceneSyntax
 {
-    std::string m_File;                      // the path it was read from
+    std::string m_File;                       // the path it was read from
     std::vector<SceneStatement> m_Statements; // top level
 };
 

@@ -5,8 +5,7 @@
 #include <algorithm>
 #include <cstddef>
 
-namespace
-{
+namespace {
 
 char lowerAscii(char c) { return (c >= 'A' && c <= 'Z') ? static_cast<char>(c - 'A' + 'a') : c; }
 
@@ -27,8 +26,8 @@ std::size_t editDistance(const std::string &a, const std::string &b)
     for (std::size_t i = 1; i <= a.size(); ++i) {
         for (std::size_t j = 1; j <= b.size(); ++j) {
             const bool same = lowerAscii(a[i - 1]) == lowerAscii(b[j - 1]);
-            at(i, j) = std::min({at(i - 1, j) + 1,                  // delete a[i-1]
-                                 at(i, j - 1) + 1,                  // insert b[j-1]
+            at(i, j) = std::min({at(i - 1, j) + 1,                    // delete a[i-1]
+                                 at(i, j - 1) + 1,                    // insert b[j-1]
                                  at(i - 1, j - 1) + (same ? 0 : 1)}); // keep or substitute
             const bool swapped = i > 1 && j > 1 && lowerAscii(a[i - 1]) == lowerAscii(b[j - 2]) &&
                                  lowerAscii(a[i - 2]) == lowerAscii(b[j - 1]);

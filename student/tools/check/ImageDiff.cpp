@@ -48,30 +48,27 @@ struct Window
     Window(int x, int y, int radius, int w, int h)
         : x0(std::max(0, x - radius)), y0(std::max(0, y - radius)), x1(std::min(w - 1, x + radius)),
           y1(std::min(h - 1, y + radius))
-    {
-    }
+    {}
 };
 
 // The forgiveness rules of the header, for one image pair.
 class SilhouetteTolerance
 {
-  public:
-    SilhouetteTolerance(const RgbImage &ref, const RgbImage &test, const std::vector<PixelState> &states,
-                        double fail, int radius)
+public:
+    SilhouetteTolerance(const RgbImage &ref, const RgbImage &test, const std::vector<PixelState> &states, double fail,
+                        int radius)
         : m_Ref(ref), m_Test(test), m_States(states), m_Fail(fail), m_Radius(radius)
-    {
-    }
+    {}
 
     // Rules 1 to 3 for the failing pixel (x, y).
     bool mayForgive(int x, int y) const
     {
         const unsigned char *refPixel = pixel(m_Ref, x, y);
         const unsigned char *testPixel = pixel(m_Test, x, y);
-        return appearsNearby(testPixel, m_Ref, x, y) && appearsNearby(refPixel, m_Test, x, y) &&
-               liesOnThinLine(x, y);
+        return appearsNearby(testPixel, m_Ref, x, y) && appearsNearby(refPixel, m_Test, x, y) && liesOnThinLine(x, y);
     }
 
-  private:
+private:
     static const unsigned char *pixel(const RgbImage &image, int x, int y)
     {
         return &image.rgb[(size_t(y) * image.w + x) * 3];
@@ -232,8 +229,7 @@ DiffResult compareImages(const RgbImage &ref, const RgbImage &test, const DiffOp
         heatMap->h = h;
         heatMap->rgb.assign(pixels * 3, 0);
         for (size_t i = 0; i < pixels; i++) {
-            const Rgb8 colour =
-                states[i] == PixelState::Forgiven ? kForgivenColour : heatMapColour(toUnit(levels[i]));
+            const Rgb8 colour = states[i] == PixelState::Forgiven ? kForgivenColour : heatMapColour(toUnit(levels[i]));
             heatMap->rgb[3 * i] = colour.r;
             heatMap->rgb[3 * i + 1] = colour.g;
             heatMap->rgb[3 * i + 2] = colour.b;
@@ -255,8 +251,8 @@ DiffResult compareFiles(const std::string &refPath, const std::string &testPath,
     }
     RgbImage heatMap;
     DiffResult result = compareImages(ref, test, options, diffOutPath.empty() ? nullptr : &heatMap);
-    const bool compared = result.m_Verdict != DiffResult::Verdict::SizeMismatch &&
-                          result.m_Verdict != DiffResult::Verdict::FileError;
+    const bool compared =
+        result.m_Verdict != DiffResult::Verdict::SizeMismatch && result.m_Verdict != DiffResult::Verdict::FileError;
     if (compared && !diffOutPath.empty() && !writePngAtomically(diffOutPath, heatMap, error)) {
         result.m_Verdict = DiffResult::Verdict::FileError;
         result.m_Error = error;

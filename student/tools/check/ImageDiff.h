@@ -40,14 +40,14 @@ constexpr int kMaxTolerateNeighbours = 16;
 
 struct DiffOptions
 {
-    double m_Fail = 1e-6;       // a pixel fails when its difference is > this
-    double m_FailPercent = 0;   // the comparison fails when more than this % of pixels fail
+    double m_Fail = 1e-6;     // a pixel fails when its difference is > this
+    double m_FailPercent = 0; // the comparison fails when more than this % of pixels fail
     double m_HardFail = std::numeric_limits<double>::infinity(); // ... or one pixel is > this
-    double m_Warn = 1e-6;       // a pixel warns when its difference is > this
-    double m_WarnPercent = 0;   // the comparison warns when more than this % of pixels warn
+    double m_Warn = 1e-6;                                        // a pixel warns when its difference is > this
+    double m_WarnPercent = 0; // the comparison warns when more than this % of pixels warn
     double m_HardWarn = std::numeric_limits<double>::infinity(); // ... or one pixel is > this
-    int m_TolerateNeighbours = 0; // N: window radius for forgiving silhouette pixels; 0 = off;
-                                  // at most kMaxTolerateNeighbours
+    int m_TolerateNeighbours = 0;    // N: window radius for forgiving silhouette pixels; 0 = off;
+                                     // at most kMaxTolerateNeighbours
     double m_MaxForgivenPercent = 2; // forgive at most this % of the image's pixels
     // Partial credit (partialCredit): the failing percent at which an image earns nothing;
     // 0 means 10 * m_FailPercent.
@@ -59,22 +59,22 @@ struct DiffResult
     enum class Verdict { Pass, Warning, Fail, SizeMismatch, FileError };
 
     Verdict m_Verdict = Verdict::FileError;
-    int m_Width = 0;  // of the reference
+    int m_Width = 0; // of the reference
     int m_Height = 0;
     int m_TestWidth = 0; // of the test image (on a size mismatch)
     int m_TestHeight = 0;
-    long m_FailingPixels = 0;   // difference > fail and not forgiven
-    long m_ForgivenPixels = 0;  // difference > fail but forgiven (see above)
-    long m_WarningPixels = 0;   // difference > warn and not forgiven
+    long m_FailingPixels = 0;    // difference > fail and not forgiven
+    long m_ForgivenPixels = 0;   // difference > fail but forgiven (see above)
+    long m_WarningPixels = 0;    // difference > warn and not forgiven
     double m_FailingPercent = 0; // 100 * m_FailingPixels / pixels
-    double m_MeanError = 0;     // mean absolute difference per channel per pixel
-    double m_RmsError = 0;      // root mean square of the same
-    double m_MaxError = 0;      // the largest channel difference of any pixel, forgiven or not
-    int m_MaxX = 0;             // where m_MaxError is (first in scan order)
+    double m_MeanError = 0;      // mean absolute difference per channel per pixel
+    double m_RmsError = 0;       // root mean square of the same
+    double m_MaxError = 0;       // the largest channel difference of any pixel, forgiven or not
+    int m_MaxX = 0;              // where m_MaxError is (first in scan order)
     int m_MaxY = 0;
-    int m_MaxChannel = 0;       // 0 = R, 1 = G, 2 = B
+    int m_MaxChannel = 0;            // 0 = R, 1 = G, 2 = B
     double m_MaxUnforgivenError = 0; // the largest difference of the pixels not forgiven
-    std::string m_Error;        // FileError: what could not be read or written, and why
+    std::string m_Error;             // FileError: what could not be read or written, and why
 };
 // In words, in the reader's language: diffMessage (Phrases.h).
 

@@ -14,11 +14,7 @@
 #include <utility>
 #include <vector>
 
-enum class Lang
-{
-    En,
-    Ja
-};
+enum class Lang { En, Ja };
 
 // Every language, for tests that go through all of them.
 constexpr Lang kAllLangs[] = {Lang::En, Lang::Ja};
@@ -49,7 +45,8 @@ std::string fillIn(const std::string &pattern, const MessageValues &values);
 
 // One row of a message table. A pattern that quotes a list ("{parts}") says how its items
 // are joined.
-template <class Key> struct MessageRow
+template <class Key>
+struct MessageRow
 {
     Key m_Key;
     const char *m_Pattern;
@@ -57,7 +54,8 @@ template <class Key> struct MessageRow
 };
 
 // The row of key in a table, or nullptr when the table has none.
-template <class Key, std::size_t N> const MessageRow<Key> *rowOf(const MessageRow<Key> (&table)[N], Key key)
+template <class Key, std::size_t N>
+const MessageRow<Key> *rowOf(const MessageRow<Key> (&table)[N], Key key)
 {
     for (const MessageRow<Key> &row : table)
         if (row.m_Key == key)

@@ -123,20 +123,28 @@ std::string diffMessage(const DiffResult &r, const DiffOptions &options, Lang la
         return phrase(Phrase::DiffFileError, lang, {{"error", r.m_Error}});
     if (r.m_Verdict == DiffResult::Verdict::SizeMismatch)
         return phrase(Phrase::DiffSizes, lang,
-                      {{"refWidth", std::to_string(r.m_Width)}, {"refHeight", std::to_string(r.m_Height)},
-                       {"testWidth", std::to_string(r.m_TestWidth)}, {"testHeight", std::to_string(r.m_TestHeight)}});
+                      {{"refWidth", std::to_string(r.m_Width)},
+                       {"refHeight", std::to_string(r.m_Height)},
+                       {"testWidth", std::to_string(r.m_TestWidth)},
+                       {"testHeight", std::to_string(r.m_TestHeight)}});
     return phrase(options.m_TolerateNeighbours > 0 ? Phrase::DiffFoundWithForgiven : Phrase::DiffFound, lang,
-                  {{"failing", std::to_string(r.m_FailingPixels)}, {"percent", formatted("%.3g", r.m_FailingPercent)},
-                   {"fail", formatted("%g", options.m_Fail)}, {"forgiven", std::to_string(r.m_ForgivenPixels)},
-                   {"max", formatted("%g", r.m_MaxError)}, {"x", std::to_string(r.m_MaxX)},
+                  {{"failing", std::to_string(r.m_FailingPixels)},
+                   {"percent", formatted("%.3g", r.m_FailingPercent)},
+                   {"fail", formatted("%g", options.m_Fail)},
+                   {"forgiven", std::to_string(r.m_ForgivenPixels)},
+                   {"max", formatted("%g", r.m_MaxError)},
+                   {"x", std::to_string(r.m_MaxX)},
                    {"y", std::to_string(r.m_MaxY)}});
 }
 
 std::string diffSummary(const DiffResult &r, const DiffOptions &options, Lang lang)
 {
     return phrase(Phrase::DiffSummary, lang,
-                  {{"verdict", verdictName(r.m_Verdict)}, {"percent", formatted("%.3f", r.m_FailingPercent)},
-                   {"fail", formatted("%.3f", options.m_Fail)}, {"forgiven", std::to_string(r.m_ForgivenPixels)},
-                   {"max", formatted("%.3f", r.m_MaxError)}, {"x", std::to_string(r.m_MaxX)},
+                  {{"verdict", verdictName(r.m_Verdict)},
+                   {"percent", formatted("%.3f", r.m_FailingPercent)},
+                   {"fail", formatted("%.3f", options.m_Fail)},
+                   {"forgiven", std::to_string(r.m_ForgivenPixels)},
+                   {"max", formatted("%.3f", r.m_MaxError)},
+                   {"x", std::to_string(r.m_MaxX)},
                    {"y", std::to_string(r.m_MaxY)}});
 }

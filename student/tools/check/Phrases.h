@@ -7,15 +7,14 @@
 #include "ImageDiff.h"
 #include "Language.h"
 
-enum class Phrase
-{
+enum class Phrase {
     // An image comparison's result in one line (diffMessage).
     DiffFound,             // {failing} {percent} {fail} {max} {x} {y}
     DiffFoundWithForgiven, // the same and {forgiven}
     DiffSizes,             // {refWidth} {refHeight} {testWidth} {testHeight}
     DiffFileError,         // {error}: the system's words for what could not be read or written
     // The numbers of a graded image (diffSummary).
-    DiffSummary,           // {verdict} {percent} {fail} {forgiven} {max} {x} {y}
+    DiffSummary, // {verdict} {percent} {fail} {forgiven} {max} {x} {y}
 
     // The report.
     ReportTitle,
@@ -30,7 +29,7 @@ enum class Phrase
     TestsHeading,
     NoTests,
     NoOutput,
-    MoreBytes,             // {count}
+    MoreBytes, // {count}
     ImagesHeading,
     NoImages,
     HeatMap,
@@ -41,7 +40,7 @@ enum class Phrase
     SubmissionCaption,
     DifferenceCaption,
     NoImage,
-    Enlarged,              // {where}
+    Enlarged, // {where}
     FailingPixelsColumn,
     ForgivenPixelsColumn,
     MaxErrorColumn,
@@ -49,10 +48,10 @@ enum class Phrase
 
     // The self-check (raylab_check).
     SelfCheckName,
-    Rendering,             // {scene}
+    Rendering, // {scene}
     RaytracerFailed,
-    PixelsDiffer,          // {percent}
-    ImagesMatch,           // {passed} {compared} {report}
+    PixelsDiffer, // {percent}
+    ImagesMatch,  // {passed} {compared} {report}
 
     Count // the number of phrases
 };

@@ -15,8 +15,8 @@ inline DiffOptions renderThresholds()
     o.m_FailPercent = 0.1;      // up to 0.1% of the pixels may still differ ...
     o.m_TolerateNeighbours = 1; // ... after forgiving isolated silhouette pixels (1 px away)
     // No hard fail: one pixel flipped at a silhouette may differ by up to 1.
-    o.m_Warn = 0.004;           // 1 of 255: any visible change is reported
+    o.m_Warn = 0.004; // 1 of 255: any visible change is reported
     o.m_WarnPercent = 1;
-    o.m_ZeroCreditPercent = 1;  // partial credit falls to 0 at 1% of the pixels failing
+    o.m_ZeroCreditPercent = 1; // partial credit falls to 0 at 1% of the pixels failing
     return o;
 }

@@ -59,8 +59,7 @@ std::string truncated(const std::string &text, size_t maxBytes, Lang lang)
     size_t cut = maxBytes;
     while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0) == 0x80)
         cut--;
-    return text.substr(0, cut) + "\n" +
-           phrase(Phrase::MoreBytes, lang, {{"count", std::to_string(text.size() - cut)}});
+    return text.substr(0, cut) + "\n" + phrase(Phrase::MoreBytes, lang, {{"count", std::to_string(text.size() - cut)}});
 }
 
 // A score or percentage for people: up to two decimals, no trailing zeros.
@@ -107,8 +106,8 @@ std::string urlPath(const std::string &path)
     std::string url;
     for (const char ch : path) {
         const unsigned char c = static_cast<unsigned char>(ch);
-        const bool plain = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
-                           c == '-' || c == '.' || c == '_' || c == '~' || c == '/';
+        const bool plain = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '-' ||
+                           c == '.' || c == '_' || c == '~' || c == '/';
         if (plain) {
             url += ch;
         } else {
@@ -119,7 +118,6 @@ std::string urlPath(const std::string &path)
     }
     return url;
 }
-
 
 // Text without line breaks for a table cell or a heading.
 std::string oneLine(std::string text)
@@ -232,9 +230,9 @@ void appendZoom(std::string &html, const std::string &path, const ZoomRegion &zo
     html += "<div class=\"zoom\" style=\"aspect-ratio:" + std::to_string(zoom.m_Width) + "/" +
             std::to_string(zoom.m_Height) + "\">";
     if (!path.empty())
-        html += "<img src=\"" + htmlEscape(urlPath(path)) + "\" alt=\"\" style=\"width:" +
-                cssPercent(zoom.m_ImageWidth, zoom.m_Width) + ";left:-" + cssPercent(zoom.m_X, zoom.m_Width) +
-                ";top:-" + cssPercent(zoom.m_Y, zoom.m_Height) + "\">";
+        html += "<img src=\"" + htmlEscape(urlPath(path)) +
+                "\" alt=\"\" style=\"width:" + cssPercent(zoom.m_ImageWidth, zoom.m_Width) + ";left:-" +
+                cssPercent(zoom.m_X, zoom.m_Width) + ";top:-" + cssPercent(zoom.m_Y, zoom.m_Height) + "\">";
     html += "</div>\n";
 }
 
@@ -286,8 +284,8 @@ void appendTest(std::string &html, const ReportTestRow &t, const std::string &su
     const std::string c = statusClass(t.m_Status);
     const bool inSuite = t.m_Name.size() > suite.size() && t.m_Name.compare(0, suite.size() + 1, suite + "/") == 0;
     html += "<details class=\"test is-" + c + "\"" + (c == "fail" ? " open" : "") + "><summary><span class=\"name\">" +
-            htmlEscape(inSuite ? t.m_Name.substr(suite.size() + 1) : t.m_Name) + "</span><span class=\"status " +
-            c + "\">" + htmlEscape(oneLine(t.m_Status)) + "</span><span class=\"score\">";
+            htmlEscape(inSuite ? t.m_Name.substr(suite.size() + 1) : t.m_Name) + "</span><span class=\"status " + c +
+            "\">" + htmlEscape(oneLine(t.m_Status)) + "</span><span class=\"score\">";
     if (t.m_MaxScore > 0 || t.m_Score != 0)
         html += number(t.m_Score) + " / " + number(t.m_MaxScore);
     html += "</span></summary>";
@@ -329,8 +327,7 @@ void appendImages(std::string &html, const std::vector<ReportImageRow> &images, 
             "<span class=\"swatch\" style=\"background:#000\"></span> " + phrase(Phrase::HeatMapEqual, lang) +
             " &nbsp; <span class=\"swatch\" style=\"background:#0000ff\"></span> " +
             "<span class=\"swatch\" style=\"background:#ffff00\"></span> " +
-            "<span class=\"swatch\" style=\"background:#ff0000\"></span> " +
-            phrase(Phrase::HeatMapSteps, lang) +
+            "<span class=\"swatch\" style=\"background:#ff0000\"></span> " + phrase(Phrase::HeatMapSteps, lang) +
             " &nbsp; <span class=\"swatch\" style=\"background:#606060\"></span> " +
             phrase(Phrase::HeatMapForgiven, lang) + "</p>\n";
     for (const ReportImageRow &img : images) {
@@ -362,8 +359,8 @@ void appendImages(std::string &html, const std::vector<ReportImageRow> &images, 
                 "</td><td class=\"num\">" + number(img.m_Score) + " / " + number(img.m_MaxScore) + "</td></tr>\n";
         html += "</table>\n";
         if (!img.m_Message.empty())
-            html += "<pre class=\"feedback\">" + htmlEscape(truncated(img.m_Message, kMaxOutputBytes, lang)) +
-                    "</pre>\n";
+            html +=
+                "<pre class=\"feedback\">" + htmlEscape(truncated(img.m_Message, kMaxOutputBytes, lang)) + "</pre>\n";
         html += "</section>\n";
     }
 }
@@ -379,9 +376,8 @@ size_t assertionLines(const std::vector<std::string> &lines, size_t first)
         return 1;
     if (head == "Expected equality of these values:" || startsWith(head, "Expected: ") ||
         startsWith(head, "Value of: ")) {
-        while (first + n < lines.size() &&
-               (indented(first + n) || startsWith(lines[first + n], "Expected: ") ||
-                startsWith(lines[first + n], "Which is: ")))
+        while (first + n < lines.size() && (indented(first + n) || startsWith(lines[first + n], "Expected: ") ||
+                                            startsWith(lines[first + n], "Which is: ")))
             n++;
         return n;
     }
@@ -485,8 +481,8 @@ std::string renderHtmlReport(const ReportData &data)
             "</b> &nbsp; " + phrase(Phrase::ScoreLabel, lang) + ": <b>" + number(data.m_Score) + " / " +
             number(data.m_MaxScore) + "</b></p>\n";
     if (!data.m_Sandbox.empty())
-        html += "<p class=\"sandbox\">" + phrase(Phrase::SandboxLabel, lang) + ": " +
-                htmlEscape(data.m_Sandbox) + "</p>\n";
+        html +=
+            "<p class=\"sandbox\">" + phrase(Phrase::SandboxLabel, lang) + ": " + htmlEscape(data.m_Sandbox) + "</p>\n";
     appendSummary(html, suites(data.m_Tests), lang);
     appendTests(html, data.m_Tests, lang);
     appendImages(html, data.m_Images, lang);

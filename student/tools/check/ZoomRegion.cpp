@@ -22,8 +22,8 @@ struct HeatTable
 
 double differenceOfHeatColour(Rgb8 colour)
 {
-    const bool forgiven = colour.r == kForgivenColour.r && colour.g == kForgivenColour.g &&
-                          colour.b == kForgivenColour.b;
+    const bool forgiven =
+        colour.r == kForgivenColour.r && colour.g == kForgivenColour.g && colour.b == kForgivenColour.b;
     if (forgiven || (colour.r == 0 && colour.g == 0 && colour.b == 0))
         return 0;
     static const HeatTable table;

@@ -118,10 +118,11 @@ int check(const std::vector<std::string> &args)
     }
     const std::string reportPath = pathToUtf8(out / "report.html");
     writeHtmlReport(reportPath, report);
-    std::printf("%s\n", phrase(Phrase::ImagesMatch, lang,
-                               {{"passed", std::to_string(passed)}, {"compared", std::to_string(compared)},
-                                {"report", reportPath}})
-                            .c_str());
+    std::printf(
+        "%s\n",
+        phrase(Phrase::ImagesMatch, lang,
+               {{"passed", std::to_string(passed)}, {"compared", std::to_string(compared)}, {"report", reportPath}})
+            .c_str());
     return passed == compared ? 0 : 1;
 }
 
