@@ -37,7 +37,7 @@ target_include_directories(raylab_results PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(raylab_results PUBLIC raylab_imgdiff nlohmann_json::nlohmann_json)
 target_compile_options(raylab_results PRIVATE ${RAYLAB_WARNINGS})
 
-add_executable(raylab_grade grade_main.cpp Grade.cpp Class.cpp Build.cpp Submission.cpp
+add_executable(raylab_grade grade_main.cpp Grade.cpp GradeClass.cpp Build.cpp Submission.cpp
                             Rubric.cpp TrustedRun.cpp Limits.cpp Calibration.cpp Isolation.cpp
                             results/FailedGrading.cpp)
 target_include_directories(raylab_grade PRIVATE ${CMAKE_CURRENT_BINARY_DIR})

@@ -13,7 +13,7 @@
 #include <string>
 
 #include "Calibration.h"
-#include "Class.h"
+#include "GradeClass.h"
 #include "Grade.h"
 #include "GraderConfig.h"
 #include "results/FailedGrading.h"

@@ -32,20 +32,20 @@ constexpr Rgb8 kGreen{40, 200, 60};
 RgbImage solid(int w, int h, Rgb8 colour)
 {
     RgbImage image;
-    image.w = w;
-    image.h = h;
-    image.rgb.resize(size_t(w) * h * 3);
+    image.m_Width = w;
+    image.m_Height = h;
+    image.m_Rgb.resize(size_t(w) * h * 3);
     for (size_t i = 0; i < size_t(w) * h; i++) {
-        image.rgb[3 * i] = colour.r;
-        image.rgb[3 * i + 1] = colour.g;
-        image.rgb[3 * i + 2] = colour.b;
+        image.m_Rgb[3 * i] = colour.r;
+        image.m_Rgb[3 * i + 1] = colour.g;
+        image.m_Rgb[3 * i + 2] = colour.b;
     }
     return image;
 }
 
 void set(RgbImage &image, int x, int y, Rgb8 colour)
 {
-    unsigned char *p = &image.rgb[(size_t(y) * image.w + x) * 3];
+    unsigned char *p = &image.m_Rgb[(size_t(y) * image.m_Width + x) * 3];
     p[0] = colour.r;
     p[1] = colour.g;
     p[2] = colour.b;
@@ -53,7 +53,7 @@ void set(RgbImage &image, int x, int y, Rgb8 colour)
 
 Rgb8 get(const RgbImage &image, int x, int y)
 {
-    const unsigned char *p = &image.rgb[(size_t(y) * image.w + x) * 3];
+    const unsigned char *p = &image.m_Rgb[(size_t(y) * image.m_Width + x) * 3];
     return {p[0], p[1], p[2]};
 }
 
@@ -70,8 +70,8 @@ void fillRect(RgbImage &image, int x0, int y0, int x1, int y1, Rgb8 colour)
 // Paints every pixel whose centre lies inside the circle, with shade(x, y).
 void fillDisc(RgbImage &image, double cx, double cy, double r, const std::function<Rgb8(int, int)> &shade)
 {
-    for (int y = 0; y < image.h; y++)
-        for (int x = 0; x < image.w; x++) {
+    for (int y = 0; y < image.m_Height; y++)
+        for (int x = 0; x < image.m_Width; x++) {
             const double dx = x + 0.5 - cx, dy = y + 0.5 - cy;
             if (dx * dx + dy * dy < r * r)
                 set(image, x, y, shade(x, y));
@@ -86,8 +86,8 @@ void fillDisc(RgbImage &image, double cx, double cy, double r, Rgb8 colour)
 long countDiffering(const RgbImage &a, const RgbImage &b)
 {
     long n = 0;
-    for (int y = 0; y < a.h; y++)
-        for (int x = 0; x < a.w; x++)
+    for (int y = 0; y < a.m_Height; y++)
+        for (int x = 0; x < a.m_Width; x++)
             if (!(get(a, x, y) == get(b, x, y)))
                 n++;
     return n;
@@ -324,7 +324,7 @@ TEST(IdiffRules, SizesMustMatch)
 TEST(IdiffRules, MalformedImageDataIsAFileError)
 {
     RgbImage bad = solid(8, 8, kGrey);
-    bad.rgb.pop_back();
+    bad.m_Rgb.pop_back();
     EXPECT_EQ(compareImages(bad, solid(8, 8, kGrey), DiffOptions{}).m_Verdict, DiffResult::Verdict::FileError);
     EXPECT_EQ(exitCode(DiffResult::Verdict::FileError), 4);
 }
@@ -790,8 +790,8 @@ TEST(HeatMap, ShowsDifferencesAndForgivenPixels)
     set(test, 2, 2, {0, 0, 255}); // fails by 1.0
     RgbImage heat;
     compareImages(ref, test, withNeighbours(1), &heat);
-    ASSERT_EQ(heat.w, 30);
-    ASSERT_EQ(heat.h, 30);
+    ASSERT_EQ(heat.m_Width, 30);
+    ASSERT_EQ(heat.m_Height, 30);
     EXPECT_TRUE(get(heat, 15, 9) == kForgivenColour);
     EXPECT_TRUE(get(heat, 2, 2) == (Rgb8{255, 0, 0}));
     EXPECT_TRUE(get(heat, 12, 12) == kBlack);
@@ -811,8 +811,8 @@ TEST(ImageFiles, CompareFilesWritesTheHeatMap)
     std::string error;
     ASSERT_TRUE(loadImage(dir.path("diff.png"), heat, error)) << error;
     compareImages(ref, test, DiffOptions{}, &expected);
-    EXPECT_EQ(heat.w, 40);
-    EXPECT_EQ(heat.rgb, expected.rgb);
+    EXPECT_EQ(heat.m_Width, 40);
+    EXPECT_EQ(heat.m_Rgb, expected.m_Rgb);
     EXPECT_EQ(dir.fileCount(), 3u); // no temporary file left behind
 }
 
@@ -1227,11 +1227,11 @@ TEST(HtmlReport, FeedbackKeepsOnlyOurOwnWords)
 TEST(HtmlReport, ZoomsOnTheRegionWithTheMostDifference)
 {
     RgbImage heat;
-    heat.w = 200;
-    heat.h = 100;
-    heat.rgb.assign(3 * 200 * 100, 0);
+    heat.m_Width = 200;
+    heat.m_Height = 100;
+    heat.m_Rgb.assign(3 * 200 * 100, 0);
     const auto paint = [&](int x, int y, Rgb8 c) {
-        unsigned char *p = &heat.rgb[3 * (size_t(y) * heat.w + x)];
+        unsigned char *p = &heat.m_Rgb[3 * (size_t(y) * heat.m_Width + x)];
         p[0] = c.r, p[1] = c.g, p[2] = c.b;
     };
     EXPECT_FALSE(worstRegion(heat, 16).valid()); // nothing differs

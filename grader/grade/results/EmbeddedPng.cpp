@@ -27,19 +27,20 @@ RgbImage shrunk(const RgbImage &image, int factor)
     if (factor <= 1)
         return image;
     RgbImage out;
-    out.w = (image.w + factor - 1) / factor;
-    out.h = (image.h + factor - 1) / factor;
-    out.rgb.resize(size_t(out.w) * out.h * 3);
-    for (int y = 0; y < out.h; y++)
-        for (int x = 0; x < out.w; x++) {
+    out.m_Width = (image.m_Width + factor - 1) / factor;
+    out.m_Height = (image.m_Height + factor - 1) / factor;
+    out.m_Rgb.resize(size_t(out.m_Width) * out.m_Height * 3);
+    for (int y = 0; y < out.m_Height; y++)
+        for (int x = 0; x < out.m_Width; x++) {
             unsigned sum[3] = {0, 0, 0};
             unsigned count = 0;
-            for (int sy = y * factor; sy < std::min(image.h, (y + 1) * factor); sy++)
-                for (int sx = x * factor; sx < std::min(image.w, (x + 1) * factor); sx++, count++)
+            for (int sy = y * factor; sy < std::min(image.m_Height, (y + 1) * factor); sy++)
+                for (int sx = x * factor; sx < std::min(image.m_Width, (x + 1) * factor); sx++, count++)
                     for (int c = 0; c < 3; c++)
-                        sum[c] += image.rgb[(size_t(sy) * image.w + sx) * 3 + c];
+                        sum[c] += image.m_Rgb[(size_t(sy) * image.m_Width + sx) * 3 + c];
             for (int c = 0; c < 3; c++)
-                out.rgb[(size_t(y) * out.w + x) * 3 + c] = static_cast<unsigned char>((sum[c] + count / 2) / count);
+                out.m_Rgb[(size_t(y) * out.m_Width + x) * 3 + c] =
+                    static_cast<unsigned char>((sum[c] + count / 2) / count);
         }
     return out;
 }
@@ -47,6 +48,6 @@ RgbImage shrunk(const RgbImage &image, int factor)
 std::string pngDataUrl(const RgbImage &image, int factor)
 {
     const RgbImage small = shrunk(image, factor);
-    const std::vector<unsigned char> png = encodePng(small.rgb.data(), small.w, small.h);
+    const std::vector<unsigned char> png = encodePng(small.m_Rgb.data(), small.m_Width, small.m_Height);
     return png.empty() ? "" : "data:image/png;base64," + base64(png);
 }

@@ -28,13 +28,13 @@ unsigned char patternAt(int x, int y, int c)
 RgbImage picture(unsigned char first)
 {
     RgbImage img;
-    img.w = 64;
-    img.h = 32;
-    for (int y = 0; y < img.h; y++)
-        for (int x = 0; x < img.w; x++)
+    img.m_Width = 64;
+    img.m_Height = 32;
+    for (int y = 0; y < img.m_Height; y++)
+        for (int x = 0; x < img.m_Width; x++)
             for (int c = 0; c < 3; c++)
-                img.rgb.push_back(patternAt(x, y, c));
-    img.rgb[0] = first;
+                img.m_Rgb.push_back(patternAt(x, y, c));
+    img.m_Rgb[0] = first;
     return img;
 }
 
@@ -107,9 +107,9 @@ RgbImage decodeUrl(const std::string &url)
     if (png.size() < 8 || png[0] != 0x89 || png[1] != 'P' || png[2] != 'N' || png[3] != 'G')
         return img;
     int n = 0;
-    unsigned char *data = stbi_load_from_memory(png.data(), int(png.size()), &img.w, &img.h, &n, 3);
+    unsigned char *data = stbi_load_from_memory(png.data(), int(png.size()), &img.m_Width, &img.m_Height, &n, 3);
     if (data)
-        img.rgb.assign(data, data + size_t(img.w) * img.h * 3);
+        img.m_Rgb.assign(data, data + size_t(img.m_Width) * img.m_Height * 3);
     stbi_image_free(data);
     return img;
 }
@@ -131,14 +131,14 @@ TEST(EmbeddedPng, Base64IsRfc4648s)
 TEST(EmbeddedPng, ShrinkingAveragesEachBlockAndRoundsTheSizeUp)
 {
     RgbImage img;
-    img.w = 3;
-    img.h = 1;
-    img.rgb = {0, 10, 20, 30, 41, 50, 200, 201, 202};
+    img.m_Width = 3;
+    img.m_Height = 1;
+    img.m_Rgb = {0, 10, 20, 30, 41, 50, 200, 201, 202};
     const RgbImage half = shrunk(img, 2);
-    ASSERT_EQ(half.w, 2);
-    ASSERT_EQ(half.h, 1);
+    ASSERT_EQ(half.m_Width, 2);
+    ASSERT_EQ(half.m_Height, 1);
     // (0+30)/2, (10+41)/2 = 25.5 rounds to 26, (20+50)/2; the last column alone.
-    EXPECT_EQ(half.rgb, (std::vector<unsigned char>{15, 26, 35, 200, 201, 202}));
+    EXPECT_EQ(half.m_Rgb, (std::vector<unsigned char>{15, 26, 35, 200, 201, 202}));
 }
 
 TEST_F(Results, GradescopeKeepsItsSchemaWithStatusAndTextFormat)
@@ -175,7 +175,7 @@ TEST_F(Results, PrairieLearnScoresInZeroToOneWithTheFailingImagesInside)
     for (int i = 0; i < 3; i++) {
         EXPECT_EQ(images[i]["label"], labels[i]);
         const RgbImage img = decodeUrl(images[i]["url"]);
-        EXPECT_EQ(img.rgb, picture(firsts[i]).rgb) << labels[i];
+        EXPECT_EQ(img.m_Rgb, picture(firsts[i]).m_Rgb) << labels[i];
     }
 }
 
@@ -186,15 +186,15 @@ TEST_F(Results, PrairieLearnScalesTheImagesDownToFitAndSaysSo)
     EXPECT_LT(j.dump().size() + 1, full - 1);
     EXPECT_NE(j["message"].get<std::string>().find("shown at 1/2 of their size"), std::string::npos) << j["message"];
     const RgbImage ref = decodeUrl(j["tests"][1]["images"][0]["url"]);
-    ASSERT_EQ(ref.w, 32);
-    ASSERT_EQ(ref.h, 16);
+    ASSERT_EQ(ref.m_Width, 32);
+    ASSERT_EQ(ref.m_Height, 16);
     // Each pixel the rounded mean of the 2 x 2 block it covers.
     for (int y = 1; y < 16; y += 7)
         for (int x = 1; x < 32; x += 9)
             for (int c = 0; c < 3; c++) {
                 const int sum = patternAt(2 * x, 2 * y, c) + patternAt(2 * x + 1, 2 * y, c) +
                                 patternAt(2 * x, 2 * y + 1, c) + patternAt(2 * x + 1, 2 * y + 1, c);
-                EXPECT_NEAR(ref.rgb[(size_t(y) * 32 + x) * 3 + c], sum / 4.0, 0.5) << x << "," << y << "," << c;
+                EXPECT_NEAR(ref.m_Rgb[(size_t(y) * 32 + x) * 3 + c], sum / 4.0, 0.5) << x << "," << y << "," << c;
             }
 }
 

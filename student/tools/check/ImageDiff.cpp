@@ -26,7 +26,8 @@ enum class PixelState : unsigned char { Matching, Failing, Forgiven };
 
 bool isWellFormed(const RgbImage &image)
 {
-    return image.w >= 0 && image.h >= 0 && image.rgb.size() == size_t(image.w) * size_t(image.h) * 3;
+    return image.m_Width >= 0 && image.m_Height >= 0 &&
+           image.m_Rgb.size() == size_t(image.m_Width) * size_t(image.m_Height) * 3;
 }
 
 // The largest absolute channel difference of two pixels, in 8-bit levels (0..255).
@@ -71,7 +72,7 @@ public:
 private:
     static const unsigned char *pixel(const RgbImage &image, int x, int y)
     {
-        return &image.rgb[(size_t(y) * image.w + x) * 3];
+        return &image.m_Rgb[(size_t(y) * image.m_Width + x) * 3];
     }
 
     bool matches(const unsigned char *a, const unsigned char *b) const
@@ -82,7 +83,7 @@ private:
     // Whether colour matches some pixel of image within the window around (x, y).
     bool appearsNearby(const unsigned char *colour, const RgbImage &image, int x, int y) const
     {
-        const Window win(x, y, m_Radius, image.w, image.h);
+        const Window win(x, y, m_Radius, image.m_Width, image.m_Height);
         for (int qy = win.y0; qy <= win.y1; qy++)
             for (int qx = win.x0; qx <= win.x1; qx++)
                 if (matches(colour, pixel(image, qx, qy)))
@@ -90,7 +91,7 @@ private:
         return false;
     }
 
-    bool isFailing(int x, int y) const { return m_States[size_t(y) * m_Ref.w + x] == PixelState::Failing; }
+    bool isFailing(int x, int y) const { return m_States[size_t(y) * m_Ref.m_Width + x] == PixelState::Failing; }
 
     // Whether, walking from (x, y) by (dx, dy) at most m_Radius steps, a non-failing pixel
     // comes before the image's edge.
@@ -98,7 +99,7 @@ private:
     {
         for (int step = 1; step <= m_Radius; step++) {
             const int qx = x + step * dx, qy = y + step * dy;
-            if (qx < 0 || qy < 0 || qx >= m_Ref.w || qy >= m_Ref.h)
+            if (qx < 0 || qy < 0 || qx >= m_Ref.m_Width || qy >= m_Ref.m_Height)
                 return false;
             if (!isFailing(qx, qy))
                 return true;
@@ -136,21 +137,21 @@ Rgb8 mix(Rgb8 a, Rgb8 b, double t)
 DiffResult compareImages(const RgbImage &ref, const RgbImage &test, const DiffOptions &options, RgbImage *heatMap)
 {
     DiffResult result;
-    result.m_Width = ref.w;
-    result.m_Height = ref.h;
+    result.m_Width = ref.m_Width;
+    result.m_Height = ref.m_Height;
     if (!isWellFormed(ref) || !isWellFormed(test)) {
         result.m_Verdict = DiffResult::Verdict::FileError;
         result.m_Error = "image data is malformed (size does not match width and height)";
         return result;
     }
-    if (ref.w != test.w || ref.h != test.h) {
+    if (ref.m_Width != test.m_Width || ref.m_Height != test.m_Height) {
         result.m_Verdict = DiffResult::Verdict::SizeMismatch;
-        result.m_TestWidth = test.w;
-        result.m_TestHeight = test.h;
+        result.m_TestWidth = test.m_Width;
+        result.m_TestHeight = test.m_Height;
         return result;
     }
 
-    const int w = ref.w, h = ref.h;
+    const int w = ref.m_Width, h = ref.m_Height;
     const size_t pixels = size_t(w) * size_t(h);
 
     // Per-pixel differences, idiff's statistics, and which pixels fail.
@@ -162,7 +163,7 @@ DiffResult compareImages(const RgbImage &ref, const RgbImage &test, const DiffOp
         for (int x = 0; x < w; x++) {
             const size_t i = size_t(y) * w + x;
             for (int c = 0; c < 3; c++) {
-                const int d = std::abs(int(ref.rgb[3 * i + c]) - int(test.rgb[3 * i + c]));
+                const int d = std::abs(int(ref.m_Rgb[3 * i + c]) - int(test.m_Rgb[3 * i + c]));
                 sum += toUnit(d);
                 sumOfSquares += toUnit(d) * toUnit(d);
                 if (d > maxLevel) {
@@ -172,7 +173,7 @@ DiffResult compareImages(const RgbImage &ref, const RgbImage &test, const DiffOp
                     result.m_MaxChannel = c;
                 }
             }
-            levels[i] = levelDifference(&ref.rgb[3 * i], &test.rgb[3 * i]);
+            levels[i] = levelDifference(&ref.m_Rgb[3 * i], &test.m_Rgb[3 * i]);
             if (toUnit(levels[i]) > options.m_Fail)
                 states[i] = PixelState::Failing;
         }
@@ -225,14 +226,14 @@ DiffResult compareImages(const RgbImage &ref, const RgbImage &test, const DiffOp
         result.m_Verdict = DiffResult::Verdict::Pass;
 
     if (heatMap) {
-        heatMap->w = w;
-        heatMap->h = h;
-        heatMap->rgb.assign(pixels * 3, 0);
+        heatMap->m_Width = w;
+        heatMap->m_Height = h;
+        heatMap->m_Rgb.assign(pixels * 3, 0);
         for (size_t i = 0; i < pixels; i++) {
             const Rgb8 colour = states[i] == PixelState::Forgiven ? kForgivenColour : heatMapColour(toUnit(levels[i]));
-            heatMap->rgb[3 * i] = colour.r;
-            heatMap->rgb[3 * i + 1] = colour.g;
-            heatMap->rgb[3 * i + 2] = colour.b;
+            heatMap->m_Rgb[3 * i] = colour.r;
+            heatMap->m_Rgb[3 * i + 1] = colour.g;
+            heatMap->m_Rgb[3 * i + 2] = colour.b;
         }
     }
     return result;
@@ -381,21 +382,21 @@ bool loadImage(const std::string &path, RgbImage &image, std::string &error)
         error = "cannot read " + path + ": " + (reason ? reason : "unknown error");
         return false;
     }
-    image.w = w;
-    image.h = h;
-    image.rgb.assign(data, data + size_t(w) * size_t(h) * 3);
+    image.m_Width = w;
+    image.m_Height = h;
+    image.m_Rgb.assign(data, data + size_t(w) * size_t(h) * 3);
     stbi_image_free(data);
     return true;
 }
 
 bool writePngAtomically(const std::string &path, const RgbImage &image, std::string &error)
 {
-    if (!isWellFormed(image) || image.w == 0 || image.h == 0) {
+    if (!isWellFormed(image) || image.m_Width == 0 || image.m_Height == 0) {
         error = "cannot write " + path + ": the image is empty or malformed";
         return false;
     }
     // Encoded in memory and written by writeBytesToFile, which opens any file name.
-    const std::vector<unsigned char> png = encodePng(image.rgb.data(), image.w, image.h);
+    const std::vector<unsigned char> png = encodePng(image.m_Rgb.data(), image.m_Width, image.m_Height);
     if (png.empty()) {
         error = "cannot write " + path + ": the image cannot be encoded as PNG";
         return false;

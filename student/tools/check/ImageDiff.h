@@ -28,12 +28,12 @@
 #include <string>
 #include <vector>
 
-// An 8-bit RGB image, row-major, row 0 at the top: rgb.size() == 3 * w * h.
+// An 8-bit RGB image, row-major, row 0 at the top: m_Rgb.size() == 3 * m_Width * m_Height.
 struct RgbImage
 {
-    int w = 0;
-    int h = 0;
-    std::vector<unsigned char> rgb;
+    int m_Width = 0;
+    int m_Height = 0;
+    std::vector<unsigned char> m_Rgb;
 };
 
 constexpr int kMaxTolerateNeighbours = 16;

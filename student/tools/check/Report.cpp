@@ -499,7 +499,7 @@ void writeHtmlReport(const std::string &path, const ReportData &data)
         RgbImage heatMap;
         std::string ignored; // no heat map to read: no zoom, the rest of the report stands
         if (!img.m_Zoom.valid() && !img.m_DiffPng.empty() && loadImage(folder + img.m_DiffPng, heatMap, ignored))
-            img.m_Zoom = worstRegion(heatMap, zoomSide(heatMap.w, heatMap.h));
+            img.m_Zoom = worstRegion(heatMap, zoomSide(heatMap.m_Width, heatMap.m_Height));
     }
     std::string error;
     if (!writeTextFileAtomically(path, renderHtmlReport(filled), error))

@@ -44,8 +44,8 @@ int zoomSide(int width, int height) { return std::max(16, std::min(width, height
 ZoomRegion worstRegion(const RgbImage &heatMap, int side)
 {
     ZoomRegion region;
-    const int w = heatMap.w, h = heatMap.h;
-    if (w <= 0 || h <= 0 || side <= 0 || heatMap.rgb.size() != size_t(3) * w * h)
+    const int w = heatMap.m_Width, h = heatMap.m_Height;
+    if (w <= 0 || h <= 0 || side <= 0 || heatMap.m_Rgb.size() != size_t(3) * w * h)
         return region;
     // A summed-area table of the differences: sum[(y) * (w + 1) + x] over the pixels above
     // and to the left of (x, y).
@@ -54,7 +54,7 @@ ZoomRegion worstRegion(const RgbImage &heatMap, int side)
     for (int y = 0; y < h; y++) {
         double row = 0;
         for (int x = 0; x < w; x++) {
-            const unsigned char *p = &heatMap.rgb[3 * (size_t(y) * w + x)];
+            const unsigned char *p = &heatMap.m_Rgb[3 * (size_t(y) * w + x)];
             const double d = differenceOfHeatColour({p[0], p[1], p[2]});
             any = any || d > 0;
             row += d;

@@ -1,4 +1,4 @@
-#include "Class.h"
+#include "GradeClass.h"
 
 #include <algorithm>
 #include <atomic>

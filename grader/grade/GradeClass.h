@@ -1,4 +1,5 @@
-// Grading a whole class: every submission in its own grader process, several at once.
+// Grading a whole class of students (gradeClass): every submission in its own grader
+// process, several at once, and one gradebook.
 #pragma once
 
 #include <string>
