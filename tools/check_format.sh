@@ -36,10 +36,15 @@ if [ "$fix" = 1 ]; then
     exit 0
 fi
 
+count=$(printf '%s\n' "$files" | wc -l)
+# One clang-format for every file first (fast); only when it finds something, file by
+# file, to name each one.
+if printf '%s\n' "$files" | tr '\n' '\0' | xargs -0 "$cf" --dry-run --Werror >/dev/null 2>&1; then
+    echo "format: all $count C++ files are formatted"
+    exit 0
+fi
 bad=0
-count=0
 while IFS= read -r f; do
-    count=$((count + 1))
     if ! "$cf" --dry-run --Werror "$f" >/dev/null 2>&1; then
         bad=$((bad + 1))
         echo "format: $f is not formatted as .clang-format says; the first changes:" >&2
