@@ -48,6 +48,7 @@ regions_tool "$ROOT" "$WORK" || { rm -rf "$WORK"; exit 2; }
 # assemble ENTRY SUBMISSION: the solution's files, with ENTRY's region bodies
 # (<file>.regions) spliced in and its whole files (<file>) in place of the solution's.
 assemble() {
+    [ -d "$1" ] || { echo "check_corpus: no folder $1" >&2; return 1; }
     mkdir -p "$2"
     for f in $FILES; do
         if [ -f "$1/$f" ]; then
@@ -70,7 +71,8 @@ list() {
 
 # ------------------------------------------------------------------ --assemble
 if [ "${1:-}" = --assemble ]; then
-    entry=$(list | awk -v n="$2" '$1 == n { print $3 }')
+    # read, not awk: ENTRY is a path and may hold spaces.
+    entry=$(list | while read -r n k e; do [ "$n" = "$2" ] && printf '%s\n' "$e"; done)
     if [ -z "$entry" ]; then
         echo "check_corpus: no submission named '$2'" >&2
         rm -rf "$WORK"
