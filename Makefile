@@ -95,7 +95,7 @@ test-sanitize: deps
 	cmake --build build/sanitize -j $(JOBS)
 	ctest --test-dir build/sanitize --output-on-failure -j $(JOBS)
 
-test-platforms: deps
+test-platforms: build
 	@sh tools/install-deps.sh platforms
 	sh tools/test_platforms.sh build/platforms
 
