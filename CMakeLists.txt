@@ -162,7 +162,9 @@ if("solution" IN_LIST RAYLAB_IMPLEMENTATIONS AND TARGET raylab_grade AND NOT RAY
   foreach(platform gradescope prairielearn autolab)
     add_test(NAME lab.${platform} COMMAND sh tools/test_${platform}.sh ${CMAKE_BINARY_DIR}/package-test
              WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
-    set_tests_properties(lab.${platform} PROPERTIES FIXTURES_REQUIRED raylab_grader_package TIMEOUT 1800)
+    # The mutant is put together with the lab's built raylab_regions, not one compiled per test.
+    set_tests_properties(lab.${platform} PROPERTIES FIXTURES_REQUIRED raylab_grader_package TIMEOUT 1800
+                         ENVIRONMENT "REGIONS_BIN=$<TARGET_FILE:raylab_regions>")
   endforeach()
   set_tests_properties(lab.handout lab.grader_package_build PROPERTIES TIMEOUT 1800)
   set_tests_properties(lab.handout PROPERTIES ENVIRONMENT "REGIONS_BIN=$<TARGET_FILE:raylab_regions>")
