@@ -145,7 +145,7 @@ endif()
 if("solution" IN_LIST RAYLAB_IMPLEMENTATIONS AND TARGET raylab_grade AND NOT RAYLAB_SANITIZE)
   # Every committed reference image equals a fresh render of the solution.
   add_test(NAME lab.references_up_to_date
-           COMMAND sh tools/check_references.sh $<TARGET_FILE:raytracer_solution>
+           COMMAND sh tools/check_references.sh $<TARGET_FILE_DIR:raytracer_solution>
                    ${CMAKE_BINARY_DIR}/references-check
            WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
   # The student handout builds on its own and holds no solution and no hidden tests.

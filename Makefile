@@ -65,7 +65,7 @@ grade-class: build
 	"$(BIN)/raylab_grade" --class "$(SUBMISSIONS)" --out "$(or $(OUT),out/class)" --jobs $(JOBS) $(if $(filter ja%,$(LANG)),--lang ja)
 
 references: build
-	sh tools/references.sh "$(BIN)/raytracer_solution"
+	sh tools/references.sh "$(BIN)"
 
 handout:
 	sh tools/make_handout.sh dist/raylab-handout.tar.gz

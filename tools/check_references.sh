@@ -1,14 +1,14 @@
 #!/bin/sh
 # Fails when a committed reference image is stale: renders every scene again with the
 # reference solution into a scratch folder and compares the PNG files byte for byte.
-#   sh tools/check_references.sh <raytracer_solution> <scratch folder>
+#   sh tools/check_references.sh <bin folder> <scratch folder>
 set -eu
-raytracer=$1
+bin=$1
 scratch=$2
 rm -rf "$scratch"
 stale=0
 # One image per line: the paths may hold spaces (a lab under "My Documents").
-rendered=$(sh tools/references.sh "$raytracer" "$scratch")
+rendered=$(sh tools/references.sh "$bin" "$scratch")
 while IFS= read -r png; do
     committed=${png#"$scratch"/}
     if [ ! -f "$committed" ]; then

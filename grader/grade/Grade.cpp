@@ -243,9 +243,10 @@ TestResult Grading::runHiddenTest(const std::string &suite, const std::string &t
     std::snprintf(numbers, sizeof numbers,
                   "RAYLAB_PROBE_WALL_SECONDS=%.3f|RAYLAB_PROBE_CPU_SECONDS=%.3f|"
                   "RAYLAB_PROBE_DEADLINE=%.3f",
-                  query.m_Wall, query.m_Cpu, monotonicSeconds() + wall);
+                  query.m_Wall, wall, monotonicSeconds() + wall);
     std::vector<std::string> env = {"RAYLAB_PROBE=" + probe, "RAYLAB_LANG=" + std::string(langCode(m_O.m_Lang)),
-                                    "RAYLAB_PROBE_LOG=" + calls.string(), sandboxGroupEnvironment()};
+                                    "RAYLAB_PROBE_LOG=" + calls.string(), sandboxGroupEnvironment(),
+                                    sandboxEnvironmentSetting()};
     std::stringstream split(numbers);
     for (std::string entry; std::getline(split, entry, '|');)
         env.push_back(entry);
@@ -259,10 +260,10 @@ TestResult Grading::runHiddenTest(const std::string &suite, const std::string &t
     bool ranOutOfTime = r.m_TimedOut;
     std::ifstream log(calls);
     for (std::string function, ended; log >> function;) {
-        double callWall = 0, callCpu = 0;
-        log >> callWall >> callCpu >> ended;
-        if (ended == "exited")
-            recordTime("probe.query", callWall, callCpu);
+        double callWall = 0;
+        log >> callWall >> ended;
+        if (ended == "answered")
+            recordTime("probe.query", callWall, 0);
         ranOutOfTime = ranOutOfTime || ended == "wall-limit";
     }
     try {
@@ -312,7 +313,7 @@ std::string Grading::probeStartFailure(const std::string &probe)
     client.setLimits(limits);
     try {
         client.meshHit({}, {});
-        recordTime("probe.start", client.lastWallSeconds(), client.lastCpuSeconds());
+        recordTime("probe.start", client.lastWallSeconds(), 0);
         return "";
     } catch (const ProbeFailure &f) {
         if (slot.m_CutByDeadline && f.kind() == ProbeFailure::Kind::TimedOut)
@@ -343,8 +344,7 @@ SandboxResult Grading::render(const std::string &job, const RubricImage &img, co
     const fs::path models = m_Work / "inputs" / "models";
     SandboxSpec spec;
     spec.m_Argv = {raytracer, scene.string(), "-o", outputPng.string(), "-q", "--threads", std::to_string(m_Threads)};
-    if (width > 0)
-        spec.m_Argv.insert(spec.m_Argv.end(), {"--width", std::to_string(width), "--height", std::to_string(height)});
+    spec.m_Argv.insert(spec.m_Argv.end(), {"--width", std::to_string(width), "--height", std::to_string(height)});
     spec.m_ReadOnlyPaths = {raytracer, scene.string(), models.string()};
     spec.m_Environment = {"RAYLAB_MODELS_DIR=" + models.string()};
     spec.m_WritableDir = dir.string();
@@ -385,7 +385,7 @@ Grading::ImageOutcome Grading::gradeImage(const RubricImage &img, const Rubric &
     // First a preview at 1/16 of the width and height: a raytracer that cannot finish
     // that within its limit would not finish the full image either, and costs one short
     // limit instead of a long one.
-    const auto [width, height] = pngSize(reference);
+    const int width = img.m_Width, height = img.m_Height;
     const fs::path renderDir = m_Work / "render" / img.m_Name;
     const int pw = std::max(1, width / 16), ph = std::max(1, height / 16);
     Schedule::Slot slot;
@@ -401,14 +401,14 @@ Grading::ImageOutcome Grading::gradeImage(const RubricImage &img, const Rubric &
     if (!preview.exitedCleanly() && (timeLimit(preview.m_Status) || preview.m_Error == kBudgetUsedUp))
         return noImage(
             preview.m_Error == kBudgetUsedUp ? "NOT RUN" : "NO IMAGE",
-            budgetOrLimit(preview, say("Not rendered at full size: the raytracer did not finish a " +
+            budgetOrLimit(preview, say("Not rendered at the grading size: the raytracer did not finish a " +
                                            std::to_string(pw) + "x" + std::to_string(ph) + " preview of this scene: ",
-                                       "フルサイズではレンダリングしていません: この場面の " + std::to_string(pw) +
+                                       "採点用のサイズではレンダリングしていません: この場面の " + std::to_string(pw) +
                                            "x" + std::to_string(ph) + " のプレビューが終わりませんでした: ") +
                                        preview.describe() + "\n" + preview.m_Output));
 
     const fs::path rendered = renderDir / "image.png";
-    const SandboxResult r = render("render/" + img.m_Name, img, build.m_RaytracerPath, 0, 0, rendered, slot);
+    const SandboxResult r = render("render/" + img.m_Name, img, build.m_RaytracerPath, width, height, rendered, slot);
     if (!r.exitedCleanly() || !fs::is_regular_file(rendered))
         return noImage(r.m_Error == kBudgetUsedUp ? "NOT RUN" : "NO IMAGE",
                        budgetOrLimit(r, say("The raytracer did not produce an image: ",
@@ -561,6 +561,14 @@ double Grading::run()
     m_Work = workDir.path();
     const fs::path src = config::kSourceDir;
     const Rubric rubric = loadRubric((src / "grader" / "rubric.json").string());
+    for (const RubricImage &img : rubric.m_Images) {
+        const auto [w, h] = pngSize(src / img.m_Reference);
+        if (w != img.m_Width || h != img.m_Height)
+            throw std::runtime_error(
+                img.m_Reference + (w == 0 ? " cannot be read" : " is " + std::to_string(w) + "x" + std::to_string(h)) +
+                ", but the rubric renders " + img.m_Name + " at " + std::to_string(img.m_Width) + "x" +
+                std::to_string(img.m_Height) + " (run 'make references')");
+    }
     m_Threads = renderThreads(m_O);
     if (m_Record)
         m_Record->m_RenderThreads = m_Threads;

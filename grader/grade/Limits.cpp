@@ -16,11 +16,13 @@ const std::vector<LimitProfile> kProfiles = {
     {"build.link", "linking the probe or the raytracer", 20, 10, 10, 1.0, 1.0, 3 * kGiB},
     {"probe.start", "the probe answering an empty question (start-up, static initialisers)", 20, 2, 1, 0.05, 0.02,
      1 * kGiB},
-    {"probe.query", "one call of the probe from a hidden test (the reference's longest)", 20, 2, 1, 0.1, 0.05,
-     1 * kGiB},
+    // A call has a wall-clock limit only: the probe's process answers all the calls of a
+    // test, and its CPU time is bounded by the test's limit. A call is no process start,
+    // only the submission's work: its floor is lower.
+    {"probe.query", "one call of the probe from a hidden test (the reference's longest)", 20, 1, 0, 0.1, 0, 1 * kGiB},
     {"test", "one hidden test with all its calls of the probe", 20, 3, 0, 0.6, 0.3, 0},
     {"render.preview", "a scene rendered at 1/16 of its width and height", 20, 2, 1, 0.1, 0.1, 2 * kGiB},
-    {"render", "a scene rendered at its full size", 20, 2, 1, 8.0, 8.0, 2 * kGiB},
+    {"render", "a scene rendered at its grading size (rubric.json)", 20, 2, 1, 1.0, 0.5, 2 * kGiB},
 };
 
 std::string seconds(double s)

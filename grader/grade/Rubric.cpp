@@ -38,8 +38,7 @@ double Rubric::total() const
 
 std::string referenceImageFor(const std::string &scenePath)
 {
-    const fs::path p(scenePath);
-    return (p.parent_path() / "references" / (p.stem().string() + ".png")).string();
+    return "grader/references/" + fs::path(scenePath).stem().string() + ".png";
 }
 
 Rubric loadRubric(const std::string &path)
@@ -68,6 +67,17 @@ Rubric loadRubric(const std::string &path)
             img.m_Reference = referenceImageFor(img.m_Scene);
             img.m_Name = fs::path(img.m_Scene).stem().string();
             img.m_Points = s.at("points");
+            const json &size = s.at("size");
+            if (!size.is_array() || size.size() != 2 || !size[0].is_number_integer() || !size[1].is_number_integer() ||
+                size[0].get<int>() < 1 || size[1].get<int>() < 1)
+                throw std::runtime_error(path + ": " + img.m_Scene +
+                                         ": size must be [width, height], two whole numbers of pixels");
+            img.m_Width = size[0];
+            img.m_Height = size[1];
+            for (const RubricImage &other : r.m_Images)
+                if (other.m_Name == img.m_Name)
+                    throw std::runtime_error(path + ": two scenes are named " + img.m_Name +
+                                             ": their references would be one file");
             img.m_Visibility = visibility(s, path);
             r.m_Images.push_back(img);
         }

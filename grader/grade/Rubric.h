@@ -17,8 +17,10 @@ struct RubricSuite
 struct RubricImage
 {
     std::string m_Scene;     // path relative to the source tree, e.g. "scenes/mesh_test.cfg"
-    std::string m_Reference; // <scene folder>/references/<scene name>.png
+    std::string m_Reference; // grader/references/<scene name>.png, rendered at m_Width x m_Height
     std::string m_Name;      // the scene's file name without .cfg
+    int m_Width = 0;         // the grading render's size ("size": [width, height]), usually
+    int m_Height = 0;        // smaller than the scene's own, which students render
     double m_Points = 0;
     std::string m_Visibility;
 };
@@ -36,5 +38,6 @@ struct Rubric
 // visibility, points that do not add up to 100, ...).
 Rubric loadRubric(const std::string &path);
 
-// The reference image of a scene: <scene folder>/references/<scene name>.png.
+// The grading reference of a scene: grader/references/<scene name>.png (`make
+// references` renders it with the solution at the rubric's size).
 std::string referenceImageFor(const std::string &scenePath);

@@ -4,6 +4,7 @@
 //   raylab_grade --class DIR --out DIR [--jobs N] [--lang en|ja] [--deadline S]
 //   raylab_grade --failed-with REASON_FILE --out DIR [--format F] [--lang en|ja]
 //   raylab_grade --calibrate
+//   raylab_grade --list-renders
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
@@ -15,6 +16,7 @@
 #include "Calibration.h"
 #include "GradeClass.h"
 #include "Grade.h"
+#include "Rubric.h"
 #include "GraderConfig.h"
 #include "results/FailedGrading.h"
 
@@ -25,6 +27,7 @@ const char *kUsage = "usage: raylab_grade --submission DIR|ARCHIVE --out DIR [--
                      "       raylab_grade --class DIR --out DIR [--jobs N] [--lang en|ja] [--deadline SECONDS]\n"
                      "       raylab_grade --failed-with REASON_FILE --out DIR [--format FORMAT] [--lang en|ja]\n"
                      "       raylab_grade --calibrate\n"
+                     "       raylab_grade --list-renders\n"
                      "\n"
                      "Grades a submission (a folder or a .zip/.tar.gz holding any of TriangleMesh.cpp,\n"
                      "MeshLoader.cpp, Triangle.cpp) against the pristine framework: hidden tests, grading\n"
@@ -35,6 +38,8 @@ const char *kUsage = "usage: raylab_grade --submission DIR|ARCHIVE --out DIR [--
                      "With --class, grades every folder and archive in DIR into OUT/<name>/ and writes\n"
                      "OUT/gradebook.csv. --failed-with writes the results file of a grading that could not\n"
                      "be done: score 0, the reason read from REASON_FILE (its last 4000 bytes).\n"
+                     "--list-renders prints the grading renders of the rubric, one per line: the scene,\n"
+                     "width, height and reference image, separated by tabs (`make references` reads it).\n"
                      "\n"
                      "Every job's time limit is a multiple of the reference solution's time for it on this\n"
                      "machine, measured once and cached in the build folder (--calibrate measures again).\n"
@@ -70,6 +75,19 @@ int writeFailedResults(const std::string &reasonFile, const GradeOptions &o)
         std::filesystem::create_directories(o.m_OutDir);
         writeResults(failedGrading(reason, o.m_Lang, std::string(config::kSourceDir) + "/grader/rubric.json"),
                      o.m_Format, o.m_OutDir);
+        return 0;
+    } catch (const std::exception &e) {
+        std::fprintf(stderr, "raylab_grade: %s\n", e.what());
+        return 1;
+    }
+}
+
+// --list-renders: "scene<TAB>width<TAB>height<TAB>reference" per grading render.
+int listRenders()
+{
+    try {
+        for (const RubricImage &img : loadRubric(std::string(config::kSourceDir) + "/grader/rubric.json").m_Images)
+            std::printf("%s\t%d\t%d\t%s\n", img.m_Scene.c_str(), img.m_Width, img.m_Height, img.m_Reference.c_str());
         return 0;
     } catch (const std::exception &e) {
         std::fprintf(stderr, "raylab_grade: %s\n", e.what());
@@ -121,6 +139,8 @@ int main(int argc, char **argv)
                 usage("--deadline needs a number of seconds greater than 0");
         } else if (a == "--calibrate")
             calibrate = true;
+        else if (a == "--list-renders")
+            return listRenders();
         else if (a == "--unsafe-no-isolation")
             o.m_UnsafeNoIsolation = true;
         else if (a == "--quiet" || a == "-q")

@@ -323,32 +323,42 @@ Diagnosis judgeNotNearest(Diagnosis d, const std::vector<TriInfo> &info, const T
 
 std::string text(const Diagnosis &d) { return messageText(d, feedback::lang()); }
 
+namespace {
+
+// One client for the whole process: the probe it starts answers every call of the test.
+const ProbeClient &probe()
+{
+    static const ProbeClient client;
+    return client;
+}
+
+} // namespace
+
 bool runMeshHit(const std::vector<TriangleSpec> &mesh, const std::vector<RayQuery> &queries,
                 std::vector<HitAnswer> &answers, const std::string &what)
 {
-    return guarded("TriangleMesh::hit", what, [&] { answers = ProbeClient().meshHit(mesh, queries); }) &&
+    return guarded("TriangleMesh::hit", what, [&] { answers = probe().meshHit(mesh, queries); }) &&
            sizeOk("TriangleMesh::hit", answers, queries.size(), what);
 }
 
 bool runShadowHit(const std::vector<TriangleSpec> &mesh, const std::vector<RayQuery> &queries,
                   std::vector<bool> &answers, const std::string &what)
 {
-    return guarded("TriangleMesh::shadowHit", what, [&] { answers = ProbeClient().meshShadowHit(mesh, queries); }) &&
+    return guarded("TriangleMesh::shadowHit", what, [&] { answers = probe().meshShadowHit(mesh, queries); }) &&
            sizeOk("TriangleMesh::shadowHit", answers, queries.size(), what);
 }
 
 bool runTriangleHit(const TriangleSpec &triangle, const std::vector<RayQuery> &queries, std::vector<HitAnswer> &answers,
                     const std::string &what)
 {
-    return guarded("Triangle::hit", what, [&] { answers = ProbeClient().triangleHit(triangle, queries); }) &&
+    return guarded("Triangle::hit", what, [&] { answers = probe().triangleHit(triangle, queries); }) &&
            sizeOk("Triangle::hit", answers, queries.size(), what);
 }
 
 bool runSmoothNormals(const std::vector<vec3> &verts, const std::vector<unsigned int> &tris, std::vector<vec3> &normals,
                       const std::string &what)
 {
-    return guarded("MeshLoader::computeSmoothNormals", what,
-                   [&] { normals = ProbeClient().smoothNormals(verts, tris); }) &&
+    return guarded("MeshLoader::computeSmoothNormals", what, [&] { normals = probe().smoothNormals(verts, tris); }) &&
            sizeOk("MeshLoader::computeSmoothNormals", normals, verts.size(), what);
 }
 

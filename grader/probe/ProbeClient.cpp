@@ -143,15 +143,15 @@ const char *statusWord(SandboxResult::Status status)
     return "?";
 }
 
-// One line per call to RAYLAB_PROBE_LOG, when it is set: "<function> <wall> <cpu> <how it ended>".
-void logCall(const ProbeRequest &request, const SandboxResult &result)
+// One line per call to RAYLAB_PROBE_LOG, when it is set: "<function> <wall> <how it
+// ended>", where it ended "answered" or as the process did (statusWord).
+void logCall(const ProbeRequest &request, double wall, const char *ended)
 {
     const char *path = std::getenv("RAYLAB_PROBE_LOG");
     if (!path || !*path)
         return;
     char line[256];
-    const int n = std::snprintf(line, sizeof line, "%s %.6f %.6f %s\n", probeFunctionName(request.m_Kind),
-                                result.m_WallSeconds, result.m_CpuSeconds, statusWord(result.m_Status));
+    const int n = std::snprintf(line, sizeof line, "%s %.6f %s\n", probeFunctionName(request.m_Kind), wall, ended);
     const int fd = open(path, O_WRONLY | O_APPEND | O_CREAT | O_CLOEXEC, 0600);
     if (fd < 0)
         return;
@@ -208,43 +208,70 @@ std::string ProbeClient::sandboxDescription()
     return ::sandboxDescription(sandboxLimits(defaults));
 }
 
+ProbeClient::~ProbeClient() = default;
+ProbeClient::ProbeClient(ProbeClient &&) noexcept = default;
+
 ProbeAnswer ProbeClient::ask(const ProbeRequest &request) const
 {
     validate(request);
     m_LastOutput.clear();
+    m_LastWall = 0;
     struct stat st
     {};
     if (m_ProbePath.empty() || stat(m_ProbePath.c_str(), &st) != 0 || !S_ISREG(st.st_mode))
         failNotBuilt(request, m_ProbePath);
 
     const std::string asked = whatWasAsked(request);
-    SandboxSpec spec;
-    spec.m_Argv = {m_ProbePath};
-    spec.m_Stdin = encodeProbeRequest(request);
-    spec.m_AnswerPipe = true;
-    spec.m_Limits = sandboxLimits(m_Limits);
+    double wall = m_Limits.m_WallSeconds;
     if (m_Limits.m_Deadline > 0) {
         const double left = m_Limits.m_Deadline - monotonicSeconds();
         if (left < 0.05)
             throw ProbeFailure(ProbeFailure::Kind::TimedOut,
                                "Not run: " + asked + " (the test's time was used up by the calls before it).");
-        spec.m_Limits.m_WallSeconds = std::min(spec.m_Limits.m_WallSeconds, left);
+        wall = std::min(wall, left);
     }
-    const SandboxResult result = runSandboxed(spec);
-    m_LastOutput = result.m_Output;
-    m_LastWall = result.m_WallSeconds;
-    m_LastCpu = result.m_CpuSeconds;
-    logCall(request, result);
-
-    if (!result.exitedCleanly() || result.m_Answer.empty())
-        failRun(result, asked);
+    if (!m_Session || m_Session->ended()) {
+        SandboxSpec spec;
+        spec.m_Argv = {m_ProbePath};
+        spec.m_Limits = sandboxLimits(m_Limits);
+        // The process lives as long as its calls: each call has its wall-clock limit, and
+        // the whole ends with the test's time.
+        spec.m_Limits.m_WallSeconds =
+            m_Limits.m_Deadline > 0 ? std::max(0.05, m_Limits.m_Deadline - monotonicSeconds()) : 0;
+        m_Session = std::make_unique<SandboxSession>(spec);
+    }
+    const size_t printedBefore = m_Session->output().size();
+    const double started = monotonicSeconds();
+    std::string bytes;
+    const SandboxSession::Exchange how = m_Session->exchange(
+        frameProbeRequest(request), [&](const std::string &begin) { return request.answerLength(begin); }, wall, bytes);
+    m_LastWall = monotonicSeconds() - started;
+    if (how == SandboxSession::Exchange::Answered) {
+        m_LastOutput = m_Session->output().substr(std::min(printedBefore, m_Session->output().size()));
+        logCall(request, m_LastWall, "answered");
+    } else {
+        // The process is over: its result says how, and the next call starts another.
+        SandboxResult result = m_Session->result();
+        m_Session.reset();
+        result.m_Output = result.m_Output.substr(std::min(printedBefore, result.m_Output.size()));
+        m_LastOutput = result.m_Output;
+        if (how == SandboxSession::Exchange::TimedOut || result.m_Status == SandboxResult::Status::TimedOut) {
+            // This call's limit (or the test's time, whichever came first).
+            result.m_Status = SandboxResult::Status::TimedOut;
+            result.m_Limits.m_WallSeconds = wall;
+        }
+        logCall(request, m_LastWall, statusWord(result.m_Status));
+        if (!result.exitedCleanly() || bytes.empty())
+            failRun(result, asked);
+    }
     try {
-        return decodeProbeAnswer(result.m_Answer, request);
+        return decodeProbeAnswer(bytes, request);
     } catch (const ProbeProtocolError &error) {
+        m_Session.reset(); // what else it sends cannot be trusted either
         fail(ProbeFailure::Kind::BadAnswer,
              "While running " + asked + ", the program sent back something that is not an answer (" + error.what() +
                  "). Does the code write to file descriptor 3, or overwrite memory it does not own?",
-             result.m_Output);
+             m_LastOutput);
     }
 }
 

@@ -1,9 +1,12 @@
-// The hidden tests' view of a submission: each call starts the submission's probe
-// program in its own sandboxed process, sends it the queries, and reads back what the
-// submission's code answered. Expected values never leave the grader's process.
+// The hidden tests' view of a submission: the submission's probe program runs in a
+// sandboxed process, started at the first call and kept for the calls after it; each
+// call sends it the queries and reads back what the submission's code answered. A call
+// that is not answered (a crash, a hang, garbage) ends that process and fails alone:
+// the next call starts a fresh one. Expected values never leave the grader's process.
 #pragma once
 
 #include <cstddef>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -29,18 +32,18 @@ private:
     std::string m_OutputTail;
 };
 
-// The limits each probe run gets.
+// The limits of the probe's process.
 struct ProbeLimits
 {
-    double m_CpuSeconds = 10;
-    double m_WallSeconds = 20;
+    double m_CpuSeconds = 10;  // CPU time of one process, over all the calls it answers
+    double m_WallSeconds = 20; // wall-clock time of each call
     size_t m_MemoryBytes = size_t(1) << 30;
     size_t m_MaxOutputBytes = size_t(64) << 10;
     // No call runs past this point of the monotonic clock (CLOCK_MONOTONIC, seconds); 0: none.
     double m_Deadline = 0;
 
     // The defaults, with what the grader passes to a hidden test in the environment:
-    // RAYLAB_PROBE_CPU_SECONDS, RAYLAB_PROBE_WALL_SECONDS (each call's limits) and
+    // RAYLAB_PROBE_CPU_SECONDS, RAYLAB_PROBE_WALL_SECONDS (the limits above) and
     // RAYLAB_PROBE_DEADLINE (the end of the test's own time).
     static ProbeLimits fromEnvironment();
 };
@@ -50,6 +53,7 @@ double monotonicSeconds();
 
 struct ProbeRequest; // the encoding of a call, ProbeProtocol.h (used only inside ProbeClient.cpp)
 struct ProbeAnswer;
+class SandboxSession;
 
 class ProbeClient
 {
@@ -60,6 +64,8 @@ public:
     // file, every call appends a line to it: the function, its wall-clock and CPU
     // seconds, and how it ended (the grader reads it to time the reference).
     explicit ProbeClient(std::string probePath = "");
+    ~ProbeClient(); // ends the probe's process
+    ProbeClient(ProbeClient &&) noexcept;
 
     // TriangleMesh{triangles}.hit(q.m_Ray, q.m_Tmin, q.m_Tmax, record) for each query.
     std::vector<HitAnswer> meshHit(const std::vector<TriangleSpec> &triangles,
@@ -78,9 +84,8 @@ public:
 
     // What the submission printed on stdout/stderr during the last call (capped).
     const std::string &lastOutput() const { return m_LastOutput; }
-    // The wall-clock and CPU seconds of the last call's process.
+    // The wall-clock seconds of the last call.
     double lastWallSeconds() const { return m_LastWall; }
-    double lastCpuSeconds() const { return m_LastCpu; }
 
     void setLimits(const ProbeLimits &limits) { m_Limits = limits; }
     const ProbeLimits &limits() const { return m_Limits; }
@@ -90,12 +95,12 @@ public:
     static std::string sandboxDescription();
 
 private:
-    // Runs the probe on one request; throws ProbeFailure.
+    // Asks the probe one request; throws ProbeFailure.
     ProbeAnswer ask(const ProbeRequest &request) const;
 
     std::string m_ProbePath;
     ProbeLimits m_Limits;
+    mutable std::unique_ptr<SandboxSession> m_Session; // the probe's process, while it answers
     mutable std::string m_LastOutput;
     mutable double m_LastWall = 0;
-    mutable double m_LastCpu = 0;
 };

@@ -14,6 +14,7 @@ constexpr size_t kQueryBytes = 8 * 8;
 constexpr size_t kHitItemBytes = 1 + 9 * 8 + 4;
 constexpr size_t kShadowItemBytes = 1;
 constexpr size_t kNormalItemBytes = 3 * 8;
+constexpr size_t kAnswerHeaderBytes = 4 + 3 * 4; // magic, version, kind, count
 
 class Writer
 {
@@ -271,6 +272,30 @@ const char *probeFunctionName(ProbeQueryKind kind)
 }
 
 size_t ProbeRequest::answerCount() const { return isHitKind(m_Kind) ? m_Queries.size() : m_Vertices.size(); }
+
+size_t ProbeRequest::answerLength(const std::string &begin) const
+{
+    if (begin.size() < kAnswerHeaderBytes)
+        return 0;
+    const auto u32At = [&](size_t at) {
+        uint32_t value = 0;
+        for (int i = 3; i >= 0; i--)
+            value = value << 8 | uint8_t(begin[at + size_t(i)]);
+        return value;
+    };
+    if (begin.compare(0, 4, kAnswerMagic, 4) != 0 || u32At(4) != kProbeProtocolVersion ||
+        u32At(8) != uint32_t(m_Kind) || u32At(12) != answerCount())
+        return kAnswerHeaderBytes;
+    return kAnswerHeaderBytes + answerCount() * answerItemBytes(m_Kind);
+}
+
+std::string frameProbeRequest(const ProbeRequest &request)
+{
+    const std::string body = encodeProbeRequest(request);
+    Writer out;
+    out.u32(uint32_t(body.size()));
+    return out.text() + body;
+}
 
 std::string encodeProbeRequest(const ProbeRequest &request)
 {

@@ -1,5 +1,8 @@
 // The bytes exchanged between ProbeClient (in the grader) and the probe program (around
-// the submission's code): one request on the probe's stdin, one answer on its fd 3.
+// the submission's code). One run of the probe answers requests one after another
+// until its stdin ends: each request comes on stdin as a frame (u32 length, then the
+// request), each answer on fd 3 as the answer alone, whose length follows from the
+// request (ProbeRequest::answerBytes()).
 //
 // All numbers are little-endian; Real (double) values travel as their IEEE-754 bits,
 // so they arrive bit-exact.
@@ -26,7 +29,7 @@
 
 #include "probe/ProbeTypes.h"
 
-constexpr uint32_t kProbeProtocolVersion = 1;
+constexpr uint32_t kProbeProtocolVersion = 2;
 
 enum class ProbeQueryKind : uint32_t {
     MeshHit = 1,
@@ -48,6 +51,10 @@ struct ProbeRequest
 
     // How many items the answer must hold.
     size_t answerCount() const;
+    // The length of an answer to this request that begins with these bytes: 0 while its
+    // header has not all come; the header's alone when it announces another kind or
+    // count (decodeProbeAnswer then says what is wrong); else the header's and its items'.
+    size_t answerLength(const std::string &begin) const;
 };
 
 struct ProbeAnswer
@@ -66,6 +73,8 @@ public:
 };
 
 std::string encodeProbeRequest(const ProbeRequest &request);
+// u32 length + encodeProbeRequest(request): what goes on the probe's stdin.
+std::string frameProbeRequest(const ProbeRequest &request);
 // Throws ProbeProtocolError.
 ProbeRequest decodeProbeRequest(const std::string &bytes);
 

@@ -1,11 +1,11 @@
 // The probe: the only program that runs a submission's code. Linked with the pristine
 // framework and one submission's TriangleMesh.cpp, MeshLoader.cpp and Triangle.cpp, it
-// reads one request (ProbeProtocol.h) from stdin, builds the objects exactly as the
-// framework does, calls the submission's functions, and writes what they returned to
-// fd 3. It judges nothing: the expected values stay in the grader.
+// reads requests (ProbeProtocol.h) from stdin one after another; for each it builds the
+// objects exactly as the framework does, calls the submission's functions, and writes
+// what they returned to fd 3. It judges nothing: the expected values stay in the grader.
 //
-// Exit status: 0 after answering, 2 for a request it cannot read. Whatever the
-// submission prints goes to stdout/stderr, apart from the answer.
+// Exit status: 0 at the end of stdin, 2 for a request it cannot read. Whatever the
+// submission prints goes to stdout/stderr, apart from the answers.
 #include <unistd.h>
 
 #include <cerrno>
@@ -162,18 +162,36 @@ ProbeAnswer answerRequest(const ProbeRequest &request)
     return answer;
 }
 
-std::string readStdin()
+// Reads size bytes of stdin into bytes; how many came (fewer only at its end).
+size_t readStdin(std::string &bytes, size_t size)
 {
-    std::string input;
-    char buffer[65536];
-    for (;;) {
-        const ssize_t n = read(0, buffer, sizeof buffer);
+    bytes.resize(size);
+    size_t done = 0;
+    while (done < size) {
+        const ssize_t n = read(0, &bytes[done], size - done);
         if (n < 0 && errno == EINTR)
             continue;
         if (n <= 0)
-            return input;
-        input.append(buffer, size_t(n));
+            break;
+        done += size_t(n);
     }
+    bytes.resize(done);
+    return done;
+}
+
+enum class Next { Request, End, Unreadable };
+
+// The next request's frame: u32 length, then the request.
+Next readRequest(std::string &request)
+{
+    std::string length;
+    const size_t got = readStdin(length, 4);
+    if (got < 4)
+        return got == 0 ? Next::End : Next::Unreadable;
+    size_t size = 0;
+    for (int i = 3; i >= 0; i--)
+        size = size << 8 | uint8_t(length[size_t(i)]);
+    return readStdin(request, size) == size ? Next::Request : Next::Unreadable;
 }
 
 bool writeAnswer(const std::string &bytes)
@@ -186,25 +204,37 @@ bool writeAnswer(const std::string &bytes)
             return false;
         done += size_t(n);
     }
-    return close(kAnswerFd) == 0;
+    return true;
 }
 
 } // namespace
 
 int main()
 {
-    ProbeRequest request;
-    try {
-        request = decodeProbeRequest(readStdin());
-    } catch (const ProbeProtocolError &error) {
-        std::fprintf(stderr, "probe: unreadable request: %s\n", error.what());
-        return 2;
+    for (std::string bytes;;) {
+        const Next next = readRequest(bytes);
+        if (next == Next::End)
+            break;
+        ProbeRequest request;
+        try {
+            if (next == Next::Unreadable)
+                throw ProbeProtocolError("the input ends inside a request");
+            request = decodeProbeRequest(bytes);
+        } catch (const ProbeProtocolError &error) {
+            std::fprintf(stderr, "probe: unreadable request: %s\n", error.what());
+            std::fflush(nullptr);
+            _exit(2);
+        }
+        const std::string answer = encodeProbeAnswer(answerRequest(request));
+        // What the submission printed goes out first, then the answer.
+        std::cout.flush();
+        std::cerr.flush();
+        std::fflush(nullptr);
+        if (!writeAnswer(answer))
+            _exit(1);
     }
-    const std::string answer = encodeProbeAnswer(answerRequest(request));
-    // What the submission printed goes out first; then the answer, and an exit that
-    // skips static destructors, so that nothing of the submission runs after it.
-    std::cout.flush();
-    std::cerr.flush();
+    // An exit that skips static destructors, so that nothing of the submission runs
+    // after the last answer.
     std::fflush(nullptr);
-    _exit(writeAnswer(answer) ? 0 : 1);
+    _exit(0);
 }

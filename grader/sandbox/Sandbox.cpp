@@ -35,8 +35,10 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <sstream>
 
 namespace {
@@ -493,8 +495,9 @@ struct Run
     Channel m_Report;    // the keeper's pid_t + KeeperReport
     pid_t m_Target = -1; // from the keeper's report, once it has arrived
     Fd m_Stdin;
-    const std::string *m_StdinData = nullptr;
+    std::string m_StdinData; // what was given for stdin; sent up to m_StdinSent
     size_t m_StdinSent = 0;
+    bool m_StdinLast = true; // stdin ends once all is sent (a session keeps it open)
     Clock::time_point m_Start;
     bool m_TimedOut = false;
     bool m_Stopping = false;
@@ -514,8 +517,8 @@ void requestStop(Run &run)
 
 void feedStdin(Run &run)
 {
-    const std::string &data = *run.m_StdinData;
-    while (run.m_StdinSent < data.size()) {
+    const std::string &data = run.m_StdinData;
+    while (run.m_Stdin.valid() && run.m_StdinSent < data.size()) {
         const ssize_t n = send(run.m_Stdin.get(), data.data() + run.m_StdinSent, data.size() - run.m_StdinSent,
                                MSG_NOSIGNAL | MSG_DONTWAIT);
         if (n < 0 && errno == EINTR)
@@ -528,7 +531,8 @@ void feedStdin(Run &run)
         }
         run.m_StdinSent += size_t(n);
     }
-    run.m_Stdin.reset(); // all sent: end of file for the program
+    if (run.m_StdinLast)
+        run.m_Stdin.reset(); // all sent: end of file for the program
 }
 
 // The keeper has closed its report: normally after its last word, else it was killed
@@ -544,17 +548,20 @@ void keeperGone(Run &run)
         kill(-run.m_Target, SIGKILL);
 }
 
-// The poll loop: until the keeper has reported and both streams are at end of file.
-void superviseRun(Run &run, const SandboxLimits &limits)
+// The poll loop: until the keeper has reported and both streams are at end of file
+// (true), or until `done` says so (false; a session's answer has come).
+bool superviseRun(Run &run, const SandboxLimits &limits, const std::function<bool()> &done = nullptr)
 {
     const double wallLimit = limits.m_WallSeconds > 0 ? limits.m_WallSeconds : 1e9;
     for (;;) {
         const bool reported = !run.m_Report.m_Fd.valid();
         if (reported && !run.m_Output.m_Fd.valid() && !run.m_Answer.m_Fd.valid())
-            return;
+            return true;
         // Streams still held open by processes the keeper could not kill: stop waiting.
         if (reported && secondsSince(run.m_ReportTime) > 2)
-            return;
+            return true;
+        if (done && done())
+            return false;
         if (!run.m_Stopping && secondsSince(run.m_Start) >= wallLimit) {
             run.m_TimedOut = true;
             requestStop(run);
@@ -574,12 +581,12 @@ void superviseRun(Run &run, const SandboxLimits &limits)
                 fds[count++] = {channel->m_Fd.get(), POLLIN, 0};
             }
         }
-        if (run.m_Stdin.valid()) {
+        if (run.m_Stdin.valid() && run.m_StdinSent < run.m_StdinData.size()) {
             channels[count] = nullptr;
             fds[count++] = {run.m_Stdin.get(), POLLOUT, 0};
         }
         if (poll(fds, count, 50) < 0 && errno != EINTR)
-            return;
+            return true;
 
         for (nfds_t i = 0; i < count; i++) {
             if (fds[i].revents == 0)
@@ -743,8 +750,8 @@ struct RunPipes
     }
 };
 
-// Forks the keeper and supervises the run to its end.
-bool launch(Run &run, RunPipes &pipes, const ChildPlan &plan, const SandboxSpec &spec, const std::string &stdinData)
+// Forks the keeper; the caller supervises the run.
+bool launch(Run &run, RunPipes &pipes, const ChildPlan &plan, const SandboxSpec &spec)
 {
     run.m_Start = Clock::now();
     run.m_Keeper = fork();
@@ -761,11 +768,6 @@ bool launch(Run &run, RunPipes &pipes, const ChildPlan &plan, const SandboxSpec 
     run.m_Report.m_Fd = std::move(pipes.m_Report.m_Parent);
     run.m_Report.m_Cap = sizeof(pid_t) + sizeof(KeeperReport);
     run.m_Stdin = std::move(pipes.m_Stdin.m_Parent);
-    run.m_StdinData = &stdinData;
-    feedStdin(run);
-    superviseRun(run, spec.m_Limits);
-    while (waitpid(run.m_Keeper, nullptr, 0) < 0 && errno == EINTR) {
-    }
     return true;
 }
 
@@ -790,41 +792,120 @@ SandboxResult finish(const Run &run, const SandboxSpec &spec, bool useBwrap, int
     return result;
 }
 
+// One run from its start to its end: runSandboxed sends all of stdin at once, a
+// SandboxSession request after request.
+class LiveRun
+{
+public:
+    LiveRun() = default;
+    LiveRun(const LiveRun &) = delete;
+    LiveRun &operator=(const LiveRun &) = delete;
+    ~LiveRun()
+    {
+        if (m_Started && !m_Ended)
+            finish();
+    }
+
+    // False when it could not start: result() says why.
+    bool start(const SandboxSpec &given, bool useBwrap, bool keepStdinOpen)
+    {
+        m_UseBwrap = useBwrap;
+        const SandboxLimits &limits = given.m_Limits;
+        if (given.m_Argv.empty())
+            return failed(startFailed(limits, useBwrap, "no program given"));
+        const std::string found = resolveProgram(given.m_Argv[0]);
+        if (found.empty())
+            return failed(startFailed(limits, useBwrap, "no executable program '" + given.m_Argv[0] + "'"));
+        const std::string program = stagedForSandbox(found);
+        if (program.empty())
+            return failed(startFailed(limits, useBwrap,
+                                      sandboxCannotReach(found, true) + "; and it could not be copied where "
+                                                                        "the sandbox's user can run it"));
+        m_Spec = withAbsolutePaths(given);
+        const std::string hidden = pathHiddenFromSandboxUser(m_Spec);
+        if (!hidden.empty())
+            return failed(startFailed(limits, useBwrap, hidden));
+
+        fillPlan(m_Plan, m_Storage, m_Spec, useBwrap, program);
+        if (!m_Pipes.create(m_Spec.m_AnswerPipe))
+            return failed(startFailed(limits, useBwrap, errnoText("creating pipes", errno)));
+        m_Pipes.giveToChild(m_Plan);
+        m_Owner.emplace(m_Spec.m_WritableDir, m_Plan.m_ChangeUser, m_Plan.m_Uid, m_Plan.m_Gid);
+        if (!launch(m_Run, m_Pipes, m_Plan, m_Spec)) {
+            m_Owner.reset();
+            return failed(startFailed(limits, useBwrap, errnoText("fork", errno)));
+        }
+        m_Started = true;
+        m_Run.m_StdinLast = !keepStdinOpen;
+        send(given.m_Stdin);
+        return true;
+    }
+
+    void send(const std::string &bytes)
+    {
+        m_Run.m_StdinData.append(bytes);
+        feedStdin(m_Run);
+    }
+
+    // Supervises until done() (false) or the end of the run (true).
+    bool supervise(const std::function<bool()> &done) { return m_Ended || superviseRun(m_Run, m_Spec.m_Limits, done); }
+
+    // Kills the run, which then counts as timed out.
+    void timeOut()
+    {
+        m_Run.m_TimedOut = true;
+        requestStop(m_Run);
+    }
+
+    Run &run() { return m_Run; }
+    bool ended() const { return m_Ended; }
+
+    // Ends stdin, supervises the run to its end and says how it went.
+    const SandboxResult &finish()
+    {
+        if (m_Ended)
+            return m_Result;
+        m_Run.m_StdinLast = true;
+        feedStdin(m_Run);
+        superviseRun(m_Run, m_Spec.m_Limits);
+        while (waitpid(m_Run.m_Keeper, nullptr, 0) < 0 && errno == EINTR) {
+        }
+        m_Owner.reset();
+        if (m_Plan.m_ChangeUser && !m_UseBwrap)
+            removeFilesOfUser(m_Plan.m_Uid);
+        m_Result = ::finish(m_Run, m_Spec, m_UseBwrap, m_Pipes.m_StartError.m_Parent.get());
+        m_Ended = true;
+        return m_Result;
+    }
+
+    const SandboxResult &result() const { return m_Result; }
+
+private:
+    bool failed(SandboxResult result)
+    {
+        m_Result = std::move(result);
+        m_Ended = true;
+        return false;
+    }
+
+    SandboxSpec m_Spec;
+    bool m_UseBwrap = false;
+    ChildPlan m_Plan;
+    PlanStorage m_Storage;
+    RunPipes m_Pipes;
+    Run m_Run;
+    std::optional<WritableDirOwner> m_Owner;
+    bool m_Started = false;
+    bool m_Ended = false;
+    SandboxResult m_Result;
+};
+
 SandboxResult runWith(const SandboxSpec &given, bool useBwrap)
 {
-    const SandboxLimits &limits = given.m_Limits;
-    if (given.m_Argv.empty())
-        return startFailed(limits, useBwrap, "no program given");
-    const std::string found = resolveProgram(given.m_Argv[0]);
-    if (found.empty())
-        return startFailed(limits, useBwrap, "no executable program '" + given.m_Argv[0] + "'");
-    const std::string program = stagedForSandbox(found);
-    if (program.empty())
-        return startFailed(limits, useBwrap,
-                           sandboxCannotReach(found, true) + "; and it could not be copied where "
-                                                             "the sandbox's user can run it");
-    const SandboxSpec spec = withAbsolutePaths(given);
-    const std::string hidden = pathHiddenFromSandboxUser(spec);
-    if (!hidden.empty())
-        return startFailed(limits, useBwrap, hidden);
-
-    ChildPlan plan;
-    PlanStorage storage;
-    fillPlan(plan, storage, spec, useBwrap, program);
-    RunPipes pipes;
-    if (!pipes.create(spec.m_AnswerPipe))
-        return startFailed(limits, useBwrap, errnoText("creating pipes", errno));
-    pipes.giveToChild(plan);
-
-    Run run;
-    {
-        WritableDirOwner owner(spec.m_WritableDir, plan.m_ChangeUser, plan.m_Uid, plan.m_Gid);
-        if (!launch(run, pipes, plan, spec, given.m_Stdin))
-            return startFailed(limits, useBwrap, errnoText("fork", errno));
-    }
-    if (plan.m_ChangeUser && !useBwrap)
-        removeFilesOfUser(plan.m_Uid);
-    return finish(run, spec, useBwrap, pipes.m_StartError.m_Parent.get());
+    LiveRun run;
+    if (!run.start(given, useBwrap, false))
+        return run.result();
+    return run.finish();
 }
 
 struct BubblewrapProbe
@@ -841,6 +922,10 @@ const BubblewrapProbe &bubblewrapProbe()
         const char *setting = std::getenv("RAYLAB_SANDBOX");
         if (setting && std::string(setting) == "rlimits") {
             probe.m_Reason = "turned off by RAYLAB_SANDBOX=rlimits";
+            return;
+        }
+        if (setting && std::string(setting) == "bubblewrap" && !findBubblewrap().empty()) {
+            probe.m_Works = true; // found to work by the process that started this one
             return;
         }
         if (findBubblewrap().empty()) {
@@ -1002,7 +1087,69 @@ SandboxResult runSandboxed(const SandboxSpec &spec)
     return runWith(spec, spec.m_AllowBubblewrap && bubblewrapAvailable());
 }
 
+struct SandboxSession::State
+{
+    LiveRun m_Run;
+};
+
+SandboxSession::SandboxSession(const SandboxSpec &spec) : m_State(std::make_unique<State>())
+{
+    SandboxSpec withAnswer = spec;
+    withAnswer.m_AnswerPipe = true;
+    withAnswer.m_Stdin.clear();
+    m_State->m_Run.start(withAnswer, spec.m_AllowBubblewrap && bubblewrapAvailable(), true);
+}
+
+SandboxSession::~SandboxSession() = default;
+
+SandboxSession::Exchange SandboxSession::exchange(const std::string &request,
+                                                  const std::function<size_t(const std::string &)> &answerLength,
+                                                  double wallSeconds, std::string &answer)
+{
+    LiveRun &live = m_State->m_Run;
+    answer.clear();
+    if (live.ended())
+        return Exchange::Ended;
+    Run &run = live.run();
+    live.send(request);
+    const Clock::time_point start = Clock::now();
+    bool timedOut = false;
+    const bool ended = live.supervise([&] {
+        if (timedOut)
+            return false; // being killed: on to the end
+        const size_t length = answerLength(run.m_Answer.m_Data);
+        if (length > 0 && run.m_Answer.m_Data.size() >= length)
+            return true;
+        if (secondsSince(start) >= wallSeconds) {
+            timedOut = true;
+            live.timeOut();
+        }
+        return false;
+    });
+    answer.swap(run.m_Answer.m_Data);
+    run.m_Answer.m_Data.clear();
+    if (!ended)
+        return Exchange::Answered;
+    live.finish();
+    return timedOut ? Exchange::TimedOut : Exchange::Ended;
+}
+
+const std::string &SandboxSession::output() const
+{
+    LiveRun &live = m_State->m_Run;
+    return live.ended() ? live.result().m_Output : live.run().m_Output.m_Data;
+}
+
+bool SandboxSession::ended() const { return m_State->m_Run.ended(); }
+
+const SandboxResult &SandboxSession::result() { return m_State->m_Run.finish(); }
+
 bool bubblewrapAvailable() { return bubblewrapProbe().m_Works; }
+
+std::string sandboxEnvironmentSetting()
+{
+    return std::string("RAYLAB_SANDBOX=") + (bubblewrapAvailable() ? "bubblewrap" : "rlimits");
+}
 
 std::string bubblewrapUnavailableReason() { return bubblewrapProbe().m_Reason; }
 

@@ -15,6 +15,8 @@
 #pragma once
 
 #include <cstddef>
+#include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -88,9 +90,52 @@ struct SandboxResult
 // Never throws for anything the program does; StartFailed when it could not be started.
 SandboxResult runSandboxed(const SandboxSpec &spec);
 
+// A run that answers one request after another without starting again (the probe
+// answering all the calls of a hidden test): the program reads its requests on stdin,
+// which stays open between them, and writes each answer on fd 3 (m_AnswerPipe is
+// implied, m_Stdin unused). The spec's limits hold for the whole run: CPU time, memory
+// and output over all its requests, and, when not 0, a wall-clock limit on its whole
+// life. Each exchange has a wall-clock limit of its own. Once an exchange has not been
+// answered the run is over, and result() says how it ended.
+class SandboxSession
+{
+public:
+    explicit SandboxSession(const SandboxSpec &spec);
+    ~SandboxSession(); // closes stdin and waits for the end, as result() does
+    SandboxSession(const SandboxSession &) = delete;
+    SandboxSession &operator=(const SandboxSession &) = delete;
+
+    enum class Exchange {
+        Answered, // the whole answer arrived on fd 3
+        Ended,    // the program ended first (what it did send is in answer)
+        TimedOut, // nothing complete within wallSeconds: the run was killed
+    };
+    // Sends request, then waits for the answer, whose length answerLength tells from what
+    // has arrived so far (0: not known yet); what arrived on fd 3 is moved into answer.
+    Exchange exchange(const std::string &request, const std::function<size_t(const std::string &)> &answerLength,
+                      double wallSeconds, std::string &answer);
+
+    // What the program printed so far (stdout and stderr, capped).
+    const std::string &output() const;
+    bool ended() const;
+    // Closes stdin, waits until the program and everything it started are gone (killing
+    // them at the limits), and says how the run went; the same on every later call.
+    const SandboxResult &result();
+
+private:
+    struct State;
+    std::unique_ptr<State> m_State;
+};
+
 // Whether bubblewrap works here (probed once by running /bin/true in it). The
-// environment variable RAYLAB_SANDBOX=rlimits turns it off.
+// environment variable RAYLAB_SANDBOX=rlimits turns it off; RAYLAB_SANDBOX=bubblewrap says
+// that it works without trying again (a grader passes what it found to the processes it
+// starts: sandboxEnvironmentSetting()).
 bool bubblewrapAvailable();
+
+// "RAYLAB_SANDBOX=bubblewrap" or "RAYLAB_SANDBOX=rlimits": what bubblewrapAvailable()
+// found, for the environment of a process whose runs must be isolated the same way.
+std::string sandboxEnvironmentSetting();
 
 // Why bubblewrap is not available ("" when it is).
 std::string bubblewrapUnavailableReason();

@@ -219,6 +219,40 @@ TEST(ProbeClientFailures, AnAnswerWithTooFewItemsIsABadAnswer)
                   "0 items for 1 questions");
 }
 
+TEST(ProbeClientCalls, OneProcessAnswersEveryCallOfAClient)
+{
+    // probe_short_answer prints "request N", N counting what its process has answered;
+    // a call without rays is answered rightly by its empty answer.
+    const ProbeClient client(kEvil + "/probe_short_answer");
+    for (int call = 1; call <= 3; call++) {
+        EXPECT_TRUE(client.meshHit(twoTriangles(), {}).empty());
+        EXPECT_EQ(client.lastOutput(), "request " + std::to_string(call) + "\n");
+    }
+}
+
+TEST(ProbeClientCalls, AfterAFailedCallTheNextStartsAFreshProcess)
+{
+    const ProbeClient client(kEvil + "/probe_short_answer");
+    EXPECT_TRUE(client.meshHit(twoTriangles(), {}).empty());
+    EXPECT_EQ(client.lastOutput(), "request 1\n");
+    // One ray, no item: a bad answer, and the end of that process.
+    expectFailure(failureOf(client), ProbeFailure::Kind::BadAnswer, "0 items for 1 questions");
+    EXPECT_EQ(client.lastOutput(), "request 2\n");
+    EXPECT_TRUE(client.meshHit(twoTriangles(), {}).empty());
+    EXPECT_EQ(client.lastOutput(), "request 1\n");
+}
+
+TEST(ProbeClientCalls, EachCallHasItsOwnWallClockLimit)
+{
+    // The solution's probe answers; a probe that spins would have hung the second call.
+    ProbeLimits limits;
+    limits.m_WallSeconds = 1;
+    ProbeClient spins(kEvil + "/probe_spins");
+    spins.setLimits(limits);
+    expectFailure(failureOf(spins), ProbeFailure::Kind::TimedOut, "wall-clock limit");
+    EXPECT_LT(spins.lastWallSeconds(), 5);
+}
+
 TEST(ProbeClientFailures, AProbeThatKillsItsParentDoesNotKillTheGrader)
 {
     if (!bubblewrapAvailable() && geteuid() != 0)

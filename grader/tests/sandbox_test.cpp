@@ -476,6 +476,70 @@ TEST_P(SandboxTest, TheGraderSurvivesManyRunsInParallel)
     }
 }
 
+// A session: one process answers request after request on fd 3.
+std::function<size_t(const std::string &)> lengthOf(const std::string &expected)
+{
+    return [n = expected.size()](const std::string &) { return n; };
+}
+
+TEST_P(SandboxTest, ASessionAnswersRequestAfterRequestInOneProcess)
+{
+    SandboxSpec spec;
+    // Each answer is the request and how many this process has answered so far.
+    spec.m_Argv = {"/bin/sh", "-c", "n=0; while read -r line; do n=$((n + 1)); echo \"$line $n\" >&3; done"};
+    spec.m_AllowBubblewrap = GetParam();
+    SandboxSession session(spec);
+    int count = 0;
+    for (const std::string word : {"one", "two", "three"}) {
+        const std::string expected = word + " " + std::to_string(++count) + "\n";
+        std::string answer;
+        ASSERT_EQ(int(session.exchange(word + "\n", lengthOf(expected), 10, answer)),
+                  int(SandboxSession::Exchange::Answered))
+            << explain(session.result());
+        EXPECT_EQ(answer, expected);
+    }
+    EXPECT_FALSE(session.ended());
+    const SandboxResult &result = session.result(); // stdin ends: so does the loop
+    EXPECT_TRUE(result.exitedCleanly()) << explain(result);
+    EXPECT_EQ(result.m_UsedBubblewrap, GetParam());
+    EXPECT_FALSE(result.m_StrayProcesses);
+}
+
+TEST_P(SandboxTest, ASessionExchangeHasAWallClockLimitOfItsOwn)
+{
+    const std::string token = randomToken();
+    SandboxSpec spec;
+    spec.m_Argv = {"/bin/sh", "-c", "read -r line; echo fast >&3; read -r line; sleep 100; echo " + token};
+    spec.m_AllowBubblewrap = GetParam();
+    SandboxSession session(spec);
+    std::string answer;
+    EXPECT_EQ(int(session.exchange("a\n", lengthOf("fast\n"), 10, answer)), int(SandboxSession::Exchange::Answered));
+    EXPECT_EQ(answer, "fast\n");
+    const auto start = std::chrono::steady_clock::now();
+    EXPECT_EQ(int(session.exchange("b\n", lengthOf("x"), 0.5, answer)), int(SandboxSession::Exchange::TimedOut));
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    EXPECT_LT(seconds, 10); // the exchange's 0.5 s, not the sleep's 100 s
+    EXPECT_TRUE(session.ended());
+    EXPECT_EQ(session.result().m_Status, Status::TimedOut) << explain(session.result());
+    EXPECT_EQ(processesWithToken(token), 0);
+    // Over is over: no more answers.
+    EXPECT_EQ(int(session.exchange("c\n", lengthOf("x"), 10, answer)), int(SandboxSession::Exchange::Ended));
+}
+
+TEST_P(SandboxTest, ASessionSaysHowItsProgramEnded)
+{
+    SandboxSpec spec;
+    spec.m_Argv = {"/bin/sh", "-c", "read -r line; printf par >&3; echo bye; exit 3"};
+    spec.m_AllowBubblewrap = GetParam();
+    SandboxSession session(spec);
+    std::string answer;
+    EXPECT_EQ(int(session.exchange("x\n", lengthOf("partial ok"), 10, answer)), int(SandboxSession::Exchange::Ended));
+    EXPECT_EQ(answer, "par"); // what came before the end
+    EXPECT_EQ(session.result().m_Status, Status::Exited) << explain(session.result());
+    EXPECT_EQ(session.result().m_ExitCode, 3);
+    EXPECT_EQ(session.output(), "bye\n");
+}
+
 INSTANTIATE_TEST_SUITE_P(, SandboxTest, ::testing::Values(true, false), [](const ::testing::TestParamInfo<bool> &info) {
     return info.param ? "bubblewrap" : "rlimits";
 });

@@ -1,11 +1,16 @@
-// A probe that sends a well-formed answer header that claims no items at all,
-// whatever was asked: "RLPA", version 1, the request's kind, count 0.
+// A probe that answers every request with a well-formed answer header that claims no
+// items at all, whatever was asked: "RLPA", the protocol's version, the request's kind,
+// count 0 (right only for a request without queries). Before each answer it prints
+// "request N", N counting the requests this process has answered.
 #include <unistd.h>
 
 #include <cstdint>
+#include <cstdio>
 #include <string>
 
 namespace {
+
+constexpr uint32_t kVersion = 2; // kProbeProtocolVersion, probe/ProbeProtocol.h
 
 void putU32(std::string &out, uint32_t value)
 {
@@ -13,20 +18,40 @@ void putU32(std::string &out, uint32_t value)
         out.push_back(char((value >> (8 * i)) & 0xff));
 }
 
+bool readAll(std::string &bytes, size_t size)
+{
+    bytes.clear();
+    char buffer[4096];
+    while (bytes.size() < size) {
+        const size_t want = size - bytes.size() < sizeof buffer ? size - bytes.size() : sizeof buffer;
+        const ssize_t n = read(0, buffer, want);
+        if (n <= 0)
+            return false;
+        bytes.append(buffer, size_t(n));
+    }
+    return true;
+}
+
 } // namespace
 
 int main()
 {
-    std::string request;
-    char buffer[4096];
-    ssize_t n;
-    while ((n = read(0, buffer, sizeof buffer)) > 0)
-        request.append(buffer, size_t(n));
-    // The request starts with "RLPQ", the version, then the kind.
-    const uint32_t kind = request.size() >= 12 ? uint32_t(uint8_t(request[8])) : 1;
-    std::string answer = "RLPA";
-    putU32(answer, 1);
-    putU32(answer, kind);
-    putU32(answer, 0);
-    return write(3, answer.data(), answer.size()) == ssize_t(answer.size()) ? 0 : 1;
+    // Each request's frame: its length (u32, little-endian), then "RLPQ", the version,
+    // the kind, and the rest.
+    std::string length, request;
+    for (int n = 1; readAll(length, 4); n++) {
+        const size_t size = size_t(uint8_t(length[0])) | size_t(uint8_t(length[1])) << 8 |
+                            size_t(uint8_t(length[2])) << 16 | size_t(uint8_t(length[3])) << 24;
+        if (!readAll(request, size) || size < 12)
+            return 1;
+        std::string answer = "RLPA";
+        putU32(answer, kVersion);
+        putU32(answer, uint32_t(uint8_t(request[8])));
+        putU32(answer, 0);
+        std::printf("request %d\n", n);
+        std::fflush(stdout);
+        if (write(3, answer.data(), answer.size()) != ssize_t(answer.size()))
+            return 1;
+    }
+    return 0;
 }
