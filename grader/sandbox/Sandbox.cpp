@@ -797,13 +797,17 @@ SandboxResult finish(const Run &run, const SandboxSpec &spec, bool useBwrap, int
 class LiveRun
 {
 public:
+    // How long a session's program may take to end after its stdin has, when the
+    // session is dropped without asking for its result.
+    static constexpr double kGraceSeconds = 1;
+
     LiveRun() = default;
     LiveRun(const LiveRun &) = delete;
     LiveRun &operator=(const LiveRun &) = delete;
     ~LiveRun()
     {
         if (m_Started && !m_Ended)
-            finish();
+            finish(kGraceSeconds);
     }
 
     // False when it could not start: result() says why.
@@ -860,14 +864,23 @@ public:
     Run &run() { return m_Run; }
     bool ended() const { return m_Ended; }
 
-    // Ends stdin, supervises the run to its end and says how it went.
-    const SandboxResult &finish()
+    // Ends stdin, supervises the run to its end and says how it went. With a grace, the
+    // run is killed when it has not ended that many seconds later.
+    const SandboxResult &finish(double graceSeconds = 0)
     {
         if (m_Ended)
             return m_Result;
         m_Run.m_StdinLast = true;
         feedStdin(m_Run);
-        superviseRun(m_Run, m_Spec.m_Limits);
+        const Clock::time_point start = Clock::now();
+        bool stopped = false;
+        superviseRun(m_Run, m_Spec.m_Limits, [&] {
+            if (graceSeconds > 0 && !stopped && secondsSince(start) > graceSeconds) {
+                stopped = true;
+                requestStop(m_Run);
+            }
+            return false;
+        });
         while (waitpid(m_Run.m_Keeper, nullptr, 0) < 0 && errno == EINTR) {
         }
         m_Owner.reset();

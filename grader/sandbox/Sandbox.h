@@ -101,7 +101,7 @@ class SandboxSession
 {
 public:
     explicit SandboxSession(const SandboxSpec &spec);
-    ~SandboxSession(); // closes stdin and waits for the end, as result() does
+    ~SandboxSession(); // closes stdin and waits for the end, as result() does, 1 s at most
     SandboxSession(const SandboxSession &) = delete;
     SandboxSession &operator=(const SandboxSession &) = delete;
 

@@ -540,6 +540,24 @@ TEST_P(SandboxTest, ASessionSaysHowItsProgramEnded)
     EXPECT_EQ(session.output(), "bye\n");
 }
 
+TEST_P(SandboxTest, ADroppedSessionEndsItsProgramSoon)
+{
+    const std::string token = randomToken();
+    SandboxSpec spec;
+    // Answers once, then takes no notice of the end of its stdin.
+    spec.m_Argv = {"/bin/sh", "-c", "read -r line; echo ok >&3; sleep 100; echo " + token};
+    spec.m_AllowBubblewrap = GetParam();
+    const auto start = std::chrono::steady_clock::now();
+    {
+        SandboxSession session(spec);
+        std::string answer;
+        EXPECT_EQ(int(session.exchange("a\n", lengthOf("ok\n"), 10, answer)), int(SandboxSession::Exchange::Answered));
+    }
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    EXPECT_LT(seconds, 15); // its grace (1 s) and the kill, not the sleep's 100 s
+    EXPECT_EQ(processesWithToken(token), 0);
+}
+
 INSTANTIATE_TEST_SUITE_P(, SandboxTest, ::testing::Values(true, false), [](const ::testing::TestParamInfo<bool> &info) {
     return info.param ? "bubblewrap" : "rlimits";
 });
