@@ -77,6 +77,7 @@ for platform in $platforms; do
                 continue
             fi
             started=$(date +%s)
+            rm -rf "$work/gradescope" # built afresh: with g++-11, from this tree
             RAYLAB_CMAKE_ARGS="-DCMAKE_CXX_COMPILER=g++-11 -DCMAKE_C_COMPILER=gcc-11 -DRAYLAB_BUNDLED_ONLY=ON" \
                 sh tools/test_gradescope.sh "$work/gradescope" >"$work/gradescope.log" 2>&1 ||
                 { tail -40 "$work/gradescope.log"; fail "$platform: the package did not grade the solution 100"; }
