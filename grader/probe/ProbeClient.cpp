@@ -211,6 +211,21 @@ std::string ProbeClient::sandboxDescription()
 ProbeClient::~ProbeClient() = default;
 ProbeClient::ProbeClient(ProbeClient &&) noexcept = default;
 
+SandboxSession &ProbeClient::session() const
+{
+    if (!m_Session || m_Session->ended()) {
+        SandboxSpec spec;
+        spec.m_Argv = {m_ProbePath};
+        spec.m_Limits = sandboxLimits(m_Limits);
+        // The process lives as long as its calls: each call has its wall-clock limit, and
+        // the whole ends with the test's time.
+        spec.m_Limits.m_WallSeconds =
+            m_Limits.m_Deadline > 0 ? std::max(0.05, m_Limits.m_Deadline - monotonicSeconds()) : 0;
+        m_Session = std::make_unique<SandboxSession>(spec);
+    }
+    return *m_Session;
+}
+
 ProbeAnswer ProbeClient::ask(const ProbeRequest &request) const
 {
     validate(request);
@@ -230,28 +245,19 @@ ProbeAnswer ProbeClient::ask(const ProbeRequest &request) const
                                "Not run: " + asked + " (the test's time was used up by the calls before it).");
         wall = std::min(wall, left);
     }
-    if (!m_Session || m_Session->ended()) {
-        SandboxSpec spec;
-        spec.m_Argv = {m_ProbePath};
-        spec.m_Limits = sandboxLimits(m_Limits);
-        // The process lives as long as its calls: each call has its wall-clock limit, and
-        // the whole ends with the test's time.
-        spec.m_Limits.m_WallSeconds =
-            m_Limits.m_Deadline > 0 ? std::max(0.05, m_Limits.m_Deadline - monotonicSeconds()) : 0;
-        m_Session = std::make_unique<SandboxSession>(spec);
-    }
-    const size_t printedBefore = m_Session->output().size();
+    SandboxSession &probe = session();
+    const size_t printedBefore = probe.output().size();
     const double started = monotonicSeconds();
     std::string bytes;
-    const SandboxSession::Exchange how = m_Session->exchange(
+    const SandboxSession::Exchange how = probe.exchange(
         frameProbeRequest(request), [&](const std::string &begin) { return request.answerLength(begin); }, wall, bytes);
     m_LastWall = monotonicSeconds() - started;
     if (how == SandboxSession::Exchange::Answered) {
-        m_LastOutput = m_Session->output().substr(std::min(printedBefore, m_Session->output().size()));
+        m_LastOutput = probe.output().substr(std::min(printedBefore, probe.output().size()));
         logCall(request, m_LastWall, "answered");
     } else {
         // The process is over: its result says how, and the next call starts another.
-        SandboxResult result = m_Session->result();
+        SandboxResult result = probe.result();
         m_Session.reset();
         result.m_Output = result.m_Output.substr(std::min(printedBefore, result.m_Output.size()));
         m_LastOutput = result.m_Output;

@@ -97,6 +97,8 @@ public:
 private:
     // Asks the probe one request; throws ProbeFailure.
     ProbeAnswer ask(const ProbeRequest &request) const;
+    // The probe's process: the one that answered the last call, else a new one.
+    SandboxSession &session() const;
 
     std::string m_ProbePath;
     ProbeLimits m_Limits;
