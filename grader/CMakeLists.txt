@@ -131,6 +131,7 @@ if(RAYLAB_HAVE_SOLUTION)
                      -DMODE=${mode} -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/grade_test.cmake)
     # With rlimits only, a grader run as root closes the lab's tree to other users while
     # it grades; the grader run as nobody needs it open.
-    set_tests_properties(grader.grade.${test} PROPERTIES TIMEOUT 900 RESOURCE_LOCK raylab_lab_tree_mode)
+    set_tests_properties(grader.grade.${test} PROPERTIES TIMEOUT 900 RESOURCE_LOCK raylab_lab_tree_mode
+                                                         SKIP_REGULAR_EXPRESSION "; nothing checked")
   endforeach()
 endif()

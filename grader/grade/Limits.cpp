@@ -87,6 +87,7 @@ SandboxLimits sandboxLimitsFor(const JobLimit &limit, SandboxLimits base)
     const LimitProfile &p = profileOf(limit.m_Job);
     base.m_WallSeconds = limit.m_Wall;
     base.m_CpuSeconds = limit.m_Cpu;
+    base.m_MaxProcesses = processLimitFor(base.m_MaxProcesses);
     base.m_MemoryBytes = p.m_MemoryBytes;
 #if defined(__SANITIZE_ADDRESS__)
     // A sanitizer build compiles the submission with AddressSanitizer too, whose run-time

@@ -26,7 +26,7 @@ bool endsWith(const std::string &s, const std::string &suffix)
 
 // Unpacks an archive with the system's tar or unzip, inside the sandbox (rlimits at
 // least), so that a zip bomb or odd member names cannot harm the grader.
-void unpack(const std::string &archive, const std::string &dir)
+void unpack(const std::string &archive, const std::string &dir, const std::string &nameForErrors)
 {
     fs::create_directories(dir);
     const std::string abs = fs::absolute(archive).string();
@@ -41,7 +41,7 @@ void unpack(const std::string &archive, const std::string &dir)
     spec.m_Limits.m_MaxFileBytes = 64 << 20;
     const SandboxResult r = runSandboxed(spec);
     if (!r.exitedCleanly())
-        throw std::runtime_error("cannot unpack " + archive + ": " + r.describe() + "\n" + r.m_Output);
+        throw std::runtime_error("cannot unpack " + nameForErrors + ": " + r.describe() + "\n" + r.m_Output);
 }
 
 // Every regular file named like an assignment file under root, shallowest first.
@@ -107,8 +107,13 @@ Submission collectSubmission(const std::string &path, const std::string &workDir
     fs::path root = path;
     const std::string name = submissionName(path);
     if (fs::is_regular_file(path)) {
+        // A copy in the work folder, which the sandbox's user can reach wherever the
+        // archive lies (in a folder closed to other users, say).
+        fs::create_directories(workDir);
+        const fs::path copy = fs::path(workDir) / fs::path(path).filename();
+        fs::copy_file(path, copy, fs::copy_options::overwrite_existing);
         root = fs::path(workDir) / "unpacked";
-        unpack(path, root.string());
+        unpack(copy.string(), root.string(), path);
     } else if (!fs::is_directory(path)) {
         throw std::runtime_error("submission not found: " + path);
     }

@@ -53,6 +53,7 @@ SandboxLimits sandboxLimits(const ProbeLimits &limits)
     sandbox.m_WallSeconds = limits.m_WallSeconds;
     sandbox.m_MemoryBytes = limits.m_MemoryBytes;
     sandbox.m_MaxOutputBytes = limits.m_MaxOutputBytes;
+    sandbox.m_MaxProcesses = processLimitFor(sandbox.m_MaxProcesses);
 #if defined(__SANITIZE_ADDRESS__)
     // AddressSanitizer reserves terabytes of address space at start-up, which
     // RLIMIT_AS refuses; the probes of a sanitizer build run without a memory limit.

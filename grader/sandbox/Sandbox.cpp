@@ -1025,6 +1025,12 @@ std::string SandboxResult::describe() const
 
 bool sandboxChangesUser() { return runningAsRoot(); }
 
+int processLimitFor(int own)
+{
+    constexpr int kSharedUserRoom = 256;
+    return runningAsRoot() ? own : own + kSharedUserRoom;
+}
+
 unsigned sandboxGroup()
 {
     static const gid_t group = [] {

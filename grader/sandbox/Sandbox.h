@@ -146,6 +146,12 @@ std::string sandboxDescription(const SandboxLimits &limits = SandboxLimits());
 // The same without the limits (a grader describes its limits job by job).
 std::string isolationDescription();
 
+// SandboxLimits::m_MaxProcesses for a run that needs `own` processes and threads: that,
+// and where the runs share the grader's user id (it is not root), room for what else that
+// user starts meanwhile (a parallel build, a browser), which counts against the same
+// limit.
+int processLimitFor(int own);
+
 // Whether the programs run here get a throwaway user id (the grader is root).
 bool sandboxChangesUser();
 

@@ -56,6 +56,13 @@ if(CASE STREQUAL "refused_without_isolation")
     message(STATUS "refused_without_isolation: not root, so nobody to run the grader as; nothing checked")
     return()
   endif()
+  execute_process(COMMAND setpriv --reuid=nobody --regid=nogroup --clear-groups test -x ${GRADE}
+                  RESULT_VARIABLE reachable)
+  if(NOT reachable EQUAL 0)
+    message(STATUS "refused_without_isolation: the user nobody cannot run ${GRADE} (a folder above it is "
+                   "closed to other users); nothing checked")
+    return()
+  endif()
   file(MAKE_DIRECTORY ${WORK}/nobody)
   file(CHMOD ${WORK}/nobody DIRECTORY_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_WRITE
              GROUP_EXECUTE WORLD_READ WORLD_WRITE WORLD_EXECUTE)
