@@ -210,7 +210,6 @@ std::string ProbeClient::sandboxDescription()
 }
 
 ProbeClient::~ProbeClient() = default;
-ProbeClient::ProbeClient(ProbeClient &&) noexcept = default;
 
 SandboxSession &ProbeClient::session() const
 {
@@ -247,20 +246,24 @@ ProbeAnswer ProbeClient::ask(const ProbeRequest &request) const
         wall = std::min(wall, left);
     }
     SandboxSession &probe = session();
+    // What the program printed during this call: its output from here on.
     const size_t printedBefore = probe.output().size();
+    const auto printedSince = [&](const std::string &output) {
+        return output.substr(std::min(printedBefore, output.size()));
+    };
     const double started = monotonicSeconds();
     std::string bytes;
     const SandboxSession::Exchange how = probe.exchange(
         frameProbeRequest(request), [&](const std::string &begin) { return request.answerLength(begin); }, wall, bytes);
     m_LastWall = monotonicSeconds() - started;
     if (how == SandboxSession::Exchange::Answered) {
-        m_LastOutput = probe.output().substr(std::min(printedBefore, probe.output().size()));
+        m_LastOutput = printedSince(probe.output());
         logCall(request, m_LastWall, "answered");
     } else {
         // The process is over: its result says how, and the next call starts another.
         SandboxResult result = probe.result();
         m_Session.reset();
-        result.m_Output = result.m_Output.substr(std::min(printedBefore, result.m_Output.size()));
+        result.m_Output = printedSince(result.m_Output);
         m_LastOutput = result.m_Output;
         if (how == SandboxSession::Exchange::TimedOut || result.m_Status == SandboxResult::Status::TimedOut) {
             // This call's limit (or the test's time, whichever came first).

@@ -65,7 +65,6 @@ public:
     // seconds, and how it ended (the grader reads it to time the reference).
     explicit ProbeClient(std::string probePath = "");
     ~ProbeClient(); // ends the probe's process
-    ProbeClient(ProbeClient &&) noexcept;
 
     // TriangleMesh{triangles}.hit(q.m_Ray, q.m_Tmin, q.m_Tmax, record) for each query.
     std::vector<HitAnswer> meshHit(const std::vector<TriangleSpec> &triangles,

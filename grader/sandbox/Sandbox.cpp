@@ -873,12 +873,9 @@ public:
         m_Run.m_StdinLast = true;
         feedStdin(m_Run);
         const Clock::time_point start = Clock::now();
-        bool stopped = false;
         superviseRun(m_Run, m_Spec.m_Limits, [&] {
-            if (graceSeconds > 0 && !stopped && secondsSince(start) > graceSeconds) {
-                stopped = true;
-                requestStop(m_Run);
-            }
+            if (graceSeconds > 0 && secondsSince(start) > graceSeconds)
+                requestStop(m_Run); // once: it does nothing while the run is stopping
             return false;
         });
         while (waitpid(m_Run.m_Keeper, nullptr, 0) < 0 && errno == EINTR) {
