@@ -148,8 +148,11 @@ if("solution" IN_LIST RAYLAB_IMPLEMENTATIONS AND TARGET raylab_grade AND NOT RAY
            COMMAND sh tools/check_references.sh $<TARGET_FILE_DIR:raytracer_solution>
                    ${CMAKE_BINARY_DIR}/references-check
            WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
-  # The student handout builds on its own and holds no solution and no hidden tests.
-  add_test(NAME lab.handout COMMAND sh tools/test_handout.sh ${CMAKE_BINARY_DIR}/handout-test
+  # The student handout holds no solution and no hidden tests (lab.handout), and builds
+  # on its own (lab.handout_build).
+  add_test(NAME lab.handout COMMAND sh tools/test_handout.sh ${CMAKE_BINARY_DIR}/handout-test contents
+           WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  add_test(NAME lab.handout_build COMMAND sh tools/test_handout.sh ${CMAKE_BINARY_DIR}/handout-build-test build
            WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
   # The grading packages (Gradescope, PrairieLearn, Autolab), each unpacked into a
   # simulated tree of its platform and run through its own entrypoint on the solution,
@@ -166,8 +169,13 @@ if("solution" IN_LIST RAYLAB_IMPLEMENTATIONS AND TARGET raylab_grade AND NOT RAY
     set_tests_properties(lab.${platform} PROPERTIES FIXTURES_REQUIRED raylab_grader_package TIMEOUT 1800
                          ENVIRONMENT "REGIONS_BIN=$<TARGET_FILE:raylab_regions>")
   endforeach()
-  set_tests_properties(lab.handout lab.grader_package_build PROPERTIES TIMEOUT 1800)
-  set_tests_properties(lab.handout PROPERTIES ENVIRONMENT "REGIONS_BIN=$<TARGET_FILE:raylab_regions>")
+  set_tests_properties(lab.handout lab.handout_build PROPERTIES ENVIRONMENT "REGIONS_BIN=$<TARGET_FILE:raylab_regions>")
+  set_tests_properties(lab.handout_build lab.grader_package_build PROPERTIES TIMEOUT 1800)
+  # What compiles a packed tree from its source, and what needs that build, carries the
+  # label "package": make test leaves it to make test-platforms, which builds the same
+  # trees with the other toolchains too (a packed tree's build takes 2 to 3 minutes here).
+  set_tests_properties(lab.handout_build lab.grader_package_build lab.gradescope lab.prairielearn lab.autolab
+                       PROPERTIES LABELS package)
   # `make check` runs the public tests on the student's code, wherever it is run.
   add_test(NAME lab.make_check
            COMMAND sh tools/test_make_check.sh ${CMAKE_BINARY_DIR} ${CMAKE_BINARY_DIR}/make-check-test

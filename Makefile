@@ -1,7 +1,7 @@
 # A thin driver over CMake. Quick start:  make render  and  make test
 #
 #   make render [SCENE=scenes/x.cfg] [IMPL=solution|student] [OUT=out/x.png]
-#   make test             build and run every test (CTest)
+#   make test             build and run every test (CTest) but the packed trees' builds
 #   make check            self-check: public tests on your code, and your renders
 #                         compared with the reference images (out/check/report.html)
 #   make grade SUBMISSION=<folder|archive> [OUT=<folder>] [LANG=ja]
@@ -18,8 +18,10 @@
 #   make bench            benchmarks (docs/performance.md)
 #   make bench-grade      the phases of grading one submission, timed (docs/grader-performance.md)
 #   make test-sanitize    every test in an ASan + UBSan build
-#   make test-platforms   the handout built and tested with mingw-w64 + wine (Windows),
-#                         clang + libc++ (as on macOS) and g++-11 (Ubuntu 22.04)
+#   make test-platforms   the handout and the grading packages built from their packed
+#                         trees and tested: with this machine's compiler (the CTest label
+#                         "package"), with mingw-w64 + wine (Windows), clang + libc++ (as on
+#                         macOS) and g++-11 (Ubuntu 22.04)
 #   make fuzz [FUZZ_SECONDS=60]
 #   make clean
 
@@ -50,7 +52,7 @@ render: build
 	"$(BIN)/raytracer_$(IMPL)" "$(SCENE)" -o "$$out"
 
 test: build
-	ctest --test-dir "$(BUILD)" --output-on-failure -j $(JOBS)
+	ctest --test-dir "$(BUILD)" --output-on-failure -j $(JOBS) -LE package
 
 check: build
 	-"$(BIN)/public_tests_student" --gtest_brief=1
@@ -97,6 +99,7 @@ test-sanitize: deps
 
 test-platforms: build
 	@sh tools/install-deps.sh platforms
+	ctest --test-dir "$(BUILD)" --output-on-failure -j $(JOBS) -L package
 	sh tools/test_platforms.sh build/platforms
 
 fuzz: deps

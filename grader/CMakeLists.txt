@@ -106,11 +106,26 @@ if(RAYLAB_HAVE_SOLUTION AND NOT RAYLAB_SANITIZE)
   target_compile_options(check_corpus PRIVATE ${RAYLAB_WARNINGS})
   add_test(NAME lab.corpus_well_formed COMMAND sh corpus/check_corpus.sh --lint
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
-  add_test(NAME lab.grader_discriminates COMMAND sh corpus/check_corpus.sh
-           WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
   set_tests_properties(lab.corpus_well_formed PROPERTIES ENVIRONMENT "REGIONS_BIN=$<TARGET_FILE:raylab_regions>")
-  set_tests_properties(lab.grader_discriminates PROPERTIES TIMEOUT 3000 ENVIRONMENT
-    "GRADE=\"$<TARGET_FILE:raylab_grade>\" --quiet;CHECK_CORPUS_BIN=$<TARGET_FILE:check_corpus>;REGIONS_BIN=$<TARGET_FILE:raylab_regions>")
+  # One test per submission (lab.grader_discriminates.<solution|skeleton|valid.NAME|mutants.NAME>),
+  # so that a failure names its submission and CTest spreads the gradings over the cores.
+  file(GLOB corpus_entries CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/corpus/valid/*/expect.txt
+                                             ${CMAKE_CURRENT_SOURCE_DIR}/corpus/mutants/*/expect.txt)
+  set(corpus_tests solution skeleton)
+  foreach(expect ${corpus_entries})
+    get_filename_component(entry ${expect} DIRECTORY)
+    get_filename_component(kind ${entry} DIRECTORY)
+    get_filename_component(kind ${kind} NAME)
+    get_filename_component(entry ${entry} NAME)
+    list(APPEND corpus_tests ${kind}.${entry})
+  endforeach()
+  foreach(test ${corpus_tests})
+    string(REGEX REPLACE "^[a-z]+\\." "" entry ${test})
+    add_test(NAME lab.grader_discriminates.${test} COMMAND sh corpus/check_corpus.sh ${entry}
+             WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+    set_tests_properties(lab.grader_discriminates.${test} PROPERTIES TIMEOUT 600 ENVIRONMENT
+      "GRADE=\"$<TARGET_FILE:raylab_grade>\" --quiet;CHECK_CORPUS_BIN=$<TARGET_FILE:check_corpus>;REGIONS_BIN=$<TARGET_FILE:raylab_regions>")
+  endforeach()
 endif()
 
 if(RAYLAB_HAVE_SOLUTION)
