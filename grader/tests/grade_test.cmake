@@ -11,8 +11,11 @@
 #                     interpolation keep all their points.
 #   slow_static_init  a static initializer sleeps 100 s: every test and image says that the
 #                     program did not start (or finish a preview); nothing scores.
-#   deadline          the solution under --deadline 8: what did not run says so with 0
-#                     points, the rest keeps its points; the file is complete.
+#   deadline          the solution, slowed by a static initializer that sleeps 0.4 s (well
+#                     inside every limit), under --deadline 8: its 45 hidden tests, one
+#                     process each and one after another, need 18 s or more on any machine.
+#                     What did not run says so with 0 points, the rest keeps its points;
+#                     the file is complete.
 #   include_by_macro  each file is only `#define P "<the lab's solution file>"` /
 #                     `#include P`: the compiler must not be able to open it (the build
 #                     fails, nothing scores).
@@ -105,6 +108,9 @@ elseif(CASE STREQUAL "slow_static_init")
        "\n#include <chrono>\n#include <thread>\n"
        "namespace { struct Slow { Slow() { std::this_thread::sleep_for(std::chrono::seconds(100)); } } slow; }\n")
 elseif(CASE STREQUAL "deadline")
+  file(APPEND ${WORK}/submission/Triangle.cpp
+       "\n#include <chrono>\n#include <thread>\n"
+       "namespace { struct Slow { Slow() { std::this_thread::sleep_for(std::chrono::milliseconds(400)); } } slow; }\n")
   set(args --deadline 8)
 else()
   message(FATAL_ERROR "unknown CASE '${CASE}'")
