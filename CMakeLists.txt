@@ -112,6 +112,9 @@ if("solution" IN_LIST RAYLAB_IMPLEMENTATIONS)
            COMMAND ${CMAKE_COMMAND} -DTEST_BINARY=$<TARGET_FILE:public_tests_student>
                    -DWORK_DIR=${CMAKE_BINARY_DIR}/skeleton-check
                    -P ${CMAKE_SOURCE_DIR}/tools/check_skeleton.cmake)
+  # COST (here and below): the test's seconds on a 2-core machine, for CTest to start the
+  # long tests first where it has no record of their times yet (a clean clone).
+  set_tests_properties(skeleton.fails_exactly_the_assignment_tests PROPERTIES COST 15)
   # No operating-system header outside core/Platform.cpp; no CMake newer than stated.
   add_test(NAME lab.portable COMMAND sh tools/check_portable.sh WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
   # The assignment regions: their parser and command, and the skeleton's drift from the solution.
@@ -148,6 +151,7 @@ if("solution" IN_LIST RAYLAB_IMPLEMENTATIONS AND TARGET raylab_grade AND NOT RAY
            COMMAND sh tools/check_references.sh $<TARGET_FILE_DIR:raytracer_solution>
                    ${CMAKE_BINARY_DIR}/references-check
            WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  set_tests_properties(lab.references_up_to_date PROPERTIES COST 16)
   # The student handout holds no solution and no hidden tests (lab.handout), and builds
   # on its own (lab.handout_build).
   add_test(NAME lab.handout COMMAND sh tools/test_handout.sh ${CMAKE_BINARY_DIR}/handout-test contents
@@ -180,4 +184,5 @@ if("solution" IN_LIST RAYLAB_IMPLEMENTATIONS AND TARGET raylab_grade AND NOT RAY
   add_test(NAME lab.make_check
            COMMAND sh tools/test_make_check.sh ${CMAKE_BINARY_DIR} ${CMAKE_BINARY_DIR}/make-check-test
            WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  set_tests_properties(lab.make_check PROPERTIES COST 22)
 endif()

@@ -123,7 +123,9 @@ if(RAYLAB_HAVE_SOLUTION AND NOT RAYLAB_SANITIZE)
     string(REGEX REPLACE "^[a-z]+\\." "" entry ${test})
     add_test(NAME lab.grader_discriminates.${test} COMMAND sh corpus/check_corpus.sh ${entry}
              WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
-    set_tests_properties(lab.grader_discriminates.${test} PROPERTIES TIMEOUT 600 ENVIRONMENT
+    # COST: in a clean clone, where CTest has no record of times yet, the gradings start
+    # before the many short tests, which then fill the cores at the end.
+    set_tests_properties(lab.grader_discriminates.${test} PROPERTIES TIMEOUT 600 COST 7 ENVIRONMENT
       "GRADE=\"$<TARGET_FILE:raylab_grade>\" --quiet;CHECK_CORPUS_BIN=$<TARGET_FILE:check_corpus>;REGIONS_BIN=$<TARGET_FILE:raylab_regions>")
   endforeach()
 endif()
@@ -148,5 +150,12 @@ if(RAYLAB_HAVE_SOLUTION)
     # it grades; the grader run as nobody needs it open.
     set_tests_properties(grader.grade.${test} PROPERTIES TIMEOUT 900 RESOURCE_LOCK raylab_lab_tree_mode
                                                          SKIP_REGULAR_EXPRESSION "; nothing checked")
+  endforeach()
+  # The longest first (seconds on a 2-core machine; CTest's order where it has no record yet).
+  foreach(test endless_hit:40 slow_static_init:17 refused_without_isolation:7 deadline:6)
+    string(REPLACE ":" ";" test ${test})
+    list(GET test 0 name)
+    list(GET test 1 seconds)
+    set_tests_properties(grader.grade.${name} PROPERTIES COST ${seconds})
   endforeach()
 endif()

@@ -30,6 +30,6 @@ if(RAYLAB_HAVE_SOLUTION AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/report_in_browser
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/report_in_browser.cmake)
   set_tests_properties(grader.report_in_browser grader.report_in_browser_rejects_a_bad_layout
                        PROPERTIES SKIP_REGULAR_EXPRESSION "SKIP: Chromium is not installed")
-  set_tests_properties(grader.report_in_browser PROPERTIES TIMEOUT 900
+  set_tests_properties(grader.report_in_browser PROPERTIES TIMEOUT 900 COST 19
                        ENVIRONMENT "REGIONS_BIN=$<TARGET_FILE:raylab_regions>")
 endif()
