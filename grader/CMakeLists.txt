@@ -77,16 +77,18 @@ target_compile_definitions(grader_self_tests PRIVATE
 add_dependencies(grader_self_tests probe_solution probe_student ${RAYLAB_EVIL_TARGETS})
 
 # The sandbox tests time limits and count processes: one at a time. As root each
-# sandboxed run has a user id of its own, and they run beside the other tests; as
-# another user RLIMIT_NPROC counts that user's every process, and they run alone.
+# sandboxed run has a user id of its own, and they run beside the other tests, under the
+# lock of the lab tree's modes (grader.grade.*: a grading with rlimits only closes the
+# tree to other users while it runs); as another user RLIMIT_NPROC counts that user's
+# every process, and they run alone.
 execute_process(COMMAND id -u OUTPUT_VARIABLE configuring_uid OUTPUT_STRIP_TRAILING_WHITESPACE)
 if(configuring_uid STREQUAL "0")
-  set(RAYLAB_SANDBOX_TESTS_ALONE RESOURCE_LOCK raylab_sandbox_self_tests)
+  set(RAYLAB_SANDBOX_TESTS_ALONE RESOURCE_LOCK raylab_lab_tree_mode)
 else()
   set(RAYLAB_SANDBOX_TESTS_ALONE RUN_SERIAL TRUE)
 endif()
 gtest_discover_tests(grader_self_tests TEST_PREFIX "grader." DISCOVERY_TIMEOUT 60
-                     PROPERTIES ${RAYLAB_SANDBOX_TESTS_ALONE})
+                     PROPERTIES ${RAYLAB_SANDBOX_TESTS_ALONE} COST 1)
 
 # The same self-tests, and the hidden tests, once more from copies of the probes and the
 # misbehaving programs in a folder closed to other users (tests/private_folder_test.cmake).
