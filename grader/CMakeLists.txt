@@ -80,15 +80,16 @@ add_dependencies(grader_self_tests probe_solution probe_student ${RAYLAB_EVIL_TA
 # sandboxed run has a user id of its own, and they run beside the other tests, under the
 # lock of the lab tree's modes (grader.grade.*: a grading with rlimits only closes the
 # tree to other users while it runs); as another user RLIMIT_NPROC counts that user's
-# every process, and they run alone.
+# every process, and they run alone (after the others: a COST would make CTest wait for
+# every running test before each of them).
 execute_process(COMMAND id -u OUTPUT_VARIABLE configuring_uid OUTPUT_STRIP_TRAILING_WHITESPACE)
 if(configuring_uid STREQUAL "0")
-  set(RAYLAB_SANDBOX_TESTS_ALONE RESOURCE_LOCK raylab_lab_tree_mode)
+  set(RAYLAB_SANDBOX_TESTS_ALONE RESOURCE_LOCK raylab_lab_tree_mode COST 1)
 else()
   set(RAYLAB_SANDBOX_TESTS_ALONE RUN_SERIAL TRUE)
 endif()
 gtest_discover_tests(grader_self_tests TEST_PREFIX "grader." DISCOVERY_TIMEOUT 60
-                     PROPERTIES ${RAYLAB_SANDBOX_TESTS_ALONE} COST 1)
+                     PROPERTIES ${RAYLAB_SANDBOX_TESTS_ALONE})
 
 # The same self-tests, and the hidden tests, once more from copies of the probes and the
 # misbehaving programs in a folder closed to other users (tests/private_folder_test.cmake).
@@ -97,8 +98,8 @@ add_test(NAME grader.self_tests_from_a_private_folder
                  -DPROBE_SOLUTION=$<TARGET_FILE:probe_solution> -DPROBE_STUDENT=$<TARGET_FILE:probe_student>
                  -DEVIL_DIR=${RAYLAB_EVIL_DIR} -DWORK=${CMAKE_BINARY_DIR}/grader-private-folder-test
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/private_folder_test.cmake)
-set_tests_properties(grader.self_tests_from_a_private_folder PROPERTIES TIMEOUT 600 COST 23
-                                                                     ${RAYLAB_SANDBOX_TESTS_ALONE})
+set_tests_properties(grader.self_tests_from_a_private_folder PROPERTIES TIMEOUT 600 ${RAYLAB_SANDBOX_TESTS_ALONE}
+                                                                     COST 23)
 endif()
 
 # Image comparison and the HTML report; the hidden tests; the grading program.
