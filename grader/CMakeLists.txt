@@ -84,12 +84,12 @@ add_dependencies(grader_self_tests probe_solution probe_student ${RAYLAB_EVIL_TA
 # every running test before each of them).
 execute_process(COMMAND id -u OUTPUT_VARIABLE configuring_uid OUTPUT_STRIP_TRAILING_WHITESPACE)
 if(configuring_uid STREQUAL "0")
-  set(RAYLAB_SANDBOX_TESTS_ALONE RESOURCE_LOCK raylab_lab_tree_mode COST 1)
+  set(RAYLAB_SANDBOX_TEST_SCHEDULE RESOURCE_LOCK raylab_lab_tree_mode COST 1)
 else()
-  set(RAYLAB_SANDBOX_TESTS_ALONE RUN_SERIAL TRUE)
+  set(RAYLAB_SANDBOX_TEST_SCHEDULE RUN_SERIAL TRUE)
 endif()
 gtest_discover_tests(grader_self_tests TEST_PREFIX "grader." DISCOVERY_TIMEOUT 60
-                     PROPERTIES ${RAYLAB_SANDBOX_TESTS_ALONE})
+                     PROPERTIES ${RAYLAB_SANDBOX_TEST_SCHEDULE})
 
 # The same self-tests, and the hidden tests, once more from copies of the probes and the
 # misbehaving programs in a folder closed to other users (tests/private_folder_test.cmake).
@@ -98,7 +98,7 @@ add_test(NAME grader.self_tests_from_a_private_folder
                  -DPROBE_SOLUTION=$<TARGET_FILE:probe_solution> -DPROBE_STUDENT=$<TARGET_FILE:probe_student>
                  -DEVIL_DIR=${RAYLAB_EVIL_DIR} -DWORK=${CMAKE_BINARY_DIR}/grader-private-folder-test
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/private_folder_test.cmake)
-set_tests_properties(grader.self_tests_from_a_private_folder PROPERTIES TIMEOUT 600 ${RAYLAB_SANDBOX_TESTS_ALONE}
+set_tests_properties(grader.self_tests_from_a_private_folder PROPERTIES TIMEOUT 600 ${RAYLAB_SANDBOX_TEST_SCHEDULE}
                                                                      COST 23)
 endif()
 
@@ -120,24 +120,23 @@ if(RAYLAB_HAVE_SOLUTION AND NOT RAYLAB_SANITIZE)
   set_tests_properties(lab.corpus_well_formed PROPERTIES ENVIRONMENT "REGIONS_BIN=$<TARGET_FILE:raylab_regions>")
   # One test per submission (lab.grader_discriminates.<solution|skeleton|valid.NAME|mutants.NAME>),
   # so that a failure names its submission and CTest spreads the gradings over the cores.
-  file(GLOB corpus_entries CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/corpus/valid/*/expect.txt
-                                             ${CMAKE_CURRENT_SOURCE_DIR}/corpus/mutants/*/expect.txt)
-  set(corpus_tests solution skeleton)
-  foreach(expect ${corpus_entries})
-    get_filename_component(entry ${expect} DIRECTORY)
-    get_filename_component(kind ${entry} DIRECTORY)
-    get_filename_component(kind ${kind} NAME)
-    get_filename_component(entry ${entry} NAME)
-    list(APPEND corpus_tests ${kind}.${entry})
-  endforeach()
-  foreach(test ${corpus_tests})
-    string(REGEX REPLACE "^[a-z]+\\." "" entry ${test})
-    add_test(NAME lab.grader_discriminates.${test} COMMAND sh corpus/check_corpus.sh ${entry}
+  # COST: in a clean clone, where CTest has no record of times yet, the gradings start
+  # before the many short tests, which then fill the cores at the end.
+  function(raylab_corpus_test test submission)
+    add_test(NAME lab.grader_discriminates.${test} COMMAND sh corpus/check_corpus.sh ${submission}
              WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
-    # COST: in a clean clone, where CTest has no record of times yet, the gradings start
-    # before the many short tests, which then fill the cores at the end.
     set_tests_properties(lab.grader_discriminates.${test} PROPERTIES TIMEOUT 600 COST 7 ENVIRONMENT
       "GRADE=\"$<TARGET_FILE:raylab_grade>\" --quiet;CHECK_CORPUS_BIN=$<TARGET_FILE:check_corpus>;REGIONS_BIN=$<TARGET_FILE:raylab_regions>")
+  endfunction()
+  raylab_corpus_test(solution solution)
+  raylab_corpus_test(skeleton skeleton)
+  foreach(kind valid mutants)
+    file(GLOB expects CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${kind}/*/expect.txt)
+    foreach(expect ${expects})
+      get_filename_component(entry ${expect} DIRECTORY)
+      get_filename_component(entry ${entry} NAME)
+      raylab_corpus_test(${kind}.${entry} ${entry})
+    endforeach()
   endforeach()
 endif()
 
@@ -163,10 +162,8 @@ if(RAYLAB_HAVE_SOLUTION)
                                                          SKIP_REGULAR_EXPRESSION "; nothing checked")
   endforeach()
   # The longest first (seconds on a 2-core machine; CTest's order where it has no record yet).
-  foreach(test endless_hit:40 slow_static_init:17 refused_without_isolation:7 deadline:6)
-    string(REPLACE ":" ";" test ${test})
-    list(GET test 0 name)
-    list(GET test 1 seconds)
-    set_tests_properties(grader.grade.${name} PROPERTIES COST ${seconds})
-  endforeach()
+  set_tests_properties(grader.grade.endless_hit PROPERTIES COST 40)
+  set_tests_properties(grader.grade.slow_static_init PROPERTIES COST 17)
+  set_tests_properties(grader.grade.refused_without_isolation PROPERTIES COST 7)
+  set_tests_properties(grader.grade.deadline PROPERTIES COST 6)
 endif()

@@ -52,6 +52,14 @@ function(insert_into file region code)
   file(WRITE ${WORK}/submission/${file} "${text}")
 endfunction()
 
+# Appends to submission/Triangle.cpp a static initializer that sleeps for `duration` (a
+# std::chrono value: "seconds(100)"), so that the probe and the raytracer start that late.
+function(sleep_before_main duration)
+  file(APPEND ${WORK}/submission/Triangle.cpp
+       "\n#include <chrono>\n#include <thread>\n"
+       "namespace { struct Slow { Slow() { std::this_thread::sleep_for(std::chrono::${duration}); } } slow; }\n")
+endfunction()
+
 set(args "")
 if(CASE STREQUAL "refused_without_isolation")
   execute_process(COMMAND id -u OUTPUT_VARIABLE uid OUTPUT_STRIP_TRAILING_WHITESPACE)
@@ -104,13 +112,9 @@ elseif(CASE STREQUAL "peeks_at_grader_data")
 elseif(CASE STREQUAL "endless_hit")
   insert_into(TriangleMesh.cpp "TriangleMesh::hit" "for (;;) {}")
 elseif(CASE STREQUAL "slow_static_init")
-  file(APPEND ${WORK}/submission/Triangle.cpp
-       "\n#include <chrono>\n#include <thread>\n"
-       "namespace { struct Slow { Slow() { std::this_thread::sleep_for(std::chrono::seconds(100)); } } slow; }\n")
+  sleep_before_main("seconds(100)")
 elseif(CASE STREQUAL "deadline")
-  file(APPEND ${WORK}/submission/Triangle.cpp
-       "\n#include <chrono>\n#include <thread>\n"
-       "namespace { struct Slow { Slow() { std::this_thread::sleep_for(std::chrono::milliseconds(400)); } } slow; }\n")
+  sleep_before_main("milliseconds(400)")
   set(args --deadline 8)
 else()
   message(FATAL_ERROR "unknown CASE '${CASE}'")
