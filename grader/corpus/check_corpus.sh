@@ -151,7 +151,6 @@ if [ "${1:-}" = "--lint" ]; then
 fi
 
 # ------------------------------------------------------------------ grading
-WORK=$(mktemp -d "${TMPDIR:-/tmp}/check_corpus.XXXXXX") || exit 2
 CHECK=${CHECK_CORPUS_BIN:-}
 if [ -z "$CHECK" ]; then
     CHECK=$WORK/check_corpus
