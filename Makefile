@@ -32,6 +32,8 @@ JOBS  ?= $(shell nproc 2>/dev/null || echo 2)
 BUILD := build/release
 BIN   := $(BUILD)/bin
 FUZZ_SECONDS ?= 60
+# Every test target runs CTest the same way; only the build folder and the labels differ.
+CTEST  = ctest --output-on-failure -j $(JOBS) --test-dir
 
 .PHONY: all deps build render test check grade grade-class references handout gradescope prairielearn autolab \
         bench bench-grade test-sanitize test-platforms fuzz clean
@@ -52,7 +54,7 @@ render: build
 	"$(BIN)/raytracer_$(IMPL)" "$(SCENE)" -o "$$out"
 
 test: build
-	ctest --test-dir "$(BUILD)" --output-on-failure -j $(JOBS) -LE package
+	$(CTEST) "$(BUILD)" -LE package
 
 check: build
 	-"$(BIN)/public_tests_student" --gtest_brief=1
@@ -95,11 +97,11 @@ bench-grade: build
 test-sanitize: deps
 	cmake --preset sanitize >/dev/null
 	cmake --build build/sanitize -j $(JOBS)
-	ctest --test-dir build/sanitize --output-on-failure -j $(JOBS)
+	$(CTEST) build/sanitize
 
 test-platforms: build
 	@sh tools/install-deps.sh platforms
-	ctest --test-dir "$(BUILD)" --output-on-failure -j $(JOBS) -L package
+	$(CTEST) "$(BUILD)" -L package
 	sh tools/test_platforms.sh build/platforms
 
 fuzz: deps

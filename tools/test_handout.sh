@@ -18,7 +18,7 @@ h="$work/unpacked/raylab-handout"
 
 fail() { echo "handout: $*" >&2; exit 1; }
 
-if [ "$part" != build ]; then
+check_contents() {
     # Exactly the files the [handout] section of tools/package-files.txt names (and the
     # third-party copies): every file of the handout comes from the list, every listed file
     # is in it.
@@ -61,13 +61,22 @@ if [ "$part" != build ]; then
     sh tools/check_portable.sh "$h"
     [ -f "$h/third_party/README.md" ] || fail "carries no third_party/"
     echo "handout: holds only its listed files and no solution, and is portable"
-    [ "$part" = contents ] && exit 0
-fi
+}
 
-# It builds on its own and its public tests run.
-cmake -S "$h" -B "$h/build" -DCMAKE_BUILD_TYPE=Release >/dev/null
-cmake --build "$h/build" -j 2 --target public_tests_student raytracer_student raylab_check
-cmake -DTEST_BINARY="$h/build/bin/public_tests_student" -DWORK_DIR="$work/skeleton-check" \
-      -P tools/check_skeleton.cmake
-"$h/build/bin/raytracer_student" "$h/scenes/mesh_test.cfg" -o "$work/skeleton.png" -q
-echo "handout: builds on its own and runs its public tests"
+check_build() {
+    # It builds on its own and its public tests run.
+    cmake -S "$h" -B "$h/build" -DCMAKE_BUILD_TYPE=Release >/dev/null
+    cmake --build "$h/build" -j 2 --target public_tests_student raytracer_student raylab_check
+    cmake -DTEST_BINARY="$h/build/bin/public_tests_student" -DWORK_DIR="$work/skeleton-check" \
+          -P tools/check_skeleton.cmake
+    "$h/build/bin/raytracer_student" "$h/scenes/mesh_test.cfg" -o "$work/skeleton.png" -q
+    echo "handout: builds on its own and runs its public tests"
+}
+
+case $part in
+contents) check_contents ;;
+build) check_build ;;
+all)
+    check_contents
+    check_build ;;
+esac
