@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "Language.h"
+#include "core/Language.h"
 #include "Limits.h"
 #include "results/ResultWriters.h"
 

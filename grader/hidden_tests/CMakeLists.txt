@@ -14,7 +14,7 @@ set(dir ${CMAKE_CURRENT_LIST_DIR})
 # Judging (Support.cpp: answers -> diagnoses) and wording (Messages.cpp: diagnoses -> text).
 add_library(raylab_hidden_support STATIC ${dir}/Support.cpp ${dir}/Messages.cpp)
 target_include_directories(raylab_hidden_support PUBLIC ${dir})
-target_link_libraries(raylab_hidden_support PUBLIC raylab_probe_client raylab_language raylab_framework GTest::gtest)
+target_link_libraries(raylab_hidden_support PUBLIC raylab_probe_client raylab_framework GTest::gtest)
 target_compile_options(raylab_hidden_support PRIVATE ${RAYLAB_WARNINGS})
 
 add_executable(hidden_tests

@@ -7,7 +7,7 @@
 #include <sstream>
 #include <string>
 
-#include "Language.h"
+#include "core/Language.h"
 #include "probe/ProbeClient.h"
 
 namespace feedback {

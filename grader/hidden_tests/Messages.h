@@ -5,7 +5,7 @@
 #include <string>
 
 #include "Diagnosis.h"
-#include "Language.h"
+#include "core/Language.h"
 
 namespace hidden {
 

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "Language.h"
+#include "core/Language.h"
 
 // One picture that goes with a test: a path relative to the results' folder.
 struct ResultImage

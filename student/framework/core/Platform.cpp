@@ -151,6 +151,8 @@ std::optional<std::string> environmentVariable(const std::string &name)
     return narrow(value);
 }
 
+bool userInterfaceIsJapanese() { return PRIMARYLANGID(GetUserDefaultUILanguage()) == LANG_JAPANESE; }
+
 bool setEnvironment(const std::string &name, const std::string *value)
 {
     // An empty value removes the variable (so an empty one cannot be set on Windows).
@@ -213,6 +215,9 @@ std::optional<std::string> environmentVariable(const std::string &name)
         return std::nullopt;
     return std::string(value);
 }
+
+// Elsewhere the locale's variables say it (core/Language.cpp reads them).
+bool userInterfaceIsJapanese() { return false; }
 
 bool setEnvironment(const std::string &name, const std::string *value)
 {

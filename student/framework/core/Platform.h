@@ -37,6 +37,10 @@ void useUtf8Console();
 // The value of an environment variable as UTF-8, or nothing when it is not set.
 std::optional<std::string> environmentVariable(const std::string &name);
 
+// Whether the user's display language is Japanese, where the system says so apart from the
+// locale's environment variables (Windows); false elsewhere.
+bool userInterfaceIsJapanese();
+
 // Sets an environment variable of this process (value != nullptr) or removes it
 // (value == nullptr). Returns false when that failed.
 bool setEnvironment(const std::string &name, const std::string *value);

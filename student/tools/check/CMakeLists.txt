@@ -3,20 +3,12 @@
 # writes an HTML report. The image comparison and the report (raylab_imgdiff) live here,
 # in the handout; the grader builds on them (grader/imgdiff, grader/grade).
 
-# The language of all that the grader and the self-check write (Language.h). The hidden
-# tests and the grading program use it too.
-add_library(raylab_language STATIC Language.cpp)
-target_include_directories(raylab_language PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_features(raylab_language PUBLIC cxx_std_17)
-target_compile_options(raylab_language PRIVATE ${RAYLAB_WARNINGS})
-target_link_libraries(raylab_language PUBLIC raylab_framework)
-
 # Built on the framework: its core/ (Platform, AtomicWrite) and PNG encoding.
 add_library(raylab_imgdiff STATIC ImageDiff.cpp ZoomRegion.cpp Report.cpp Phrases.cpp)
 target_include_directories(raylab_imgdiff PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_features(raylab_imgdiff PUBLIC cxx_std_17)
 target_compile_options(raylab_imgdiff PRIVATE ${RAYLAB_WARNINGS})
-target_link_libraries(raylab_imgdiff PUBLIC raylab_language raylab_framework)
+target_link_libraries(raylab_imgdiff PUBLIC raylab_framework)
 
 add_executable(raylab_check check_main.cpp)
 target_link_libraries(raylab_check PRIVATE raylab_imgdiff)

@@ -6,94 +6,63 @@ namespace {
 
 using Row = MessageRow<Phrase>;
 
-const Row kEnglish[] = {
-    {Phrase::DiffFound, "{failing} pixels ({percent}%) differ by more than {fail}; max error {max} at ({x}, {y})"},
-    {Phrase::DiffFoundWithForgiven, "{failing} pixels ({percent}%) differ by more than {fail}, {forgiven} forgiven "
-                                    "as silhouette pixels; max error {max} at ({x}, {y})"},
-    {Phrase::DiffSizes, "images differ in size: reference {refWidth}x{refHeight}, test {testWidth}x{testHeight}"},
-    {Phrase::DiffFileError, "{error}"},
-    {Phrase::DiffSummary, "{verdict}: {percent}% of pixels differ by more than {fail} ({forgiven} isolated "
-                          "silhouette pixels forgiven); max difference {max} at ({x}, {y})."},
+const Row kTexts[] = {
+    {Phrase::DiffFound,
+     {"{failing} pixels ({percent}%) differ by more than {fail}; max error {max} at ({x}, {y})",
+      "{failing} 画素 ({percent}%) の差が {fail} を超えています。最大誤差 {max} (位置 ({x}, {y}))"}},
+    {Phrase::DiffFoundWithForgiven,
+     {"{failing} pixels ({percent}%) differ by more than {fail}, {forgiven} forgiven as silhouette pixels; max error "
+      "{max} at ({x}, {y})",
+      "{failing} 画素 ({percent}%) の差が {fail} を超えています (ほかに {forgiven} "
+      "画素を輪郭の画素として許容)。最大誤差 {max} (位置 ({x}, {y}))"}},
 
-    {Phrase::ReportTitle, "Grading report"},
-    {Phrase::SubmissionLabel, "Submission"},
-    {Phrase::ScoreLabel, "Score"},
-    {Phrase::SandboxLabel, "Sandbox"},
-    {Phrase::SummaryHeading, "Summary"},
-    {Phrase::SuiteColumn, "Suite"},
-    {Phrase::TestsColumn, "Tests"},
-    {Phrase::PassedColumn, "Passed"},
-    {Phrase::FailedColumn, "Failed"},
-    {Phrase::TestsHeading, "Tests"},
-    {Phrase::NoTests, "No tests."},
-    {Phrase::NoOutput, "No output."},
-    {Phrase::MoreBytes, "… ({count} more bytes not shown)"},
-    {Phrase::ImagesHeading, "Images"},
-    {Phrase::NoImages, "No images."},
-    {Phrase::HeatMap, "Heat map"},
-    {Phrase::HeatMapEqual, "equal"},
-    {Phrase::HeatMapSteps, "difference 1 %, 11 %, 44 %, 100 %"},
-    {Phrase::HeatMapForgiven, "forgiven silhouette pixel"},
-    {Phrase::ReferenceCaption, "Reference"},
-    {Phrase::SubmissionCaption, "Submission"},
-    {Phrase::DifferenceCaption, "Difference"},
-    {Phrase::NoImage, "no image"},
-    {Phrase::Enlarged, "Enlarged: the {where} with the most difference, framed above"},
-    {Phrase::FailingPixelsColumn, "Failing pixels"},
-    {Phrase::ForgivenPixelsColumn, "Forgiven pixels"},
-    {Phrase::MaxErrorColumn, "Max error"},
-    {Phrase::VerdictColumn, "Verdict"},
+    {Phrase::DiffSizes,
+     {"images differ in size: reference {refWidth}x{refHeight}, test {testWidth}x{testHeight}",
+      "画像の大きさが違います: 参照画像 {refWidth}x{refHeight}、テスト画像 {testWidth}x{testHeight}"}},
+    {Phrase::DiffFileError, {"{error}", "画像ファイルを扱えませんでした: {error}"}},
+    {Phrase::DiffSummary,
+     {"{verdict}: {percent}% of pixels differ by more than {fail} ({forgiven} isolated silhouette pixels forgiven); "
+      "max difference {max} at ({x}, {y}).",
+      "{verdict}: 画素の {percent}% の差が {fail} を超えています (孤立した輪郭の画素 {forgiven} 個は許容)。最大の差 "
+      "{max} (位置 ({x}, {y}))。"}},
 
-    {Phrase::SelfCheckName, "self-check"},
-    {Phrase::Rendering, "rendering {scene} ..."},
-    {Phrase::RaytracerFailed, "the raytracer failed on this scene"},
-    {Phrase::PixelsDiffer, "{percent}% of pixels differ"},
-    {Phrase::ImagesMatch, "{passed} of {compared} images match their references; report: {report}"},
-};
+    {Phrase::ReportTitle, {"Grading report", "採点レポート"}},
+    {Phrase::SubmissionLabel, {"Submission", "提出物"}},
+    {Phrase::ScoreLabel, {"Score", "得点"}},
+    {Phrase::SandboxLabel, {"Sandbox", "サンドボックス"}},
+    {Phrase::SummaryHeading, {"Summary", "概要"}},
+    {Phrase::SuiteColumn, {"Suite", "スイート"}},
+    {Phrase::TestsColumn, {"Tests", "テスト数"}},
+    {Phrase::PassedColumn, {"Passed", "成功"}},
+    {Phrase::FailedColumn, {"Failed", "失敗"}},
+    {Phrase::TestsHeading, {"Tests", "テスト"}},
+    {Phrase::NoTests, {"No tests.", "テストはありません。"}},
+    {Phrase::NoOutput, {"No output.", "出力はありません。"}},
+    {Phrase::MoreBytes, {"… ({count} more bytes not shown)", "… (以下 {count} バイト省略)"}},
+    {Phrase::ImagesHeading, {"Images", "画像の比較"}},
+    {Phrase::NoImages, {"No images.", "画像はありません。"}},
+    {Phrase::HeatMap, {"Heat map", "ヒートマップ"}},
+    {Phrase::HeatMapEqual, {"equal", "一致"}},
+    {Phrase::HeatMapSteps, {"difference 1 %, 11 %, 44 %, 100 %", "差 1 %・11 %・44 %・100 %"}},
+    {Phrase::HeatMapForgiven, {"forgiven silhouette pixel", "許容した輪郭の画素"}},
+    {Phrase::ReferenceCaption, {"Reference", "参照画像"}},
+    {Phrase::SubmissionCaption, {"Submission", "提出された画像"}},
+    {Phrase::DifferenceCaption, {"Difference", "差分"}},
+    {Phrase::NoImage, {"no image", "画像なし"}},
+    {Phrase::Enlarged,
+     {"Enlarged: the {where} with the most difference, framed above", "拡大: 差が最も大きい {where} の領域 (上の枠)"}},
+    {Phrase::FailingPixelsColumn, {"Failing pixels", "不一致の画素"}},
+    {Phrase::ForgivenPixelsColumn, {"Forgiven pixels", "許容した画素"}},
+    {Phrase::MaxErrorColumn, {"Max error", "最大誤差"}},
+    {Phrase::VerdictColumn, {"Verdict", "判定"}},
 
-const Row kJapanese[] = {
-    {Phrase::DiffFound, "{failing} 画素 ({percent}%) の差が {fail} を超えています。最大誤差 {max} (位置 ({x}, {y}))"},
-    {Phrase::DiffFoundWithForgiven, "{failing} 画素 ({percent}%) の差が {fail} を超えています (ほかに {forgiven} "
-                                    "画素を輪郭の画素として許容)。最大誤差 {max} (位置 ({x}, {y}))"},
-    {Phrase::DiffSizes, "画像の大きさが違います: 参照画像 {refWidth}x{refHeight}、テスト画像 {testWidth}x{testHeight}"},
-    {Phrase::DiffFileError, "画像ファイルを扱えませんでした: {error}"},
-    {Phrase::DiffSummary, "{verdict}: 画素の {percent}% の差が {fail} を超えています (孤立した輪郭の画素 "
-                          "{forgiven} 個は許容)。最大の差 {max} (位置 ({x}, {y}))。"},
-
-    {Phrase::ReportTitle, "採点レポート"},
-    {Phrase::SubmissionLabel, "提出物"},
-    {Phrase::ScoreLabel, "得点"},
-    {Phrase::SandboxLabel, "サンドボックス"},
-    {Phrase::SummaryHeading, "概要"},
-    {Phrase::SuiteColumn, "スイート"},
-    {Phrase::TestsColumn, "テスト数"},
-    {Phrase::PassedColumn, "成功"},
-    {Phrase::FailedColumn, "失敗"},
-    {Phrase::TestsHeading, "テスト"},
-    {Phrase::NoTests, "テストはありません。"},
-    {Phrase::NoOutput, "出力はありません。"},
-    {Phrase::MoreBytes, "… (以下 {count} バイト省略)"},
-    {Phrase::ImagesHeading, "画像の比較"},
-    {Phrase::NoImages, "画像はありません。"},
-    {Phrase::HeatMap, "ヒートマップ"},
-    {Phrase::HeatMapEqual, "一致"},
-    {Phrase::HeatMapSteps, "差 1 %・11 %・44 %・100 %"},
-    {Phrase::HeatMapForgiven, "許容した輪郭の画素"},
-    {Phrase::ReferenceCaption, "参照画像"},
-    {Phrase::SubmissionCaption, "提出された画像"},
-    {Phrase::DifferenceCaption, "差分"},
-    {Phrase::NoImage, "画像なし"},
-    {Phrase::Enlarged, "拡大: 差が最も大きい {where} の領域 (上の枠)"},
-    {Phrase::FailingPixelsColumn, "不一致の画素"},
-    {Phrase::ForgivenPixelsColumn, "許容した画素"},
-    {Phrase::MaxErrorColumn, "最大誤差"},
-    {Phrase::VerdictColumn, "判定"},
-
-    {Phrase::SelfCheckName, "自己チェック"},
-    {Phrase::Rendering, "{scene} をレンダリング中 ..."},
-    {Phrase::RaytracerFailed, "このシーンでレイトレーサが失敗しました"},
-    {Phrase::PixelsDiffer, "画素の {percent}% が異なる"},
-    {Phrase::ImagesMatch, "{compared} 枚中 {passed} 枚の画像が参照画像と一致しました。レポート: {report}"},
+    {Phrase::SelfCheckName, {"self-check", "自己チェック"}},
+    {Phrase::Rendering, {"rendering {scene} ...", "{scene} をレンダリング中 ..."}},
+    {Phrase::RaytracerFailed, {"the raytracer failed on this scene", "このシーンでレイトレーサが失敗しました"}},
+    {Phrase::PixelsDiffer, {"{percent}% of pixels differ", "画素の {percent}% が異なる"}},
+    {Phrase::ImagesMatch,
+     {"{passed} of {compared} images match their references; report: {report}",
+      "{compared} 枚中 {passed} 枚の画像が参照画像と一致しました。レポート: {report}"}},
 };
 
 std::string formatted(const char *format, double value)
@@ -107,8 +76,8 @@ std::string formatted(const char *format, double value)
 
 const char *phrasePattern(Phrase key, Lang lang)
 {
-    const Row *row = lang == Lang::Ja ? rowOf(kJapanese, key) : rowOf(kEnglish, key);
-    return row ? row->m_Pattern : nullptr;
+    const Row *row = rowOf(kTexts, key);
+    return row ? patternIn(row->m_Text, lang) : nullptr;
 }
 
 std::string phrase(Phrase key, Lang lang, const MessageValues &values)

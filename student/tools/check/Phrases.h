@@ -5,7 +5,7 @@
 #include <string>
 
 #include "ImageDiff.h"
-#include "Language.h"
+#include "core/Language.h"
 
 enum class Phrase {
     // An image comparison's result in one line (diffMessage).

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "Language.h"
+#include "core/Language.h"
 #include "ZoomRegion.h"
 
 struct ReportTestRow

@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "ImageDiff.h"
-#include "Language.h"
+#include "core/Language.h"
 #include "Phrases.h"
 #include "RenderThresholds.h"
 #include "Report.h"

@@ -1,4 +1,4 @@
-#include "Language.h"
+#include "core/Language.h"
 
 #include <algorithm>
 
@@ -22,8 +22,18 @@ Lang langFromEnvironment()
     Lang lang = Lang::En;
     if (const auto chosen = platform::environmentVariable("RAYLAB_LANG"); chosen && parseLang(*chosen, lang))
         return lang;
-    const auto locale = platform::environmentVariable("LANG");
-    return locale && locale->rfind("ja", 0) == 0 ? Lang::Ja : Lang::En;
+    for (const char *name : {"LC_ALL", "LC_MESSAGES", "LANG"}) {
+        const auto locale = platform::environmentVariable(name);
+        if (locale && !locale->empty())
+            return locale->rfind("ja", 0) == 0 ? Lang::Ja : Lang::En;
+    }
+    return platform::userInterfaceIsJapanese() ? Lang::Ja : Lang::En;
+}
+
+Lang processLang()
+{
+    static const Lang lang = langFromEnvironment();
+    return lang;
 }
 
 std::string fillIn(const std::string &pattern, const MessageValues &values)
@@ -47,4 +57,9 @@ std::string fillIn(const std::string &pattern, const MessageValues &values)
         i = close + 1;
     }
     return text;
+}
+
+std::string say(const Text &text, Lang lang, const MessageValues &values)
+{
+    return fillIn(patternIn(text, lang), values);
 }
