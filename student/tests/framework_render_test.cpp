@@ -630,11 +630,12 @@ public:
     }
 };
 
-TEST(framework_Renderer, NonFiniteColoursBecomeZero)
+TEST(framework_Renderer, NonFinitePixelsAreMagentaAndListed)
 {
     // The sphere fills the whole view (camera inside it): every pixel sees the broken
-    // material. NaN and infinity become 0; the finite channel is kept, also averaged over
-    // 4 samples (0.25 * 4 / 4 = 0.25 exactly).
+    // material, whose colour has a NaN and an infinity. No such pixel may come out black
+    // (it would hide the mistake): each is magenta (1, 0, 1), and the report lists all
+    // 8 x 6 = 48 of them row by row from the top left, (0, 0), (1, 0), ..., (7, 5).
     Scene scene;
     scene.m_Image.m_Width = 8;
     scene.m_Image.m_Height = 6;
@@ -644,10 +645,32 @@ TEST(framework_Renderer, NonFiniteColoursBecomeZero)
     RenderOptions options;
     options.m_Threads = 2;
     options.m_ShowProgress = false;
-    const Image img = render(scene, options);
+    RenderReport report;
+    const Image img = render(scene, options, &report);
     for (int y = 0; y < 6; y++)
         for (int x = 0; x < 8; x++)
-            EXPECT_EQ(img.at(x, y), vec3(0, 0, 0.25)) << x << "," << y;
+            EXPECT_EQ(img.at(x, y), vec3(1, 0, 1)) << x << "," << y;
+    const std::vector<unsigned char> rgb = img.toRgb8();
+    EXPECT_EQ(rgb[0], 255);
+    EXPECT_EQ(rgb[1], 0);
+    EXPECT_EQ(rgb[2], 255);
+    ASSERT_EQ(report.m_NotFinite.size(), 48u);
+    for (size_t i = 0; i < report.m_NotFinite.size(); i++) {
+        EXPECT_EQ(report.m_NotFinite[i].m_X, int(i % 8)) << i;
+        EXPECT_EQ(report.m_NotFinite[i].m_Y, int(i / 8)) << i;
+    }
+}
+
+// A finite scene reports no pixel: the busy scene (spheres, a mirror, two lights).
+TEST(framework_Renderer, FiniteScenesReportNoPixel)
+{
+    Scene scene;
+    buildBusyScene(scene);
+    RenderOptions options;
+    options.m_ShowProgress = false;
+    RenderReport report;
+    render(scene, options, &report);
+    EXPECT_TRUE(report.m_NotFinite.empty()) << report.m_NotFinite.size() << " pixels";
 }
 
 TEST(framework_Renderer, TinyImagesRender)

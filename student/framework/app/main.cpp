@@ -6,13 +6,14 @@
 #include <vector>
 
 #include "core/InputError.h"
+#include "core/Language.h"
 #include "core/Platform.h"
 #include "render/Renderer.h"
 #include "scene/SceneBuilder.h"
 
 namespace {
 
-const char *kUsage = "usage: raytracer SCENE.cfg [-o out.png] [--width W] [--height H] [--spp N] [--threads N]\n"
+const Text kUsage = {"usage: raytracer SCENE.cfg [-o out.png] [--width W] [--height H] [--spp N] [--threads N]\n"
                      "\n"
                      "Renders the scene file SCENE.cfg to a PNG image.\n"
                      "\n"
@@ -27,7 +28,28 @@ const char *kUsage = "usage: raytracer SCENE.cfg [-o out.png] [--width W] [--hei
                      "  -h, --help         show this help\n"
                      "\n"
                      "Exit status: 0 on success, 2 for bad arguments or a bad scene/mesh file,\n"
-                     "1 when the image cannot be written.\n";
+                     "1 when the image cannot be written.\n"
+                     "Messages are in Japanese under a Japanese locale; RAYLAB_LANG=en or ja chooses.\n",
+                     "使い方: raytracer SCENE.cfg [-o out.png] [--width W] [--height H] [--spp N] [--threads N]\n"
+                     "\n"
+                     "シーンファイル SCENE.cfg を描画して PNG 画像に保存します。\n"
+                     "\n"
+                     "  -o, --output FILE  保存する画像 (省略時: シーンの image.m_Output、\n"
+                     "                     なければシーンファイル名の拡張子を .png にしたもの)\n"
+                     "  --width W          画像の幅 (画素。省略時: シーンの値、なければ 512)\n"
+                     "  --height H         画像の高さ (画素。省略時: シーンの値、なければ 512)\n"
+                     "  --spp N            1 画素あたりのサンプル数 (省略時: シーンの値、なければ 1)\n"
+                     "  --threads N        描画スレッド数 (省略時: CPU の数)。スレッド数によらず\n"
+                     "                     同じ画像になります\n"
+                     "  -q, --quiet        進み具合とまとめを stderr に出さない\n"
+                     "  -h, --help         このヘルプを表示\n"
+                     "\n"
+                     "終了コード: 成功なら 0、引数やシーン・メッシュファイルの誤りなら 2、\n"
+                     "画像を書き込めなければ 1。\n"
+                     "メッセージは日本語のロケールでは日本語になります。RAYLAB_LANG=en または ja でも選べます。\n"};
+
+// How many not-finite pixels are listed by their coordinates.
+constexpr std::size_t kNotFiniteListed = 3;
 
 struct Args
 {
@@ -36,9 +58,12 @@ struct Args
     bool m_Quiet = false;
 };
 
-[[noreturn]] void usageError(const std::string &message)
+[[noreturn]] void usageError(const Text &message, const MessageValues &values = {})
 {
-    std::fprintf(stderr, "raytracer: %s\n(run 'raytracer --help' for usage)\n", message.c_str());
+    const std::string text = say(message, values);
+    const std::string help =
+        say(Text{"(run 'raytracer --help' for usage)", "(使い方は 'raytracer --help' で表示されます)"});
+    std::fprintf(stderr, "raytracer: %s\n%s\n", text.c_str(), help.c_str());
     std::exit(2);
 }
 
@@ -47,8 +72,9 @@ int positiveInt(const char *option, const std::string &text, int max)
     char *end = nullptr;
     const long v = std::strtol(text.c_str(), &end, 10);
     if (end == text.c_str() || *end != '\0' || v < 1 || v > max)
-        usageError(std::string(option) + " expects a whole number from 1 to " + std::to_string(max) + ", got '" + text +
-                   "'");
+        usageError(Text{"{option} expects a whole number from 1 to {max}, got '{text}'",
+                        "{option} には 1 から {max} までの整数を指定してください ('{text}' が指定されました)"},
+                   {{"option", option}, {"max", std::to_string(max)}, {"text", text}});
     return static_cast<int>(v);
 }
 
@@ -60,11 +86,12 @@ Args parseArgs(const std::vector<std::string> &argv)
         const std::string &arg = argv[i];
         auto next = [&]() -> const std::string & {
             if (i + 1 >= argv.size())
-                usageError("option " + arg + " needs a value");
+                usageError(Text{"option {option} needs a value", "オプション {option} には値が必要です"},
+                           {{"option", arg}});
             return argv[++i];
         };
         if (arg == "-h" || arg == "--help") {
-            std::fputs(kUsage, stdout);
+            std::fputs(say(kUsage).c_str(), stdout);
             std::exit(0);
         } else if (arg == "-o" || arg == "--output") {
             a.m_Output = next();
@@ -79,16 +106,34 @@ Args parseArgs(const std::vector<std::string> &argv)
         } else if (arg == "-q" || arg == "--quiet") {
             a.m_Quiet = true;
         } else if (!arg.empty() && arg[0] == '-') {
-            usageError("unknown option '" + arg + "'");
+            usageError(Text{"unknown option '{option}'", "'{option}' というオプションはありません"}, {{"option", arg}});
         } else if (a.m_Scene.empty()) {
             a.m_Scene = arg;
         } else {
-            usageError("only one scene file, please (got '" + a.m_Scene + "' and '" + arg + "')");
+            usageError(Text{"only one scene file, please (got '{first}' and '{second}')",
+                            "シーンファイルは 1 つだけ指定してください ('{first}' と '{second}' が指定されました)"},
+                       {{"first", a.m_Scene}, {"second", arg}});
         }
     }
     if (a.m_Scene.empty())
-        usageError("no scene file given");
+        usageError(Text{"no scene file given", "シーンファイルが指定されていません"});
     return a;
+}
+
+// "12 pixels are NaN ..., first at (52, 26), (53, 26), (54, 26)": what a student needs to find
+// them (image coordinates, (0, 0) top left, as in the PNG and the self-check's report).
+std::string notFiniteMessage(const std::vector<PixelCoord> &pixels)
+{
+    std::string where;
+    for (std::size_t i = 0; i < pixels.size() && i < kNotFiniteListed; i++)
+        where += (i ? ", (" : "(") + std::to_string(pixels[i].m_X) + ", " + std::to_string(pixels[i].m_Y) + ")";
+    if (pixels.size() > kNotFiniteListed)
+        where += ", ...";
+    return say(Text{"{count} pixels NaN, first at {where}: a colour was not a finite number (NaN or infinity), "
+                    "painted magenta (255, 0, 255). Look for a division by zero or a normal of length 0.",
+                    "{count} 画素が NaN、最初は {where}: 色が有限の数になりませんでした (NaN か無限大)。"
+                    "マゼンタ (255, 0, 255) で塗っています。0 での割り算や長さ 0 の法線がないか確かめてください。"},
+               {{"count", std::to_string(pixels.size())}, {"where", where}});
 }
 
 } // namespace
@@ -103,10 +148,10 @@ int main(int argc, char **argv)
     try {
         scene = loadScene(args.m_Scene);
     } catch (const InputError &e) {
-        std::fprintf(stderr, "%s\n", e.what());
+        std::fprintf(stderr, "%s\n", e.text(processLang()).c_str());
         return 2;
     } catch (const std::exception &e) {
-        std::fprintf(stderr, "%s: error: %s\n", args.m_Scene.c_str(), e.what());
+        std::fprintf(stderr, "%s\n", InputError(SourcePos{args.m_Scene}, e.what()).text(processLang()).c_str());
         return 2;
     }
     if (args.m_Width || args.m_Height)
@@ -119,14 +164,22 @@ int main(int argc, char **argv)
     RenderOptions options;
     options.m_Threads = args.m_Threads;
     options.m_ShowProgress = !args.m_Quiet;
-    const Image image = render(scene, options);
+    RenderReport report;
+    const Image image = render(scene, options, &report);
     try {
         writePng(output, image);
     } catch (const std::exception &e) {
         std::fprintf(stderr, "raytracer: %s\n", e.what());
         return 1;
     }
+    if (!report.m_NotFinite.empty())
+        std::fprintf(stderr, "raytracer: %s\n", notFiniteMessage(report.m_NotFinite).c_str());
     if (!args.m_Quiet)
-        std::fprintf(stderr, "wrote %s (%dx%d)\n", output.c_str(), image.m_Width, image.m_Height);
+        std::fprintf(stderr, "%s\n",
+                     say(Text{"wrote {file} ({width}x{height})", "{file} に保存しました ({width}x{height})"},
+                         {{"file", output},
+                          {"width", std::to_string(image.m_Width)},
+                          {"height", std::to_string(image.m_Height)}})
+                         .c_str());
     return 0;
 }

@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/Language.h"
+
 // Where in an input file something happened. line and column start at 1;
 // 0 means "not known" (for example a position inside binary data).
 struct SourcePos
@@ -24,18 +26,35 @@ struct SourcePos
     }
 };
 
-// Thrown for malformed input. what() is "file:line:column: error: message".
+// Thrown for malformed input. what() is "file:line:column: error: message" in English (the
+// tests read that); text(lang) says the same in the reader's language.
 class InputError : public std::runtime_error
 {
 public:
-    InputError(const SourcePos &pos, const std::string &message)
-        : std::runtime_error(pos.str() + ": error: " + message), m_Pos(pos), m_Message(message)
+    // A message written in every language: its pattern's values filled in.
+    InputError(const SourcePos &pos, const Text &message, const MessageValues &values = {})
+        : InputError(pos, say(message, Lang::En, values), say(message, Lang::Ja, values))
     {}
 
+    // A message in English only (the system's words for a failure, say); in Japanese it is
+    // shown after a Japanese "error:".
+    InputError(const SourcePos &pos, const std::string &message) : InputError(pos, message, message) {}
+
     const SourcePos &pos() const { return m_Pos; }
-    const std::string &message() const { return m_Message; } // without the position
+    const std::string &message() const { return m_Message; } // without the position, in English
+
+    // "file:line:column: error: message" in lang.
+    std::string text(Lang lang) const
+    {
+        return lang == Lang::Ja ? m_Pos.str() + ": エラー: " + m_MessageJa : std::string(what());
+    }
 
 private:
+    InputError(const SourcePos &pos, const std::string &en, const std::string &ja)
+        : std::runtime_error(pos.str() + ": error: " + en), m_Pos(pos), m_Message(en), m_MessageJa(ja)
+    {}
+
     SourcePos m_Pos;
     std::string m_Message;
+    std::string m_MessageJa;
 };

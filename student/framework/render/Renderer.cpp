@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <thread>
 
+#include "core/Language.h"
 #include "core/Platform.h"
 #include "render/RecursiveRayTracer.h"
 
@@ -32,26 +33,31 @@ vec2 samplePosition(int i, int n)
     return vec2((i + 0.5) / n, y - static_cast<int>(y));
 }
 
-vec3 renderPixel(const Scene &scene, const RecursiveRayTracer &tracer, int x, int y)
+bool isFinite(const vec3 &c) { return std::isfinite(c.x) && std::isfinite(c.y) && std::isfinite(c.z); }
+
+// The pixel's colour, the average of its samples; false when a sample was not finite (a
+// NaN normal, a division by zero): the pixel is then kNotFiniteColour, never silently black.
+bool renderPixel(const Scene &scene, const RecursiveRayTracer &tracer, int x, int y, vec3 &colour)
 {
     const int n = std::max(1, scene.m_Image.m_SamplesPerPixel);
     vec3 sum(0);
     for (int i = 0; i < n; i++) {
         const vec2 s = samplePosition(i, n);
         const Ray r = scene.m_Camera.ray((x + s.x) / scene.m_Image.m_Width, (y + s.y) / scene.m_Image.m_Height);
-        vec3 c = tracer.traceRec(r, 0);
-        // A NaN or infinity from a material never reaches the image.
-        for (int k = 0; k < 3; k++)
-            if (!std::isfinite(c[k]))
-                c[k] = 0;
+        const vec3 c = tracer.traceRec(r, 0);
+        if (!isFinite(c)) {
+            colour = kNotFiniteColour;
+            return false;
+        }
         sum += c;
     }
-    return sum / Real(n);
+    colour = sum / Real(n);
+    return true;
 }
 
 } // namespace
 
-Image render(const Scene &scene, const RenderOptions &options)
+Image render(const Scene &scene, const RenderOptions &options, RenderReport *report)
 {
     const int width = scene.m_Image.m_Width;
     const int height = scene.m_Image.m_Height;
@@ -63,6 +69,8 @@ Image render(const Scene &scene, const RenderOptions &options)
     const int numTiles = tilesX * tilesY;
     std::atomic<int> nextTile{0};
     std::atomic<int> tilesDone{0};
+    // Whether each pixel came out finite, written by the thread that renders it.
+    std::vector<unsigned char> finite(size_t(width) * height, 1);
 
     auto worker = [&]() {
         for (int tile; (tile = nextTile.fetch_add(1)) < numTiles;) {
@@ -70,7 +78,7 @@ Image render(const Scene &scene, const RenderOptions &options)
             const int y0 = (tile / tilesX) * kTileSize;
             for (int y = y0; y < std::min(y0 + kTileSize, height); y++)
                 for (int x = x0; x < std::min(x0 + kTileSize, width); x++)
-                    image.at(x, y) = renderPixel(scene, tracer, x, y);
+                    finite[size_t(y) * width + x] = renderPixel(scene, tracer, x, y, image.at(x, y));
             tilesDone.fetch_add(1);
         }
     };
@@ -84,6 +92,7 @@ Image render(const Scene &scene, const RenderOptions &options)
     // The calling thread works too; progress is reported between tiles once the
     // render has taken more than a second.
     const bool showProgress = options.m_ShowProgress && platform::stderrIsTerminal();
+    const std::string rendering = say(Text{"rendering", "描画中"});
     const auto start = std::chrono::steady_clock::now();
     bool printed = false;
     if (!showProgress) {
@@ -94,7 +103,8 @@ Image render(const Scene &scene, const RenderOptions &options)
                 std::this_thread::sleep_for(std::chrono::milliseconds(200));
                 const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
                 if (secs > 1.0) {
-                    std::fprintf(stderr, "\rrendering %3d%%  %.1f s", 100 * tilesDone.load() / numTiles, secs);
+                    std::fprintf(stderr, "\r%s %3d%%  %.1f s", rendering.c_str(), 100 * tilesDone.load() / numTiles,
+                                 secs);
                     printed = true;
                 }
             }
@@ -105,7 +115,12 @@ Image render(const Scene &scene, const RenderOptions &options)
     for (auto &t : pool)
         t.join();
     if (printed)
-        std::fprintf(stderr, "\rrendering 100%%  %.1f s\n",
+        std::fprintf(stderr, "\r%s 100%%  %.1f s\n", rendering.c_str(),
                      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    if (report)
+        for (int y = 0; y < height; y++)
+            for (int x = 0; x < width; x++)
+                if (!finite[size_t(y) * width + x])
+                    report->m_NotFinite.push_back({x, y});
     return image;
 }

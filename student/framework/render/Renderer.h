@@ -1,6 +1,8 @@
 // Renders a scene into an image on several threads, tile by tile.
 #pragma once
 
+#include <vector>
+
 #include "render/Image.h"
 #include "scene/Scene.h"
 
@@ -10,6 +12,25 @@ struct RenderOptions
     bool m_ShowProgress = true; // on stderr, only when it is a terminal and the render is slow
 };
 
+// A pixel of an image: (0, 0) is the top left, as in the PNG.
+struct PixelCoord
+{
+    int m_X = 0;
+    int m_Y = 0;
+};
+
+// What a render found besides the image.
+struct RenderReport
+{
+    // The pixels where a sample's colour was not a finite number (NaN or infinity), row
+    // by row from the top: they are painted kNotFiniteColour, so that they show.
+    std::vector<PixelCoord> m_NotFinite;
+};
+
+// Magenta (255, 0, 255): a colour no shipped scene shows, for pixels that are not finite.
+inline const vec3 kNotFiniteColour(1, 0, 1);
+
 // The image depends only on the scene, never on the number of threads: every pixel
 // is computed on its own, with samples placed from the pixel's coordinates alone.
-Image render(const Scene &scene, const RenderOptions &options = {});
+// report, where given, receives what the render found.
+Image render(const Scene &scene, const RenderOptions &options = {}, RenderReport *report = nullptr);
