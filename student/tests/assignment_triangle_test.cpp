@@ -1,5 +1,5 @@
 // Public tests of assignment 3: interpolation of normals and texture coordinates in
-// Triangle::hit (assignment/Triangle.cpp), eq. (6) of the handout:
+// Triangle::hit (student/assignment/Triangle.cpp), eq. (6) of the handout:
 //
 //   n_p = (alpha n0 + beta n1 + gamma n2) / |alpha n0 + beta n1 + gamma n2|
 //   uv_p = alpha uv0 + beta uv1 + gamma uv2
@@ -23,10 +23,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <iomanip>
 #include <sstream>
 #include <string>
 
+#include "TestMessages.h"
 #include "geometry/Triangle.h"
 #include "material/Material.h"
 
@@ -43,20 +43,6 @@ public:
 };
 
 const TagMaterial kMaterial;
-
-std::string str(const vec3 &v)
-{
-    std::ostringstream s;
-    s << std::setprecision(9) << "(" << v.x << ", " << v.y << ", " << v.z << ")";
-    return s.str();
-}
-
-std::string str(const vec2 &v)
-{
-    std::ostringstream s;
-    s << std::setprecision(9) << "(" << v.x << ", " << v.y << ")";
-    return s.str();
-}
 
 std::string weightsText(const vec3 &w)
 {
@@ -81,6 +67,24 @@ Triangle smoothTriangle()
     return tri;
 }
 
+// Triangle::hit returned false where the ray must hit: the part before the TODO decides that.
+constexpr Text kTriangleMissed = {
+    "{what}: Triangle::hit returned false, expected a hit at t = {t} (the part of Triangle::hit before the TODO "
+    "decides this: leave it as it is).",
+    "{what}: Triangle::hit が false を返しました。t = {t} で当たるはずです (当たるかどうかは Triangle::hit の "
+    "TODO より前の部分が決めます: そこは変えないこと)。"};
+constexpr Text kParamT = {"{what}: record.m_ParamT should be {t}", "{what}: record.m_ParamT は {t} のはずです"};
+constexpr Text kHitPos = {"{what}: record.m_HitPos should be {expected}, got {got}",
+                          "{what}: record.m_HitPos は {expected} のはずが {got} です"};
+
+// "ray from O along d" for the messages.
+std::string rayText(const Ray &r, const Text &onto)
+{
+    return say(Text{"ray from {origin} along {direction} onto {onto}",
+                    "{origin} から {direction} 方向へ、{onto} に向けたレイ"},
+               {{"origin", str(r.m_Origin)}, {"direction", str(r.m_Direction)}, {"onto", say(onto)}});
+}
+
 // The ray that hits the smooth triangle at barycentrics w, at t = 2 (see the top).
 Ray rayAt(const vec3 &w)
 {
@@ -88,16 +92,20 @@ Ray rayAt(const vec3 &w)
     return Ray(p + vec3(0, 0, 3), vec3(0, 0, -1.5));
 }
 
-// Says what a wrong normal looks like, to help find the mistake.
+// Says what a wrong normal looks like, to help find the mistake (as the next sentence
+// of a message, "" for nothing to say).
 std::string diagnoseNormal(const vec3 &got, const vec3 &w, const vec3 n[3])
 {
     auto is = [&](const vec3 &v) { return glm::length(got - v) < 1e-6; };
     if (is(n[0]))
-        return " It equals m_Normals[0]: the vertex-0 value is still used as it is.";
+        return nextSentence(say(Text{"It equals m_Normals[0]: the vertex-0 value is still used as it is.",
+                                     "m_Normals[0] と同じです: 頂点 0 の値がそのまま使われています。"}));
     const vec3 sum = w.x * n[0] + w.y * n[1] + w.z * n[2];
     if (is(sum))
-        return " It equals alpha n0 + beta n1 + gamma n2 before normalising: normalise it "
-               "(glm::normalize).";
+        return nextSentence(say(Text{"It equals alpha n0 + beta n1 + gamma n2 before normalising: normalise it "
+                                     "(glm::normalize).",
+                                     "正規化する前の alpha n0 + beta n1 + gamma n2 と同じです: 正規化しよう "
+                                     "(glm::normalize)。"}));
     const vec3 swapped[] = {
         w.x * n[0] + w.z * n[1] + w.y * n[2], w.y * n[0] + w.x * n[1] + w.z * n[2],
         w.z * n[0] + w.y * n[1] + w.x * n[2], w.y * n[0] + w.z * n[1] + w.x * n[2],
@@ -105,9 +113,11 @@ std::string diagnoseNormal(const vec3 &got, const vec3 &w, const vec3 n[3])
     };
     for (const vec3 &s : swapped) {
         if (glm::length(s) > 0 && is(glm::normalize(s)))
-            return " It is the interpolation with the weights in the wrong order: alpha goes "
-                   "with m_Normals[0] (v0), beta with m_Normals[1] (v1), gamma with "
-                   "m_Normals[2] (v2).";
+            return nextSentence(say(Text{"It is the interpolation with the weights in the wrong order: alpha goes "
+                                         "with m_Normals[0] (v0), beta with m_Normals[1] (v1), gamma with "
+                                         "m_Normals[2] (v2).",
+                                         "重みと頂点の組が違う補間になっています: alpha は m_Normals[0] (v0)、beta は "
+                                         "m_Normals[1] (v1)、gamma は m_Normals[2] (v2) に掛けよう。"}));
     }
     return "";
 }
@@ -118,31 +128,44 @@ void expectSmoothHit(const vec3 &w)
     const Triangle tri = smoothTriangle();
     const Ray r = rayAt(w);
     const vec3 p = w.x * kV0 + w.y * kV1 + w.z * kV2;
-    const std::string what = "ray from " + str(r.m_Origin) + " along " + str(r.m_Direction) +
-                             " onto the triangle v0 = (1,0,0), v1 = (3,0,0), v2 = (1,2,0) at " + str(p) + ", " +
-                             weightsText(w) + ", vertex normals n0 = (1,0,0), n1 = (0,1,0), n2 = (0,0,1)";
+    const std::string what = rayText(r, {"the triangle v0 = (1,0,0), v1 = (3,0,0), v2 = (1,2,0)",
+                                         "三角形 v0 = (1,0,0), v1 = (3,0,0), v2 = (1,2,0)"}) +
+                             say(Text{" at {p}, {weights}, vertex normals n0 = (1,0,0), n1 = (0,1,0), n2 = (0,0,1)",
+                                      " (当たる点 {p}、{weights}、頂点法線 n0 = (1,0,0), n1 = (0,1,0), n2 = (0,0,1))"},
+                                 {{"p", str(p)}, {"weights", weightsText(w)}});
     HitRecord rec;
-    ASSERT_TRUE(tri.hit(r, 0, 100, rec)) << what
-                                         << ": Triangle::hit returned false, expected a hit at t = 2 (the part of "
-                                         << "Triangle::hit before the TODO decides this: leave it as it is).";
+    ASSERT_TRUE(tri.hit(r, 0, 100, rec)) << say(kTriangleMissed, {{"what", what}, {"t", "2"}});
 
-    EXPECT_NEAR(rec.m_ParamT, 2, kTol) << what << ": record.m_ParamT";
+    EXPECT_NEAR(rec.m_ParamT, 2, kTol) << say(kParamT, {{"what", what}, {"t", "2"}});
     EXPECT_LT(glm::length(rec.m_HitPos - p), kTol)
-        << what << ": record.m_HitPos should be " << str(p) << ", got " << str(rec.m_HitPos);
-    EXPECT_EQ(rec.m_pMaterial, &kMaterial) << what << ": record.m_pMaterial should be the triangle's";
+        << say(kHitPos, {{"what", what}, {"expected", str(p)}, {"got", str(rec.m_HitPos)}});
+    EXPECT_EQ(rec.m_pMaterial, &kMaterial) << say(Text{"{what}: record.m_pMaterial should be the triangle's",
+                                                       "{what}: record.m_pMaterial は三角形のマテリアルのはずです"},
+                                                  {{"what", what}});
 
     // n0, n1, n2 are the unit axes, so alpha n0 + beta n1 + gamma n2 = (alpha, beta, gamma).
     const vec3 expected = glm::normalize(w);
     const vec3 n[3] = {kN0, kN1, kN2};
+    // The skeleton copies m_Normals[0] as it is.
+    const bool untouched = rec.m_Normal == n[0];
     EXPECT_LT(glm::length(rec.m_Normal - expected), kTol)
-        << what << ": record.m_Normal should be normalize(alpha n0 + beta n1 + gamma n2) = "
-        << "normalize" << str(w) << " = " << str(expected) << ", but it is " << str(rec.m_Normal) << "."
-        << diagnoseNormal(rec.m_Normal, w, n)
-        << " Is the TODO in assignment/Triangle.cpp (Triangle::hit, eq. 6) filled in?";
-    EXPECT_NEAR(glm::length(rec.m_Normal), 1, kTol)
-        << what << ": record.m_Normal = " << str(rec.m_Normal) << " has length " << glm::length(rec.m_Normal)
-        << ", expected a unit vector: normalise the interpolated "
-        << "normal (assignment/Triangle.cpp).";
+        << say(Text{"{what}: record.m_Normal should be normalize(alpha n0 + beta n1 + gamma n2) = normalize{w} = "
+                    "{expected}, but it is {got}.{hint}{todo}",
+                    "{what}: record.m_Normal は normalize(alpha n0 + beta n1 + gamma n2) = normalize{w} = "
+                    "{expected} のはずが {got} です。{hint}{todo}"},
+               {{"what", what},
+                {"w", str(w)},
+                {"expected", str(expected)},
+                {"got", str(rec.m_Normal)},
+                {"hint", diagnoseNormal(rec.m_Normal, w, n)},
+                {"todo", todoHint(untouched, kTriangleFile,
+                                  say(Text{"Triangle::hit, the normal, eq. 6", "Triangle::hit の法線、式 6"}))}});
+    EXPECT_NEAR(glm::length(rec.m_Normal), 1, kTol) << say(
+        Text{"{what}: record.m_Normal = {got} has length {len}, expected a unit vector: normalise the "
+             "interpolated normal ({file}).",
+             "{what}: record.m_Normal = {got} の長さが {len} です。単位ベクトルのはずです: 補間した法線を"
+             "正規化しよう ({file})。"},
+        {{"what", what}, {"got", str(rec.m_Normal)}, {"len", num(glm::length(rec.m_Normal))}, {"file", kTriangleFile}});
 }
 
 } // namespace
@@ -189,27 +212,38 @@ TEST(assignment_Triangle_hit, interpolates_texcoords_linearly_with_the_same_weig
     const Triangle tri = smoothTriangle();
     for (const Case &c : cases) {
         const Ray r = rayAt(c.m_Weights);
-        const std::string what = "ray from " + str(r.m_Origin) + " along " + str(r.m_Direction) +
-                                 " onto the triangle with texcoords uv0 = (0.1,0.9), uv1 = "
-                                 "(0.7,0.2), uv2 = (0.4,0.4), " +
-                                 weightsText(c.m_Weights);
+        const std::string ray =
+            rayText(r, {"the triangle with texcoords uv0 = (0.1,0.9), uv1 = (0.7,0.2), uv2 = (0.4,0.4)",
+                        "テクスチャ座標が uv0 = (0.1,0.9), uv1 = (0.7,0.2), uv2 = (0.4,0.4) の三角形"});
+        const std::string what =
+            say(Text{"{ray}, {weights}", "{ray}、{weights}"}, {{"ray", ray}, {"weights", weightsText(c.m_Weights)}});
         HitRecord rec;
         if (!tri.hit(r, 0, 100, rec)) {
-            ADD_FAILURE() << what << ": Triangle::hit returned false, expected a hit at t = 2 "
-                          << "(the part before the TODO decides this: leave it as it is).";
+            ADD_FAILURE() << say(kTriangleMissed, {{"what", what}, {"t", "2"}});
             continue;
         }
         std::string hint;
+        // The skeleton copies m_Texcoords[0] as it is.
+        const bool untouched = rec.m_Texcoord == kUv0;
         if (glm::length(rec.m_Texcoord - kUv0) < 1e-6)
-            hint = " It equals m_Texcoords[0]: the vertex-0 value is still used as it is.";
+            hint = say(Text{"It equals m_Texcoords[0]: the vertex-0 value is still used as it is.",
+                            "m_Texcoords[0] と同じです: 頂点 0 の値がそのまま使われています。"});
         else if (glm::length(rec.m_Texcoord - glm::normalize(c.m_Expected)) < 1e-6)
-            hint = " It is the right value normalised: texture coordinates are not directions, "
-                   "do not normalise them.";
-        EXPECT_LT(glm::length(rec.m_Texcoord - c.m_Expected), kTol)
-            << what << ": record.m_Texcoord should be alpha uv0 + beta uv1 + gamma uv2 = " << str(c.m_Expected)
-            << ", but it is " << str(rec.m_Texcoord) << "." << hint
-            << " Is the TODO in assignment/Triangle.cpp (Triangle::hit, texture coordinates) "
-               "filled in?";
+            hint = say(Text{"It is the right value normalised: texture coordinates are not directions, do not "
+                            "normalise them.",
+                            "正しい値を正規化したものになっています: テクスチャ座標は向きではないので、"
+                            "正規化しないこと。"});
+        EXPECT_LT(glm::length(rec.m_Texcoord - c.m_Expected), kTol) << say(
+            Text{"{what}: record.m_Texcoord should be alpha uv0 + beta uv1 + gamma uv2 = {expected}, but it "
+                 "is {got}.{hint}{todo}",
+                 "{what}: record.m_Texcoord は alpha uv0 + beta uv1 + gamma uv2 = {expected} のはずが "
+                 "{got} です。{hint}{todo}"},
+            {{"what", what},
+             {"expected", str(c.m_Expected)},
+             {"got", str(rec.m_Texcoord)},
+             {"hint", nextSentence(hint)},
+             {"todo", todoHint(untouched, kTriangleFile,
+                               say(Text{"Triangle::hit, texture coordinates", "Triangle::hit のテクスチャ座標"}))}});
     }
 }
 
@@ -229,17 +263,21 @@ TEST(assignment_Triangle_hit, flat_triangle_keeps_face_normal_smooth_one_interpo
     const Ray r(p + vec3(1, 1, 1), vec3(-1, -1, -1));
     HitRecord rec;
     ASSERT_TRUE(flat.hit(r, 0, 100, rec))
-        << "ray from " << str(r.m_Origin) << " along " << str(r.m_Direction)
-        << " onto the flat triangle (1,0,0), (0,1,0), (0,0,1): Triangle::hit returned false, "
-        << "expected a hit at t = 1 (the part before the TODO decides this: leave it as it is).";
-    EXPECT_NEAR(rec.m_ParamT, 1, kTol) << "flat triangle: record.m_ParamT";
+        << say(kTriangleMissed, {{"what", rayText(r, {"the flat triangle (1,0,0), (0,1,0), (0,0,1)",
+                                                      "フラットな三角形 (1,0,0), (0,1,0), (0,0,1)"})},
+                                 {"t", "1"}});
+    const std::string flatWhat = say(Text{"flat triangle", "フラットな三角形"});
+    EXPECT_NEAR(rec.m_ParamT, 1, kTol) << say(kParamT, {{"what", flatWhat}, {"t", "1"}});
     EXPECT_LT(glm::length(rec.m_HitPos - p), kTol)
-        << "flat triangle: record.m_HitPos should be " << str(p) << ", got " << str(rec.m_HitPos);
-    EXPECT_LT(glm::length(rec.m_Normal - faceNormal), kTol)
-        << "the flat triangle (1,0,0), (0,1,0), (0,0,1) has all three m_Normals equal to its "
-        << "face normal " << str(faceNormal) << "; hit at " << str(p)
-        << " (alpha, beta, gamma) = (0.2, 0.3, 0.5), record.m_Normal should be that face normal, "
-        << "but it is " << str(rec.m_Normal) << " (assignment/Triangle.cpp: normalise alpha n0 + beta n1 + gamma n2).";
+        << say(kHitPos, {{"what", flatWhat}, {"expected", str(p)}, {"got", str(rec.m_HitPos)}});
+    EXPECT_LT(glm::length(rec.m_Normal - faceNormal), kTol) << say(
+        Text{"the flat triangle (1,0,0), (0,1,0), (0,0,1) has all three m_Normals equal to its face normal {face}; "
+             "hit at {p} (alpha, beta, gamma) = (0.2, 0.3, 0.5), record.m_Normal should be that face normal, but it "
+             "is {got} ({file}: normalise alpha n0 + beta n1 + gamma n2).",
+             "フラットな三角形 (1,0,0), (0,1,0), (0,0,1) の 3 つの m_Normals はどれも面法線 {face} です。"
+             "{p} ((alpha, beta, gamma) = (0.2, 0.3, 0.5)) で当たったときの record.m_Normal はその面法線のはずが "
+             "{got} です ({file}: alpha n0 + beta n1 + gamma n2 を正規化しよう)。"},
+        {{"face", str(faceNormal)}, {"p", str(p)}, {"got", str(rec.m_Normal)}, {"file", kTriangleFile}});
 
     expectSmoothHit(vec3(0.25, 0.25, 0.5)); // normalize(0.25, 0.25, 0.5) = (0.408, 0.408, 0.816)
 }
