@@ -119,6 +119,8 @@ if("solution" IN_LIST RAYLAB_IMPLEMENTATIONS)
   add_test(NAME lab.portable COMMAND sh tools/check_portable.sh WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
   # The assignment regions: their parser and command, and the skeleton's drift from the solution.
   add_subdirectory(tools/regions)
+  # The public tests' failure messages: in the language asked for; the TODO hint only where a TODO is untouched.
+  add_subdirectory(tools/test_messages)
   # Every C++ file is formatted by .clang-format (skipped without clang-format 14).
   add_test(NAME lab.format COMMAND sh tools/check_format.sh WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
   set_tests_properties(lab.format PROPERTIES SKIP_RETURN_CODE 77)
