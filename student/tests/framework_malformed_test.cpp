@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
+#include <regex>
 #include <set>
 #include <string>
 #include <system_error>
@@ -56,13 +58,11 @@ std::map<std::string, std::string> readExpected()
     return expected;
 }
 
-// Reads the file as the lab would and returns what() of the InputError, with the
-// corpus folder taken out of every path in it ("" when nothing was thrown).
-std::string errorOf(const std::string &name)
+// Reads the file as the lab would and returns the InputError it throws, if any.
+std::optional<InputError> inputErrorOf(const std::string &name)
 {
     const std::string path = kCorpusDir + "/" + name;
     const std::string ext = fs::path(name).extension().string();
-    std::string what;
     try {
         if (ext == ".obj")
             readObj(path);
@@ -71,12 +71,40 @@ std::string errorOf(const std::string &name)
         else
             buildScene(parseSceneFile(path));
     } catch (const InputError &e) {
-        what = e.what();
+        return e;
     }
+    return std::nullopt;
+}
+
+// what() of the InputError that reading the file throws, with the corpus folder taken
+// out of every path in it ("" when nothing was thrown).
+std::string errorOf(const std::string &name)
+{
+    const std::optional<InputError> error = inputErrorOf(name);
+    std::string what = error ? error->what() : "";
     const std::string prefix = kCorpusDir + "/";
     for (size_t at; (at = what.find(prefix)) != std::string::npos;)
         what.erase(at, prefix.size());
     return what;
+}
+
+// How many bytes of text are not ASCII (UTF-8 bytes of Japanese, say).
+size_t nonAsciiBytes(const std::string &text)
+{
+    size_t n = 0;
+    for (const char c : text)
+        n += static_cast<unsigned char>(c) >= 0x80 ? 1 : 0;
+    return n;
+}
+
+// The 'quoted' parts of a message (names, values, pieces of the file), in order.
+std::vector<std::string> quotedParts(const std::string &message)
+{
+    static const std::regex quoted("'[^'\\s]*'");
+    std::vector<std::string> parts;
+    for (std::sregex_iterator it(message.begin(), message.end(), quoted), end; it != end; ++it)
+        parts.push_back(it->str());
+    return parts;
 }
 
 // what() of the InputError that f throws, or "" when it throws none.
@@ -119,6 +147,49 @@ TEST(framework_malformed, every_file_fails_with_its_exact_message)
     ASSERT_FALSE(expected.empty());
     for (const auto &[file, what] : expected)
         EXPECT_EQ(errorOf(file), what) << file;
+}
+
+// Every corpus error of the files whose messages are written in Japanese too (the scene
+// file's and the OBJ reader's) reads in Japanese: more than the English's non-ASCII bytes
+// (some of the files quote a Japanese or curly character), the position and "エラー" in
+// front, every 'quoted' name and value of the English kept, and no {placeholder} left
+// unfilled in either language. text(Lang::En) is what() (the tests compare that).
+TEST(framework_malformed, scene_and_obj_errors_read_in_japanese_too)
+{
+    const std::map<std::string, std::string> expected = readExpected();
+    static const std::regex placeholder("\\{\\^?[a-z_]+\\}");
+    int checked = 0;
+    for (const auto &entry : expected) {
+        const std::string &file = entry.first;
+        const std::optional<InputError> error = inputErrorOf(file);
+        ASSERT_TRUE(error) << file;
+        // The file the error is in: a scene's mesh may be a PLY file.
+        const std::string ext = fs::path(error->pos().m_File).extension().string();
+        if (ext != ".cfg" && ext != ".obj")
+            continue;
+        const std::string en = error->text(Lang::En), ja = error->text(Lang::Ja);
+        EXPECT_EQ(en, error->what()) << file;
+        const std::string prefix = error->pos().str() + ": エラー: ";
+        ASSERT_EQ(ja.compare(0, prefix.size(), prefix), 0) << file << ": " << ja;
+        const std::string jaMessage = ja.substr(prefix.size());
+        EXPECT_GT(nonAsciiBytes(jaMessage), nonAsciiBytes(error->message())) << file << ": " << ja;
+        for (const std::string &part : quotedParts(error->message()))
+            EXPECT_NE(jaMessage.find(part), std::string::npos) << file << ": " << part << " is not in " << ja;
+        EXPECT_FALSE(std::regex_search(en, placeholder)) << file << ": " << en;
+        EXPECT_FALSE(std::regex_search(ja, placeholder)) << file << ": " << ja;
+        ++checked;
+    }
+    EXPECT_GE(checked, 50); // 32 scene files and 27 OBJ files when this was written
+}
+
+// The message of SPEC section 4 in Japanese, word for word.
+TEST(framework_malformed, unknown_key_in_japanese)
+{
+    const std::optional<InputError> error = inputErrorOf("cfg_unknown_key.cfg");
+    ASSERT_TRUE(error);
+    EXPECT_EQ(error->text(Lang::Ja), error->pos().str() +
+                                         ": エラー: triangle_mesh に 'shadng_type' というキーはありません。"
+                                         "'shading_type' の間違いではありませんか?");
 }
 
 // ---------------------------------------------------------------------------

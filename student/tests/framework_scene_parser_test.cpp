@@ -713,9 +713,11 @@ TEST(framework_suggest, closest_then_first)
 
 TEST(framework_suggest, did_you_mean)
 {
-    EXPECT_EQ(didYouMean("shadng_type", kMeshKeys), "; did you mean 'shading_type'?");
-    EXPECT_EQ(didYouMean("colour", kMeshKeys), "");
+    EXPECT_EQ(didYouMean("shadng_type", kMeshKeys).m_En, "; did you mean 'shading_type'?");
+    EXPECT_EQ(didYouMean("shadng_type", kMeshKeys).m_Ja, "。'shading_type' の間違いではありませんか?");
+    EXPECT_EQ(didYouMean("colour", kMeshKeys).m_En, "");
+    EXPECT_EQ(didYouMean("colour", kMeshKeys).m_Ja, "");
     // The message of SPEC section 4.
-    EXPECT_EQ("unknown key 'shadng_type' in triangle_mesh" + didYouMean("shadng_type", kMeshKeys),
+    EXPECT_EQ("unknown key 'shadng_type' in triangle_mesh" + didYouMean("shadng_type", kMeshKeys).m_En,
               "unknown key 'shadng_type' in triangle_mesh; did you mean 'shading_type'?");
 }

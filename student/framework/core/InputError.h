@@ -3,6 +3,8 @@
 
 #include <stdexcept>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "core/Language.h"
 
@@ -26,6 +28,33 @@ struct SourcePos
     }
 };
 
+// A value quoted by a message, as each language writes it: a name, a number or a piece of
+// the file reads the same in all (one string); a phrase such as "a number" / "数値" is
+// worded in each.
+struct Worded
+{
+    std::string m_En;
+    std::string m_Ja;
+
+    Worded(std::string same) : m_En(same), m_Ja(std::move(same)) {}
+    Worded(const char *same) : Worded(std::string(same)) {}
+    Worded(std::string en, std::string ja) : m_En(std::move(en)), m_Ja(std::move(ja)) {}
+
+    const std::string &in(Lang lang) const { return inLang(lang, m_En, m_Ja); }
+};
+
+// The values of a message, by name, each worded in every language.
+using WordedValues = std::vector<std::pair<std::string, Worded>>;
+
+// The values as lang writes them, for say() and fillIn().
+inline MessageValues valuesIn(Lang lang, const WordedValues &values)
+{
+    MessageValues written;
+    for (const auto &[name, value] : values)
+        written.emplace_back(name, value.in(lang));
+    return written;
+}
+
 // Thrown for malformed input. what() is "file:line:column: error: message" in English (the
 // tests read that); text(lang) says the same in the reader's language.
 class InputError : public std::runtime_error
@@ -47,6 +76,15 @@ public:
     std::string text(Lang lang) const
     {
         return lang == Lang::Ja ? m_Pos.str() + ": エラー: " + m_MessageJa : std::string(what());
+    }
+
+    // A message written in every language whose values are worded in each too (kindName's
+    // "a number" / "数値"). A function, not a constructor, so that a braced list of values
+    // is never ambiguous between MessageValues and WordedValues.
+    static InputError worded(const SourcePos &pos, const Text &message, const WordedValues &values)
+    {
+        return InputError(pos, say(message, Lang::En, valuesIn(Lang::En, values)),
+                          say(message, Lang::Ja, valuesIn(Lang::Ja, values)));
     }
 
 private:

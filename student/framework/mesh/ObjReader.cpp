@@ -48,9 +48,9 @@ struct Corner
 // One kind of element (v, vt or vn) as seen by face indices.
 struct IndexKind
 {
-    IndexKind(const char *name, const char *keyword) : m_Name(name), m_Keyword(keyword) {}
+    IndexKind(Text name, const char *keyword) : m_Name(name), m_Keyword(keyword) {}
 
-    const char *m_Name;    // "vertex", "texture coordinate", "normal"
+    Text m_Name;           // "vertex", "texture coordinate", "normal"
     const char *m_Keyword; // "v", "vt", "vn"
     // The largest index that was past the end when it was read, and where it was.
     bool m_AnyForward = false;
@@ -82,14 +82,18 @@ private:
     // Corners whose vt / vn was not yet defined when the face was read: filled in at the end.
     std::vector<std::pair<size_t, uint32_t>> m_PendingVt, m_PendingVn;
     std::vector<Corner> m_Face; // the face being read, reused
-    IndexKind m_V{"vertex", "v"}, m_Vt{"texture coordinate", "vt"}, m_Vn{"normal", "vn"};
+    IndexKind m_V{{"vertex", "頂点"}, "v"}, m_Vt{{"texture coordinate", "テクスチャ座標"}, "vt"},
+        m_Vn{{"normal", "法線"}, "vn"};
 
     LineCol posOf(const char *p) const { return {m_Line, static_cast<long>(p - m_LineStart) + 1}; }
-    [[noreturn]] void fail(LineCol pos, const std::string &message) const
+    [[noreturn]] void fail(LineCol pos, const Text &message, const WordedValues &values = {}) const
     {
-        throw InputError(SourcePos{m_File, pos.m_Line, pos.m_Column}, message);
+        throw InputError::worded(SourcePos{m_File, pos.m_Line, pos.m_Column}, message, values);
     }
-    [[noreturn]] void fail(const char *p, const std::string &message) const { fail(posOf(p), message); }
+    [[noreturn]] void fail(const char *p, const Text &message, const WordedValues &values = {}) const
+    {
+        fail(posOf(p), message, values);
+    }
 
     bool isContinuation(const char *p) const { return *p == '\\' && (p + 1 == m_End || isLineEnd(p[1])); }
     bool atTokenEnd(const char *p) const
@@ -98,13 +102,15 @@ private:
     }
     bool atStatementEnd() const { return m_P == m_End || isLineEnd(*m_P) || *m_P == '#'; }
     std::string_view tokenAt(const char *p) const;
+    // Fails: the corner of a face that starts at start is not v, v/vt, v//vn or v/vt/vn.
+    [[noreturn]] void failOnCorner(const char *start) const;
 
     void consumeLineEnd();
     void skipBlanks();
     void skipComment();
     void skipRestOfStatement();
 
-    double readNumber(const char *component, const char *keyword);
+    double readNumber(const Text &component, const char *keyword);
     uint32_t readIndex(IndexKind &kind, size_t defined, const char *cornerStart);
     Corner readCorner();
 
@@ -178,18 +184,25 @@ void ObjParser::skipRestOfStatement()
     consumeLineEnd();
 }
 
-double ObjParser::readNumber(const char *component, const char *keyword)
+double ObjParser::readNumber(const Text &component, const char *keyword)
 {
     skipBlanks();
     double value = 0;
     const char *next = atStatementEnd() ? nullptr : meshtext::parseReal(m_P, m_End, value);
     if (!next || !atTokenEnd(next) || !std::isfinite(value)) {
-        const std::string what = std::string("the ") + component + " of '" + keyword + "'";
-        if (atStatementEnd())
-            fail(m_P, "expected a number for " + what + ", found end of line");
-        if (!next || !atTokenEnd(next))
-            fail(m_P, "expected a number for " + what + ", found " + meshtext::quote(tokenAt(m_P)));
-        fail(m_P, what + " must be a finite number, found " + meshtext::quote(tokenAt(m_P)));
+        const WordedValues values = {
+            {"component", {component.m_En, component.m_Ja}},
+            {"keyword", keyword},
+            {"found", atStatementEnd() ? Worded("end of line", "行の終わり") : Worded(meshtext::quote(tokenAt(m_P)))}};
+        if (atStatementEnd() || !next || !atTokenEnd(next))
+            fail(m_P,
+                 {"expected a number for the {component} of '{keyword}', found {found}",
+                  "'{keyword}' の {component}には数値が必要ですが、{found}があります"},
+                 values);
+        fail(m_P,
+             {"the {component} of '{keyword}' must be a finite number, found {found}",
+              "'{keyword}' の {component}には有限の数値が必要ですが、{found}があります"},
+             values);
     }
     m_P = next;
     return value;
@@ -229,9 +242,12 @@ void ObjParser::parseStatement()
     // means the file is not OBJ text at all (binary, or UTF-16).
     for (const char *p = keyword; p != m_P; ++p)
         if (static_cast<unsigned char>(*p) < 0x21 || static_cast<unsigned char>(*p) > 0x7e)
-            fail(keyword, "expected an OBJ statement (v, vt, vn, f, ...), found " +
-                              meshtext::quote(std::string_view(keyword, length)) +
-                              "; an OBJ file is text (is this one binary, or saved as UTF-16?)");
+            fail(keyword,
+                 {"expected an OBJ statement (v, vt, vn, f, ...), found {found}; an OBJ file is text (is this one "
+                  "binary, or saved as UTF-16?)",
+                  "OBJ の文 (v, vt, vn, f, ...) が必要ですが、{found}があります。OBJ ファイルはテキストです "
+                  "(このファイルはバイナリか、UTF-16 で保存されていませんか?)"},
+                 {{"found", meshtext::quote(std::string_view(keyword, length))}});
     if (length == 1 && keyword[0] == 'v')
         parseVertex();
     else if (length == 1 && keyword[0] == 'f')
@@ -246,27 +262,27 @@ void ObjParser::parseStatement()
 
 void ObjParser::parseVertex()
 {
-    const double x = readNumber("x coordinate", "v");
-    const double y = readNumber("y coordinate", "v");
-    const double z = readNumber("z coordinate", "v");
+    const double x = readNumber({"x coordinate", "x 座標"}, "v");
+    const double y = readNumber({"y coordinate", "y 座標"}, "v");
+    const double z = readNumber({"z coordinate", "z 座標"}, "v");
     m_Mesh.m_Positions.emplace_back(x, y, z);
     skipRestOfStatement(); // w, vertex colours
 }
 
 void ObjParser::parseTexcoord()
 {
-    const double u = readNumber("u coordinate", "vt");
+    const double u = readNumber({"u coordinate", "u 座標"}, "vt");
     skipBlanks();
-    const double v = atStatementEnd() ? 0.0 : readNumber("v coordinate", "vt");
+    const double v = atStatementEnd() ? 0.0 : readNumber({"v coordinate", "v 座標"}, "vt");
     m_Texcoords.emplace_back(u, v);
     skipRestOfStatement(); // w
 }
 
 void ObjParser::parseNormal()
 {
-    const double x = readNumber("x component", "vn");
-    const double y = readNumber("y component", "vn");
-    const double z = readNumber("z component", "vn");
+    const double x = readNumber({"x component", "x 成分"}, "vn");
+    const double y = readNumber({"y component", "y 成分"}, "vn");
+    const double z = readNumber({"z component", "z 成分"}, "vn");
     m_Normals.emplace_back(x, y, z);
     skipRestOfStatement();
 }
@@ -282,23 +298,32 @@ uint32_t ObjParser::readIndex(IndexKind &kind, size_t defined, const char *corne
     while (p != m_End && *p >= '0' && *p <= '9' && p - digits <= 10)
         value = 10 * value + static_cast<uint64_t>(*p++ - '0');
     if (p == digits)
-        fail(cornerStart, "expected a vertex reference (v, v/vt, v//vn or v/vt/vn) in 'f', found " +
-                              meshtext::quote(tokenAt(cornerStart)));
+        failOnCorner(cornerStart);
+    const Worded kindName(kind.m_Name.m_En, kind.m_Name.m_Ja);
     if ((p != m_End && *p >= '0' && *p <= '9') || value >= kNoIndex) {
         const std::string_view token = tokenAt(start);
-        fail(start, std::string(kind.m_Name) + " index " + meshtext::quote(token.substr(0, token.find('/'))) +
-                        " is too large");
+        fail(start, {"{kind} index {index} is too large", "{kind}のインデックス {index} が大きすぎます"},
+             {{"kind", kindName}, {"index", meshtext::quote(token.substr(0, token.find('/')))}});
     }
     if (value == 0)
-        fail(start, std::string(kind.m_Name) + " index 0 is invalid: OBJ indices start at 1 (or count back from -1)");
+        fail(start,
+             {"{kind} index 0 is invalid: OBJ indices start at 1 (or count back from -1)",
+              "{kind}のインデックス 0 は使えません: OBJ のインデックスは 1 から始まります (-1 から逆にも数えられます)"},
+             {{"kind", kindName}});
     m_P = p;
 
     if (negative) {
         // Relative: -1 is the last element defined so far.
         if (value > defined)
-            fail(start, "relative " + std::string(kind.m_Name) + " index -" + std::to_string(value) +
-                            " reaches before the first '" + kind.m_Keyword + "': only " + std::to_string(defined) +
-                            " are defined so far");
+            fail(start,
+                 {"relative {kind} index -{index} reaches before the first '{keyword}': only {defined} are defined "
+                  "so far",
+                  "{kind}の相対インデックス -{index} は最初の '{keyword}' より前を指しています: "
+                  "ここまでに定義されているのは {defined} 個だけです"},
+                 {{"kind", kindName},
+                  {"index", std::to_string(value)},
+                  {"keyword", kind.m_Keyword},
+                  {"defined", std::to_string(defined)}});
         return static_cast<uint32_t>(defined - value);
     }
     const uint32_t resolved = static_cast<uint32_t>(value - 1);
@@ -326,9 +351,16 @@ Corner ObjParser::readCorner()
         }
     }
     if (!atTokenEnd(m_P))
-        fail(start, "expected a vertex reference (v, v/vt, v//vn or v/vt/vn) in 'f', found " +
-                        meshtext::quote(tokenAt(start)));
+        failOnCorner(start);
     return c;
+}
+
+void ObjParser::failOnCorner(const char *start) const
+{
+    fail(start,
+         {"expected a vertex reference (v, v/vt, v//vn or v/vt/vn) in 'f', found {found}",
+          "'f' には頂点の指定 (v, v/vt, v//vn, v/vt/vn のどれか) が必要ですが、{found}があります"},
+         {{"found", meshtext::quote(tokenAt(start))}});
 }
 
 void ObjParser::parseFace(const char *keyword)
@@ -340,11 +372,15 @@ void ObjParser::parseFace(const char *keyword)
         if (atStatementEnd())
             break;
         if (m_Face.size() == kMaxFaceCorners)
-            fail(m_P, "a face ('f') may have at most " + std::to_string(kMaxFaceCorners) + " vertices");
+            fail(m_P, {"a face ('f') may have at most {max} vertices", "面 ('f') の頂点は {max} 個までです"},
+                 {{"max", std::to_string(kMaxFaceCorners)}});
         m_Face.push_back(readCorner());
     }
     if (m_Face.size() < 3)
-        fail(keywordPos, "a face ('f') needs at least 3 vertices, found " + std::to_string(m_Face.size()));
+        fail(keywordPos,
+             {"a face ('f') needs at least 3 vertices, found {count}",
+              "面 ('f') には 3 個以上の頂点が必要ですが、{count} 個しかありません"},
+             {{"count", std::to_string(m_Face.size())}});
     addFace();
     skipRestOfStatement();
 }
@@ -427,9 +463,13 @@ void ObjParser::reserveStorage()
 void ObjParser::checkForward(const IndexKind &kind, size_t defined) const
 {
     if (kind.m_AnyForward && kind.m_MaxForward >= defined)
-        fail(kind.m_MaxForwardPos, std::string(kind.m_Name) + " index " + std::to_string(kind.m_MaxForward + 1ULL) +
-                                       " is out of range: the file defines only " + std::to_string(defined) + " '" +
-                                       kind.m_Keyword + "'");
+        fail(kind.m_MaxForwardPos,
+             {"{kind} index {index} is out of range: the file defines only {defined} '{keyword}'",
+              "{kind}のインデックス {index} は範囲外です: このファイルの '{keyword}' は {defined} 個だけです"},
+             {{"kind", Worded(kind.m_Name.m_En, kind.m_Name.m_Ja)},
+              {"index", std::to_string(kind.m_MaxForward + 1ULL)},
+              {"defined", std::to_string(defined)},
+              {"keyword", kind.m_Keyword}});
 }
 
 // Runs after checkForward, so every pending index is in range.

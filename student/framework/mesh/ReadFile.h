@@ -19,4 +19,6 @@ void checkInputFileSize(const std::string &path, std::uint64_t size);
 //   "cannot open <what>: it is a folder, not a file"
 //   "cannot open <what>: <the C library's reason>"   (for example "Permission denied")
 //   "cannot read <what>: <the C library's reason>"
+// In Japanese the lab's names of files ("the file", "scene file", "texture image") are
+// Japanese too; the C library's reason stays as the system words it.
 std::string readWholeFile(const std::string &path, const std::string &what = "the file");

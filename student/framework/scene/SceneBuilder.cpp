@@ -37,30 +37,38 @@ std::string withForwardSlashes(std::string path)
     return path;
 }
 
-[[noreturn]] void fail(const SourcePos &pos, const std::string &message) { throw InputError(pos, message); }
+[[noreturn]] void fail(const SourcePos &pos, const Text &message, const WordedValues &values = {})
+{
+    throw InputError::worded(pos, message, values);
+}
 
-std::string kindName(const SceneValue &v)
+// What a value is, as the "found ..." of a message says it.
+Worded kindName(const SceneValue &v)
 {
     switch (v.m_Kind) {
     case SceneValue::Kind::Number:
-        return "a number";
+        return {"a number", "数値"};
     case SceneValue::Kind::String:
-        return "a string";
+        return {"a string", "文字列"};
     case SceneValue::Kind::Identifier:
         return "'" + v.m_Text + "'";
     case SceneValue::Kind::Tuple:
-        return "a tuple of " + std::to_string(v.m_Tuple.size());
+        return {"a tuple of " + std::to_string(v.m_Tuple.size()),
+                "要素が " + std::to_string(v.m_Tuple.size()) + " 個のタプル"};
     }
-    return "a value";
+    return {"a value", "値"};
 }
 
 // ---- reading values --------------------------------------------------------
 
 // The statement must be `name = value;`.
-const SceneValue &valueOf(const SceneStatement &s, const std::string &expected)
+const SceneValue &valueOf(const SceneStatement &s, const Worded &expected)
 {
     if (s.m_Kind != SceneStatement::Kind::Assignment)
-        fail(s.m_Pos, "'" + s.m_Name + "' needs a value: write " + s.m_Name + " = " + expected + ";");
+        fail(s.m_Pos,
+             {"'{key}' needs a value: write {key} = {expected};",
+              "'{key}' には値が必要です: {key} = {expected}; と書いてください"},
+             {{"key", s.m_Name}, {"expected", expected}});
     return s.m_Value;
 }
 
@@ -74,11 +82,14 @@ std::string shortNumber(Real x)
 
 Real number(const SceneStatement &s, Real lo, Real hi)
 {
-    const SceneValue &v = valueOf(s, "<number>");
+    const SceneValue &v = valueOf(s, {"<number>", "<数値>"});
     if (v.m_Kind != SceneValue::Kind::Number)
-        fail(v.m_Pos, "expected a number for '" + s.m_Name + "', found " + kindName(v));
+        fail(v.m_Pos,
+             {"expected a number for '{key}', found {found}", "'{key}' には数値が必要ですが、{found}があります"},
+             {{"key", s.m_Name}, {"found", kindName(v)}});
     if (!(v.m_Number >= lo && v.m_Number <= hi))
-        fail(v.m_Pos, "'" + s.m_Name + "' must be between " + shortNumber(lo) + " and " + shortNumber(hi));
+        fail(v.m_Pos, {"'{key}' must be between {lo} and {hi}", "'{key}' は {lo} 以上 {hi} 以下にしてください"},
+             {{"key", s.m_Name}, {"lo", shortNumber(lo)}, {"hi", shortNumber(hi)}});
     return v.m_Number;
 }
 
@@ -86,7 +97,8 @@ int integer(const SceneStatement &s, int lo, int hi)
 {
     const Real x = number(s, lo, hi);
     if (x != std::floor(x))
-        fail(s.m_Value.m_Pos, "expected a whole number for '" + s.m_Name + "'");
+        fail(s.m_Value.m_Pos, {"expected a whole number for '{key}'", "'{key}' には整数が必要です"},
+             {{"key", s.m_Name}});
     return static_cast<int>(x);
 }
 
@@ -94,10 +106,13 @@ vec3 tuple3(const SceneStatement &s)
 {
     const SceneValue &v = valueOf(s, "(x, y, z)");
     if (v.m_Kind != SceneValue::Kind::Tuple || v.m_Tuple.size() != 3)
-        fail(v.m_Pos, "expected a tuple of 3 numbers (x, y, z) for '" + s.m_Name + "', found " + kindName(v));
+        fail(v.m_Pos,
+             {"expected a tuple of 3 numbers (x, y, z) for '{key}', found {found}",
+              "'{key}' には 3 つの数値のタプル (x, y, z) が必要ですが、{found}があります"},
+             {{"key", s.m_Name}, {"found", kindName(v)}});
     for (double x : v.m_Tuple)
         if (!std::isfinite(x))
-            fail(v.m_Pos, "'" + s.m_Name + "' must be finite");
+            fail(v.m_Pos, {"'{key}' must be finite", "'{key}' は有限の値にしてください"}, {{"key", s.m_Name}});
     return vec3(v.m_Tuple[0], v.m_Tuple[1], v.m_Tuple[2]);
 }
 
@@ -105,23 +120,32 @@ std::string string(const SceneStatement &s)
 {
     const SceneValue &v = valueOf(s, "\"...\"");
     if (v.m_Kind != SceneValue::Kind::String)
-        fail(v.m_Pos, "expected a \"string\" for '" + s.m_Name + "', found " + kindName(v));
+        fail(v.m_Pos,
+             {"expected a \"string\" for '{key}', found {found}",
+              "'{key}' には \"文字列\" が必要ですが、{found}があります"},
+             {{"key", s.m_Name}, {"found", kindName(v)}});
     return v.m_Text;
 }
 
 std::string choice(const SceneStatement &s, const std::vector<std::string> &allowed)
 {
-    std::string list;
-    for (const auto &a : allowed)
-        list += (list.empty() ? "" : " or ") + a;
+    Worded list("", "");
+    for (const auto &a : allowed) {
+        list.m_En += (list.m_En.empty() ? "" : " or ") + a;
+        list.m_Ja += (list.m_Ja.empty() ? "" : " または ") + a;
+    }
     const SceneValue &v = valueOf(s, list);
     if (v.m_Kind != SceneValue::Kind::Identifier)
-        fail(v.m_Pos, "expected " + list + " for '" + s.m_Name + "', found " + kindName(v));
+        fail(v.m_Pos,
+             {"expected {list} for '{key}', found {found}", "'{key}' には {list} が必要ですが、{found}があります"},
+             {{"list", list}, {"key", s.m_Name}, {"found", kindName(v)}});
     for (const auto &a : allowed)
         if (v.m_Text == a)
             return a;
     fail(v.m_Pos,
-         "expected " + list + " for '" + s.m_Name + "', found '" + v.m_Text + "'" + didYouMean(v.m_Text, allowed));
+         {"expected {list} for '{key}', found '{value}'{suggestion}",
+          "'{key}' には {list} が必要ですが、'{value}' があります{suggestion}"},
+         {{"list", list}, {"key", s.m_Name}, {"value", v.m_Text}, {"suggestion", didYouMean(v.m_Text, allowed)}});
 }
 
 bool boolean(const SceneStatement &s) { return choice(s, {"true", "false"}) == "true"; }
@@ -129,13 +153,18 @@ bool boolean(const SceneStatement &s) { return choice(s, {"true", "false"}) == "
 void expectBlock(const SceneStatement &s)
 {
     if (s.m_Kind != SceneStatement::Kind::Block)
-        fail(s.m_Pos, "'" + s.m_Name + "' is a block: write " + s.m_Name + " { ... }");
+        fail(s.m_Pos,
+             {"'{key}' is a block: write {key} { ... }", "'{key}' はブロックです: {key} { ... } と書いてください"},
+             {{"key", s.m_Name}});
 }
 
 void expectBareOrBlock(const SceneStatement &s)
 {
     if (s.m_Kind == SceneStatement::Kind::Assignment)
-        fail(s.m_Pos, "'" + s.m_Name + "' takes no value: write " + s.m_Name + "; or " + s.m_Name + " { ... }");
+        fail(s.m_Pos,
+             {"'{key}' takes no value: write {key}; or {key} { ... }",
+              "'{key}' は値をとりません: {key}; または {key} { ... } と書いてください"},
+             {{"key", s.m_Name}});
 }
 
 // ---- blocks ----------------------------------------------------------------
@@ -144,7 +173,7 @@ using Handler = std::function<void(const SceneStatement &)>;
 
 // Calls the handler of each statement in a block (or the file), refusing unknown
 // names (with a suggestion) and names given twice.
-void dispatch(const std::vector<SceneStatement> &statements, const std::string &where,
+void dispatch(const std::vector<SceneStatement> &statements, const Worded &where,
               const std::map<std::string, Handler> &handlers, bool allowRepeats = false)
 {
     std::map<std::string, long> seenAt;
@@ -154,13 +183,18 @@ void dispatch(const std::vector<SceneStatement> &statements, const std::string &
             std::vector<std::string> names;
             for (const auto &h : handlers)
                 names.push_back(h.first);
-            fail(s.m_Pos, "unknown key '" + s.m_Name + "' in " + where + didYouMean(s.m_Name, names));
+            fail(
+                s.m_Pos,
+                {"unknown key '{key}' in {where}{suggestion}", "{where} に '{key}' というキーはありません{suggestion}"},
+                {{"key", s.m_Name}, {"where", where}, {"suggestion", didYouMean(s.m_Name, names)}});
         }
         if (!allowRepeats) {
             const auto [prev, fresh] = seenAt.emplace(s.m_Name, s.m_Pos.m_Line);
             if (!fresh)
-                fail(s.m_Pos, "'" + s.m_Name + "' is given twice in " + where + " (first at line " +
-                                  std::to_string(prev->second) + ")");
+                fail(s.m_Pos,
+                     {"'{key}' is given twice in {where} (first at line {line})",
+                      "{where} に '{key}' が 2 回書かれています (1 回目は {line} 行目)"},
+                     {{"key", s.m_Name}, {"where", where}, {"line", std::to_string(prev->second)}});
         }
         it->second(s);
     }
@@ -192,8 +226,10 @@ public:
                          {"fov", [&](const SceneStatement &c) { fov = number(c, 1, 179); }},
                      });
             if (glm::length(glm::cross(camTarget - camPos, camUp)) == 0)
-                fail(s.m_Pos, "camera: position, target and up must not be in line "
-                              "(the view direction must differ from 'up')");
+                fail(s.m_Pos, {"camera: position, target and up must not be in line "
+                               "(the view direction must differ from 'up')",
+                               "camera: position、target、up が一直線に並んでいます "
+                               "(視線の向きを 'up' と違う向きにしてください)"});
         };
         top["image"] = [&](const SceneStatement &s) {
             expectBlock(s);
@@ -224,7 +260,7 @@ public:
         top["sphere"] = [&](const SceneStatement &s) { sphere(s); };
         top["triangle"] = [&](const SceneStatement &s) { triangle(s); };
         top["triangle_mesh"] = [&](const SceneStatement &s) { triangleMesh(s); };
-        dispatch(m_Syntax.m_Statements, "the scene file", top, /*allowRepeats=*/true);
+        dispatch(m_Syntax.m_Statements, {"the scene file", "シーンファイル"}, top, /*allowRepeats=*/true);
 
         if (!anyLight)
             m_Scene.m_Lights.push_back(PointLight{}); // above, right and in front
@@ -241,8 +277,10 @@ private:
     {
         auto set = [&material, &materialPos](const SceneStatement &s, std::unique_ptr<Material> m, Scene &scene) {
             if (material)
-                fail(s.m_Pos, "an object has one material, and one was already given at line " +
-                                  std::to_string(materialPos.m_Line));
+                fail(s.m_Pos,
+                     {"an object has one material, and one was already given at line {line}",
+                      "物体のマテリアルは 1 つだけです。{line} 行目ですでに指定されています"},
+                     {{"line", std::to_string(materialPos.m_Line)}});
             material = m.get();
             materialPos = s.m_Pos;
             scene.m_Materials.push_back(std::move(m));
@@ -273,7 +311,8 @@ private:
             };
             dispatch(s.m_Children, "textured_phong_material", keys);
             if (!texture)
-                fail(s.m_Pos, "textured_phong_material needs texture = \"image.png\";");
+                fail(s.m_Pos, {"textured_phong_material needs texture = \"image.png\";",
+                               "textured_phong_material には texture = \"image.png\"; が必要です"});
             set(s, std::make_unique<TexturedPhongMaterial>(ka, kd, ks, shininess, texture), m_Scene);
         };
         h["mirror_material"] = [&, set](const SceneStatement &s) {
@@ -362,7 +401,8 @@ private:
                  else
                      scale = tuple3(c);
                  if (scale.x == 0 || scale.y == 0 || scale.z == 0)
-                     fail(c.m_Value.m_Pos, "'scale' must not be 0: it would flatten the mesh");
+                     fail(c.m_Value.m_Pos, {"'scale' must not be 0: it would flatten the mesh",
+                                            "'scale' を 0 にはできません: メッシュがつぶれてしまいます"});
              }},
             {"rotate", [&](const SceneStatement &c) { rotate = tuple3(c); }},
             {"translate", [&](const SceneStatement &c) { translate = tuple3(c); }},
@@ -370,12 +410,15 @@ private:
         addMaterialHandlers(keys, material, materialPos);
         dispatch(s.m_Children, "triangle_mesh", keys);
         if (!filenameStatement)
-            fail(s.m_Pos, "triangle_mesh needs a mesh file: filename = \"bunny_409.obj\";");
+            fail(s.m_Pos, {"triangle_mesh needs a mesh file: filename = \"bunny_409.obj\";",
+                           "triangle_mesh にはメッシュファイルが必要です: filename = \"bunny_409.obj\";"});
 
         const std::string ext = platform::pathToUtf8(platform::pathFromUtf8(withForwardSlashes(filename)).extension());
         if (ext != ".obj" && ext != ".ply" && ext != ".OBJ" && ext != ".PLY")
             fail(filenameStatement->m_Value.m_Pos,
-                 "unsupported mesh format of '" + filename + "'; expected a .obj or .ply file");
+                 {"unsupported mesh format of '{file}'; expected a .obj or .ply file",
+                  "'{file}' は読めないメッシュ形式です。.obj か .ply のファイルを指定してください"},
+                 {{"file", filename}});
         const MeshLoader loader;
         MeshData mesh = loader.read(resolve(*filenameStatement, filename));
         transformMesh(mesh, normalize, scale, rotate, translate);
@@ -429,7 +472,7 @@ private:
         if (p.is_absolute()) {
             if (fs::is_regular_file(p, error))
                 return platform::pathToUtf8(p);
-            fail(s.m_Value.m_Pos, "file '" + name + "' not found");
+            fail(s.m_Value.m_Pos, {"file '{file}' not found", "ファイル '{file}' が見つかりません"}, {{"file", name}});
         }
         std::vector<fs::path> dirs = {m_SceneDir};
         if (const std::optional<std::string> env = platform::environmentVariable("RAYLAB_MODELS_DIR"))
@@ -442,7 +485,10 @@ private:
                 return platform::pathToUtf8(candidate);
             tried += (tried.empty() ? "" : ", ") + platform::pathToUtf8(dir.empty() ? fs::path(".") : dir);
         }
-        fail(s.m_Value.m_Pos, "file '" + name + "' not found (looked in " + tried + ")");
+        fail(s.m_Value.m_Pos,
+             {"file '{file}' not found (looked in {folders})",
+              "ファイル '{file}' が見つかりません (探した場所: {folders})"},
+             {{"file", name}, {"folders", tried}});
     }
 
     const SceneSyntax &m_Syntax;

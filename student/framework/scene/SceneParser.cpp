@@ -109,41 +109,62 @@ char asciiLookalike(std::uint32_t cp)
     }
 }
 
-std::string describeAsciiChar(char c)
+[[noreturn]] void fail(const SourcePos &pos, const Text &message, const WordedValues &values = {})
 {
-    if (c == ' ')
-        return "an ASCII space";
-    return std::string("ASCII '") + c + "'";
+    throw InputError::worded(pos, message, values);
 }
 
-// The message for a non-ASCII byte sequence found outside comments and strings.
-std::string describeNonAscii(std::string_view rest)
+Worded describeAsciiChar(char c)
+{
+    if (c == ' ')
+        return {"an ASCII space", "半角スペース"};
+    return {std::string("ASCII '") + c + "'", std::string("半角の '") + c + "'"};
+}
+
+// Fails on a non-ASCII byte sequence found outside comments and strings.
+[[noreturn]] void failOnNonAscii(const SourcePos &pos, std::string_view rest)
 {
     const DecodedChar decoded = decodeUtf8(rest);
     if (decoded.m_Length == 0) {
         const auto byte = static_cast<unsigned char>(rest[0]);
-        return "unexpected byte 0x" + hex(byte, 2) + ", which is not valid UTF-8 (save the scene file as UTF-8)";
+        fail(pos,
+             {"unexpected byte 0x{byte}, which is not valid UTF-8 (save the scene file as UTF-8)",
+              "バイト 0x{byte} は UTF-8 として正しくありません (シーンファイルを UTF-8 で保存してください)"},
+             {{"byte", hex(byte, 2)}});
     }
-    const std::string shown(rest.substr(0, decoded.m_Length));
-    const std::string code = "U+" + hex(decoded.m_CodePoint, 4);
     const char ascii = asciiLookalike(decoded.m_CodePoint);
+    const WordedValues values = {{"char", std::string(rest.substr(0, decoded.m_Length))},
+                                 {"code", "U+" + hex(decoded.m_CodePoint, 4)},
+                                 {"ascii", describeAsciiChar(ascii)}};
     const bool fullWidth =
         decoded.m_CodePoint == 0x3000 || (decoded.m_CodePoint >= 0xFF01 && decoded.m_CodePoint <= 0xFF5E);
     if (fullWidth)
-        return "unexpected full-width character '" + shown + "' (" + code + "); use " + describeAsciiChar(ascii);
+        fail(pos,
+             {"unexpected full-width character '{char}' ({code}); use {ascii}",
+              "全角文字 '{char}' ({code}) は使えません。{ascii} を使ってください"},
+             values);
     if (ascii != 0)
-        return "unexpected character '" + shown + "' (" + code + "); use " + describeAsciiChar(ascii);
-    return "unexpected character '" + shown + "' (" + code + "); only ASCII is allowed outside comments and strings";
+        fail(pos,
+             {"unexpected character '{char}' ({code}); use {ascii}",
+              "文字 '{char}' ({code}) は使えません。{ascii} を使ってください"},
+             values);
+    fail(pos,
+         {"unexpected character '{char}' ({code}); only ASCII is allowed outside comments and strings",
+          "文字 '{char}' ({code}) は使えません。コメントと文字列の外に書けるのは ASCII 文字だけです"},
+         values);
 }
 
-std::string describeAsciiByte(char c)
+// Fails on an ASCII byte that starts no token.
+[[noreturn]] void failOnAsciiByte(const SourcePos &pos, char c)
 {
     const auto byte = static_cast<unsigned char>(c);
     if (byte < 0x20 || byte == 0x7F)
-        return "unexpected control character U+" + hex(byte, 4);
+        fail(pos, {"unexpected control character U+{code}", "制御文字 U+{code} は書けません"},
+             {{"code", hex(byte, 4)}});
     if (c == '\'')
-        return "unexpected character '''; strings are written in double quotes \"...\"";
-    return std::string("unexpected character '") + c + "'";
+        fail(pos, {"unexpected character '''; strings are written in double quotes \"...\"",
+                   "ここに ''' は書けません。文字列はダブルクォート \"...\" で囲みます"});
+    fail(pos, {"unexpected character '{char}'", "ここに '{char}' は書けません"}, {{"char", std::string(1, c)}});
 }
 
 // ---------------------------------------------------------------------------
@@ -161,14 +182,14 @@ struct Token
 };
 
 // How a token is named in "found ..." parts of messages.
-std::string describe(const Token &token)
+Worded describe(const Token &token)
 {
     switch (token.m_Kind) {
     case Token::Kind::Name:
     case Token::Kind::Number:
         return "'" + token.m_Text + "'";
     case Token::Kind::String:
-        return "a string";
+        return {"a string", "文字列"};
     case Token::Kind::LBrace:
         return "'{'";
     case Token::Kind::RBrace:
@@ -184,7 +205,7 @@ std::string describe(const Token &token)
     case Token::Kind::Comma:
         return "','";
     case Token::Kind::End:
-        return "end of file";
+        return {"end of file", "ファイルの終わり"};
     }
     return "?";
 }
@@ -243,8 +264,6 @@ private:
         }
     }
 
-    [[noreturn]] void fail(const SourcePos &pos, const std::string &message) const { throw InputError(pos, message); }
-
     void skipSpaceAndComments()
     {
         while (!atEnd()) {
@@ -271,7 +290,8 @@ private:
         advance(), advance(); // "/*"
         while (!(peek() == '*' && peek(1) == '/')) {
             if (atEnd())
-                fail(start, "unterminated comment: '/*' has no matching '*/'");
+                fail(start, {"unterminated comment: '/*' has no matching '*/'",
+                             "コメントが閉じていません: '/*' に対応する '*/' がありません"});
             advance();
         }
         advance(), advance(); // "*/"
@@ -310,10 +330,10 @@ private:
             break;
         }
         if (peek() == '*' && peek(1) == '/')
-            fail(here(), "unexpected '*/' with no comment open");
+            fail(here(), {"unexpected '*/' with no comment open", "コメントが始まっていないのに '*/' があります"});
         if (static_cast<unsigned char>(peek()) >= 0x80)
-            fail(here(), describeNonAscii(m_Text.substr(m_Index)));
-        fail(here(), describeAsciiByte(peek()));
+            failOnNonAscii(here(), m_Text.substr(m_Index));
+        failOnAsciiByte(here(), peek());
     }
 
     Token lexName()
@@ -389,7 +409,7 @@ private:
         while (end < m_Text.size() &&
                (isNameChar(m_Text[end]) || m_Text[end] == '.' || m_Text[end] == '+' || m_Text[end] == '-'))
             ++end;
-        fail(pos, "malformed number '" + std::string(m_Text.substr(begin, end - begin)) + "'");
+        failOnMalformedNumber(pos, std::string(m_Text.substr(begin, end - begin)));
     }
 
     double convertNumber(const std::string &text, const SourcePos &pos) const
@@ -406,10 +426,16 @@ private:
         const fast_float::from_chars_result result = fast_float::from_chars(first, last, value);
         const bool outOfRange = result.ec == std::errc::result_out_of_range;
         if ((result.ec != std::errc() && !outOfRange) || result.ptr != last)
-            fail(pos, "malformed number '" + text + "'");
+            failOnMalformedNumber(pos, text);
         if (outOfRange || std::isinf(value) || (value == 0 && hasNonZeroDigit(first, last)))
-            fail(pos, "number '" + text + "' is out of range");
+            fail(pos, {"number '{number}' is out of range", "数値 '{number}' は扱える範囲を超えています"},
+                 {{"number", text}});
         return value;
+    }
+
+    [[noreturn]] static void failOnMalformedNumber(const SourcePos &pos, const std::string &text)
+    {
+        fail(pos, {"malformed number '{number}'", "数値 '{number}' の書き方が正しくありません"}, {{"number", text}});
     }
 
     // Whether the digits before the exponent of a number include one other than 0
@@ -434,10 +460,14 @@ private:
         bool escapedQuote = false; // a \" was read: perhaps meant as a path's last backslash
         while (peek() != '"') {
             if (atEnd() || peek() == '\n' || peek() == '\r')
-                fail(token.m_Pos, std::string("unterminated string: missing closing '\"' before the end of the line") +
-                                      (escapedQuote ? " (\\\" is a quote inside the string; write a backslash "
-                                                      "just before the closing quote as \\\\)"
-                                                    : ""));
+                fail(token.m_Pos,
+                     {"unterminated string: missing closing '\"' before the end of the line{hint}",
+                      "文字列が閉じていません: 行の終わりまでに閉じる '\"' がありません{hint}"},
+                     {{"hint", escapedQuote ? Worded(" (\\\" is a quote inside the string; write a backslash "
+                                                     "just before the closing quote as \\\\)",
+                                                     " (\\\" は文字列の中の引用符です。閉じる引用符の直前の"
+                                                     "バックスラッシュは \\\\ と書いてください)")
+                                            : Worded("")}});
             if (peek() == '\\' && (peek(1) == '"' || peek(1) == '\\')) {
                 escapedQuote = escapedQuote || peek(1) == '"';
                 advance(); // the backslash; the character it escapes follows
@@ -481,8 +511,6 @@ private:
 
     bool peekIs(Token::Kind kind) { return peek().m_Kind == kind; }
 
-    [[noreturn]] static void fail(const SourcePos &pos, const std::string &message) { throw InputError(pos, message); }
-
     // The block whose statements are being read, for the error when its '}' is missing.
     struct OpenBlock
     {
@@ -499,12 +527,15 @@ private:
             if (peekIs(Token::Kind::End)) {
                 if (block == nullptr)
                     return statements;
-                fail(peek().m_Pos, "expected '}' to close block '" + block->m_Name + "' opened at line " +
-                                       std::to_string(block->m_BraceLine) + ", found end of file");
+                fail(peek().m_Pos,
+                     {"expected '}' to close block '{name}' opened at line {line}, found end of file",
+                      "{line} 行目で開いたブロック '{name}' を閉じる '}' がないまま、ファイルが終わっています"},
+                     {{"name", block->m_Name}, {"line", std::to_string(block->m_BraceLine)}});
             }
             if (peekIs(Token::Kind::RBrace)) {
                 if (block == nullptr)
-                    fail(peek().m_Pos, "unexpected '}' with no block open");
+                    fail(peek().m_Pos,
+                         {"unexpected '}' with no block open", "開いているブロックがないのに '}' があります"});
                 take();
                 return statements;
             }
@@ -515,7 +546,10 @@ private:
     SceneStatement parseStatement(int depth)
     {
         if (!peekIs(Token::Kind::Name))
-            fail(peek().m_Pos, "expected a name at the start of a statement, found " + describe(peek()));
+            fail(peek().m_Pos,
+                 {"expected a name at the start of a statement, found {found}",
+                  "文の始めには名前が必要ですが、{found}があります"},
+                 {{"found", describe(peek())}});
         const Token name = take();
         SceneStatement statement;
         statement.m_Name = name.m_Text;
@@ -534,7 +568,10 @@ private:
         default:
             // Placed just after the name, where the missing '{', '=' or ';' belongs
             // (the token found may well be on a later line).
-            fail(name.m_End, "expected '{', '=' or ';' after '" + name.m_Text + "', found " + describe(peek()));
+            fail(name.m_End,
+                 {"expected '{', '=' or ';' after '{name}', found {found}",
+                  "'{name}' の後には '{'、'=' または ';' が必要ですが、{found}があります"},
+                 {{"name", name.m_Text}, {"found", describe(peek())}});
         }
         return statement;
     }
@@ -544,7 +581,9 @@ private:
     {
         const Token open = take();
         if (depth > kMaxBlockDepth)
-            fail(open.m_Pos, "blocks nested too deeply (limit " + std::to_string(kMaxBlockDepth) + ")");
+            fail(open.m_Pos,
+                 {"blocks nested too deeply (limit {limit})", "ブロックの入れ子が深すぎます (上限 {limit})"},
+                 {{"limit", std::to_string(kMaxBlockDepth)}});
         statement.m_Kind = SceneStatement::Kind::Block;
         const OpenBlock block{statement.m_Name, open.m_Pos.m_Line};
         statement.m_Children = parseStatements(&block, depth);
@@ -561,7 +600,10 @@ private:
         statement.m_Value = parseValue(statement.m_Name, valueEnd);
         if (!peekIs(Token::Kind::Semicolon))
             // Placed just after the value, where the ';' belongs.
-            fail(valueEnd, "expected ';' after the value of '" + statement.m_Name + "', found " + describe(peek()));
+            fail(valueEnd,
+                 {"expected ';' after the value of '{key}', found {found}",
+                  "'{key}' の値の後には ';' が必要ですが、{found}があります"},
+                 {{"key", statement.m_Name}, {"found", describe(peek())}});
         take();
     }
 
@@ -584,8 +626,10 @@ private:
             value.m_Tuple = parseTuple(end);
             return value;
         default:
-            fail(peek().m_Pos, "expected a value after '=' for '" + key +
-                                   "' (a number, \"string\", identifier or (tuple)), found " + describe(peek()));
+            fail(peek().m_Pos,
+                 {"expected a value after '=' for '{key}' (a number, \"string\", identifier or (tuple)), found {found}",
+                  "'{key}' の '=' の後には値 (数値、\"文字列\"、名前、(タプル)) が必要ですが、{found}があります"},
+                 {{"key", key}, {"found", describe(peek())}});
         }
         Token token = take();
         value.m_Number = token.m_Number;
@@ -603,12 +647,17 @@ private:
         std::vector<double> numbers;
         for (;;) {
             if (!peekIs(Token::Kind::Number))
-                fail(peek().m_Pos, "expected a number in tuple, found " + describe(peek()));
+                fail(peek().m_Pos,
+                     {"expected a number in tuple, found {found}", "タプルには数値が必要ですが、{found}があります"},
+                     {{"found", describe(peek())}});
             numbers.push_back(take().m_Number);
             if (peekIs(Token::Kind::RParen))
                 break;
             if (!peekIs(Token::Kind::Comma))
-                fail(peek().m_Pos, "expected ',' or ')' in tuple, found " + describe(peek()));
+                fail(peek().m_Pos,
+                     {"expected ',' or ')' in tuple, found {found}",
+                      "タプルには ',' か ')' が必要ですが、{found}があります"},
+                     {{"found", describe(peek())}});
             take();
         }
         end = take().m_End; // ')'

@@ -56,8 +56,10 @@ std::string nearestName(const std::string &word, const std::vector<std::string> 
     return best != nullptr ? *best : std::string();
 }
 
-std::string didYouMean(const std::string &word, const std::vector<std::string> &candidates)
+Worded didYouMean(const std::string &word, const std::vector<std::string> &candidates)
 {
     const std::string nearest = nearestName(word, candidates);
-    return nearest.empty() ? std::string() : "; did you mean '" + nearest + "'?";
+    if (nearest.empty())
+        return Worded("");
+    return Worded("; did you mean '" + nearest + "'?", "。'" + nearest + "' の間違いではありませんか?");
 }
