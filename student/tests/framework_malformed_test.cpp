@@ -149,12 +149,11 @@ TEST(framework_malformed, every_file_fails_with_its_exact_message)
         EXPECT_EQ(errorOf(file), what) << file;
 }
 
-// Every corpus error of the files whose messages are written in Japanese too (the scene
-// file's and the OBJ reader's) reads in Japanese: more than the English's non-ASCII bytes
+// Every corpus error (of a scene file, an OBJ file, a PLY file) reads in Japanese: more than the English's non-ASCII bytes
 // (some of the files quote a Japanese or curly character), the position and "エラー" in
 // front, every 'quoted' name and value of the English kept, and no {placeholder} left
 // unfilled in either language. text(Lang::En) is what() (the tests compare that).
-TEST(framework_malformed, scene_and_obj_errors_read_in_japanese_too)
+TEST(framework_malformed, every_error_reads_in_japanese_too)
 {
     const std::map<std::string, std::string> expected = readExpected();
     static const std::regex placeholder("\\{\\^?[a-z_]+\\}");
@@ -163,10 +162,6 @@ TEST(framework_malformed, scene_and_obj_errors_read_in_japanese_too)
         const std::string &file = entry.first;
         const std::optional<InputError> error = inputErrorOf(file);
         ASSERT_TRUE(error) << file;
-        // The file the error is in: a scene's mesh may be a PLY file.
-        const std::string ext = fs::path(error->pos().m_File).extension().string();
-        if (ext != ".cfg" && ext != ".obj")
-            continue;
         const std::string en = error->text(Lang::En), ja = error->text(Lang::Ja);
         EXPECT_EQ(en, error->what()) << file;
         const std::string prefix = error->pos().str() + ": エラー: ";
@@ -179,7 +174,7 @@ TEST(framework_malformed, scene_and_obj_errors_read_in_japanese_too)
         EXPECT_FALSE(std::regex_search(ja, placeholder)) << file << ": " << ja;
         ++checked;
     }
-    EXPECT_GE(checked, 50); // 32 scene files and 27 OBJ files when this was written
+    EXPECT_GE(checked, 40); // as corpus_lists_every_file_and_has_at_least_40
 }
 
 // The message of SPEC section 4 in Japanese, word for word.
@@ -190,6 +185,20 @@ TEST(framework_malformed, unknown_key_in_japanese)
     EXPECT_EQ(error->text(Lang::Ja), error->pos().str() +
                                          ": エラー: triangle_mesh に 'shadng_type' というキーはありません。"
                                          "'shading_type' の間違いではありませんか?");
+}
+
+// A mesh file that is not there: the reader's name of the file in Japanese too, and the
+// reason in Japanese (not the C library's English).
+TEST(framework_malformed, missing_file_in_japanese)
+{
+    const std::string path = kCorpusDir + "/no_such_mesh.obj";
+    try {
+        readObj(path);
+        ADD_FAILURE() << "no error for " << path;
+    } catch (const InputError &e) {
+        EXPECT_EQ(e.what(), path + ": error: cannot open the file: No such file or directory");
+        EXPECT_EQ(e.text(Lang::Ja), path + ": エラー: ファイルを開けません: ファイルが見つかりません");
+    }
 }
 
 // ---------------------------------------------------------------------------

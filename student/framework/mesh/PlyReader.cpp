@@ -54,9 +54,10 @@ struct Layout
 // ---------------------------------------------------------------------------
 // Header checks
 
-[[noreturn]] void failHeader(const std::string &file, long line, long column, const std::string &message)
+[[noreturn]] void failHeader(const std::string &file, long line, long column, const Text &message,
+                             const WordedValues &values = {})
 {
-    throw InputError(SourcePos{file, line, column}, message);
+    throw InputError::worded(SourcePos{file, line, column}, message, values);
 }
 
 int findProperty(const PlyElement &element, const char *name)
@@ -73,8 +74,9 @@ int findScalar(const PlyElement &element, const char *name, const std::string &f
     const int i = findProperty(element, name);
     if (i >= 0 && element.m_Properties[i].m_IsList)
         failHeader(file, element.m_Properties[i].m_Line, element.m_Properties[i].m_NameColumn,
-                   "property '" + std::string(name) + "' of element '" + element.m_Name +
-                       "' must be a scalar, not a list");
+                   {"property '{property}' of element '{element}' must be a scalar, not a list",
+                    "要素 '{element}' のプロパティ '{property}' はリストではなくスカラーにしてください"},
+                   {{"property", name}, {"element", element.m_Name}});
     return i;
 }
 
@@ -85,7 +87,9 @@ void assignVertexRoles(const PlyElement &element, std::vector<Role> &roles, Layo
         const int i = findScalar(element, coordinates[k], file);
         if (i < 0)
             failHeader(file, element.m_Line, element.m_NameColumn,
-                       "element 'vertex' has no property '" + std::string(coordinates[k]) + "'");
+                       {"element 'vertex' has no property '{property}'",
+                        "要素 'vertex' にプロパティ '{property}' がありません"},
+                       {{"property", coordinates[k]}});
         roles[i] = static_cast<Role>(static_cast<int>(Role::X) + k);
     }
 
@@ -117,14 +121,18 @@ void assignFaceRoles(const PlyElement &element, std::vector<Role> &roles, Layout
         i = findProperty(element, "vertex_index");
     if (i < 0)
         failHeader(file, element.m_Line, element.m_NameColumn,
-                   "element 'face' has no list property 'vertex_indices' (or 'vertex_index')");
+                   {"element 'face' has no list property 'vertex_indices' (or 'vertex_index')",
+                    "要素 'face' にリストのプロパティ 'vertex_indices' (または 'vertex_index') がありません"});
     const PlyProperty &indices = element.m_Properties[i];
     if (!indices.m_IsList)
-        failHeader(file, indices.m_Line, indices.m_NameColumn, "property '" + indices.m_Name + "' must be a list");
+        failHeader(file, indices.m_Line, indices.m_NameColumn,
+                   {"property '{property}' must be a list", "プロパティ '{property}' はリストにしてください"},
+                   {{"property", indices.m_Name}});
     if (!plyTypeIsInteger(indices.m_Type))
         failHeader(file, indices.m_Line, indices.m_NameColumn,
-                   "the vertex indices must have an integer type, not '" + std::string(plyTypeName(indices.m_Type)) +
-                       "'");
+                   {"the vertex indices must have an integer type, not '{type}'",
+                    "頂点のインデックスは整数型にしてください ('{type}' ではなく)"},
+                   {{"type", plyTypeName(indices.m_Type)}});
     roles[i] = Role::Indices;
 
     const int t = findProperty(element, "texcoord");
@@ -142,8 +150,10 @@ Layout buildLayout(const PlyHeader &header, const std::string &file)
         layout.m_Roles.emplace_back(element.m_Properties.size(), Role::Skip);
         if (element.m_Name == "vertex") {
             if (element.m_Count > std::numeric_limits<unsigned int>::max())
-                failHeader(file, element.m_Line, element.m_CountColumn,
-                           "too many vertices for one mesh: " + std::to_string(element.m_Count));
+                failHeader(
+                    file, element.m_Line, element.m_CountColumn,
+                    {"too many vertices for one mesh: {count}", "1 つのメッシュとしては頂点が多すぎます: {count}"},
+                    {{"count", std::to_string(element.m_Count)}});
             layout.m_VertexElement = static_cast<int>(e);
             assignVertexRoles(element, layout.m_Roles.back(), layout, file);
         } else if (element.m_Name == "face") {
@@ -170,6 +180,34 @@ uint64_t minRecordUnits(const PlyElement &element, const std::vector<Role> &role
     return units;
 }
 
+// Fails: element's count of records, of at least units each, does not fit in the bodyBytes after
+// the header once the elements before it have taken used.
+[[noreturn]] void failOnCountsThatDoNotFit(const PlyElement &element, uint64_t units, uint64_t used, uint64_t bodyBytes,
+                                           bool binary, const std::string &file)
+{
+    const std::string n = std::to_string(units);
+    const std::string unit = binary ? n + " bytes" : n + " numbers (of at least 2 bytes)";
+    const Worded entries(element.m_Count == 1 ? " entry of at least " + unit : " entries of at least " + unit + " each",
+                         binary ? " (各 " + n + " バイト以上) "
+                                : " (それぞれ数値 " + n + " 個以上、数値 1 個は 2 バイト以上) ");
+    const std::string u = std::to_string(used);
+    const Worded before = used == 0 ? Worded("")
+                          : binary  ? Worded(" after the " + u + " bytes that the elements before it need",
+                                             " (前の要素が " + u + " バイトを使います)")
+                                    : Worded(" after the " + u + " numbers that the elements before it need",
+                                             " (前の要素が数値 " + u + " 個を使います)");
+    failHeader(file, element.m_Line, element.m_CountColumn,
+               {"element '{element}' declares {count}{entries}, more than the {bytes} bytes after the header can "
+                "hold{before}",
+                "要素 '{element}' は {count} 個{entries}あるとしていますが、ヘッダーの後の {bytes} "
+                "バイトには入りきりません{before}"},
+               {{"element", element.m_Name},
+                {"count", std::to_string(element.m_Count)},
+                {"entries", entries},
+                {"bytes", std::to_string(bodyBytes)},
+                {"before", before}});
+}
+
 // Refuses headers whose counts cannot fit in the rest of the file, before anything is allocated.
 void checkCountsAgainstSize(const PlyHeader &header, const Layout &layout, uint64_t bodyBytes, const std::string &file)
 {
@@ -182,19 +220,8 @@ void checkCountsAgainstSize(const PlyHeader &header, const Layout &layout, uint6
         const uint64_t units = minRecordUnits(element, layout.m_Roles[e], binary);
         if (units == 0 || element.m_Count == 0)
             continue;
-        if (element.m_Count > (budget - used) / units) {
-            const std::string unit = binary ? " bytes" : " numbers (of at least 2 bytes)";
-            const std::string entries = element.m_Count == 1
-                                            ? " entry of at least " + std::to_string(units) + unit
-                                            : " entries of at least " + std::to_string(units) + unit + " each";
-            std::string message = "element '" + element.m_Name + "' declares " + std::to_string(element.m_Count) +
-                                  entries + ", more than the " + std::to_string(bodyBytes) +
-                                  " bytes after the header can hold";
-            if (used > 0)
-                message += " after the " + std::to_string(used) + (binary ? " bytes" : " numbers") +
-                           " that the elements before it need";
-            failHeader(file, element.m_Line, element.m_CountColumn, message);
-        }
+        if (element.m_Count > (budget - used) / units)
+            failOnCountsThatDoNotFit(element, units, used, bodyBytes, binary, file);
         used += element.m_Count * units;
     }
 }
@@ -211,10 +238,25 @@ struct Mark
     const char *m_LineStart = nullptr;
 };
 
-std::string recordName(const PlyElement *element, uint64_t record)
+Worded recordName(const PlyElement *element, uint64_t record)
 {
-    return "element '" + element->m_Name + "' #" + std::to_string(record) + " of " + std::to_string(element->m_Count);
+    const std::string number = "#" + std::to_string(record), count = std::to_string(element->m_Count);
+    return {"element '" + element->m_Name + "' " + number + " of " + count,
+            "要素 '" + element->m_Name + "' " + number + " (全 " + count + " 個)"};
 }
+
+// The values of a message about a record: its name and more.
+WordedValues recordValues(const Worded &record, WordedValues more = {})
+{
+    more.emplace_back("record", record);
+    return more;
+}
+
+const Text kNotFinite = {"{record}: property '{property}' is not a finite number ({value})",
+                         "{record}: プロパティ '{property}' が有限の数値ではありません ({value})"};
+const Text kFileEndsInside = {"file ends inside {record}", "{record} の途中でファイルが終わっています"};
+const Text kNegativeCount = {"{record}: list '{list}' has a negative count {count}",
+                             "{record}: リスト '{list}' の個数 {count} が負です"};
 
 template <class T, bool Swap>
 T load(const char *p)
@@ -269,7 +311,7 @@ public:
         m_Element = &element;
         m_Record = record;
     }
-    std::string recordName() const { return ::recordName(m_Element, m_Record); }
+    Worded recordName() const { return ::recordName(m_Element, m_Record); }
 
     double readReal(const PlyProperty &p) { return loadAs<double, Swap>(take(plyTypeSize(p.m_Type)), p.m_Type); }
     // Only called for integer types (checked in the header).
@@ -280,13 +322,20 @@ public:
     {
         const int64_t n = loadAs<int64_t, Swap>(take(plyTypeSize(p.m_CountType)), p.m_CountType);
         if (n < 0)
-            failAt(lastMark(), recordName() + ": list '" + p.m_Name + "' has a negative count " + std::to_string(n));
+            failAt(lastMark(), kNegativeCount,
+                   recordValues(recordName(), {{"list", p.m_Name}, {"count", std::to_string(n)}}));
         const size_t itemSize = plyTypeSize(p.m_Type);
         const size_t left = static_cast<size_t>(m_End - m_P);
         if (static_cast<uint64_t>(n) > left / itemSize)
-            failAt(lastMark(), recordName() + ": list '" + p.m_Name + "' claims " + std::to_string(n) + " entries of " +
-                                   std::to_string(itemSize) + " bytes, more than the " + std::to_string(left) +
-                                   " bytes left in the file");
+            failAt(lastMark(),
+                   {"{record}: list '{list}' claims {count} entries of {size} bytes, more than the {left} bytes left "
+                    "in the file",
+                    "{record}: リスト '{list}' は {size} バイトの要素が {count} 個あるとしていますが、"
+                    "ファイルの残りは {left} バイトしかありません"},
+                   recordValues(recordName(), {{"list", p.m_Name},
+                                               {"count", std::to_string(n)},
+                                               {"size", std::to_string(itemSize)},
+                                               {"left", std::to_string(left)}}));
         return static_cast<uint64_t>(n);
     }
     void skipList(const PlyProperty &p)
@@ -309,7 +358,7 @@ public:
         const size_t left = static_cast<size_t>(m_End - m_P);
         if (element.m_Count > left / recordSize) {
             beginRecord(element, left / recordSize);
-            failAt(Mark{m_End, 0, nullptr}, "file ends inside " + recordName());
+            failAt(Mark{m_End, 0, nullptr}, kFileEndsInside, recordValues(recordName()));
         }
         const char *start = m_P;
         m_P += element.m_Count * recordSize;
@@ -317,10 +366,15 @@ public:
     }
 
     Mark lastMark() const { return Mark{m_Last, 0, nullptr}; }
-    [[noreturn]] void failAt(const Mark &mark, const std::string &message) const
+    // Binary data has no lines: the message says where in the file it is.
+    [[noreturn]] void failAt(const Mark &mark, const Text &message, const WordedValues &values) const
     {
-        throw InputError(SourcePos{m_File, 0, 0},
-                         message + " (at byte offset " + std::to_string(mark.m_Ptr - m_Begin) + ")");
+        const std::string offset = std::to_string(mark.m_Ptr - m_Begin);
+        throw InputError::worded(SourcePos{m_File, 0, 0},
+                                 {"{message} (at byte offset {offset})", "{message} (バイト位置 {offset})"},
+                                 {{"message", Worded(say(message, Lang::En, valuesIn(Lang::En, values)),
+                                                     say(message, Lang::Ja, valuesIn(Lang::Ja, values)))},
+                                  {"offset", offset}});
     }
 
 private:
@@ -335,7 +389,7 @@ private:
     const char *take(size_t n)
     {
         if (static_cast<size_t>(m_End - m_P) < n)
-            failAt(Mark{m_End, 0, nullptr}, "file ends inside " + recordName());
+            failAt(Mark{m_End, 0, nullptr}, kFileEndsInside, recordValues(recordName()));
         m_Last = m_P;
         m_P += n;
         return m_Last;
@@ -344,11 +398,12 @@ private:
 
 // For a token of an ascii body that is no number: control characters (NUL above
 // all) mean that the data is binary.
-std::string binaryHint(std::string_view token)
+Worded binaryHint(std::string_view token)
 {
     for (char c : token)
         if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f)
-            return " (the header says 'format ascii', but the data looks binary)";
+            return {" (the header says 'format ascii', but the data looks binary)",
+                    " (ヘッダーには 'format ascii' とありますが、データはバイナリのようです)"};
     return std::string();
 }
 
@@ -367,33 +422,44 @@ public:
         m_Element = &element;
         m_Record = record;
     }
-    std::string recordName() const { return ::recordName(m_Element, m_Record); }
+    Worded recordName() const { return ::recordName(m_Element, m_Record); }
 
     double readReal(const PlyProperty &p)
     {
         const std::string_view t = token();
         double value = 0;
         if (meshtext::parseReal(t.data(), t.data() + t.size(), value) != t.data() + t.size())
-            failAt(m_Last, recordName() + ": expected a number for property '" + p.m_Name + "', found " +
-                               meshtext::quote(t) + binaryHint(t));
+            failAt(m_Last,
+                   {"{record}: expected a number for property '{property}', found {found}{hint}",
+                    "{record}: プロパティ '{property}' には数値が必要ですが、{found} があります{hint}"},
+                   recordValues(recordName(),
+                                {{"property", p.m_Name}, {"found", meshtext::quote(t)}, {"hint", binaryHint(t)}}));
         return value;
     }
     int64_t readIndex(const PlyProperty &p)
     {
-        return readInteger([&] { return "an entry of list '" + p.m_Name + "'"; });
+        return readInteger(
+            [&] { return Worded("an entry of list '" + p.m_Name + "'", "リスト '" + p.m_Name + "' の要素"); });
     }
     void skipScalar(const PlyProperty &) { token(); }
 
     uint64_t readListCount(const PlyProperty &p)
     {
-        const int64_t n = readInteger([&] { return "the count of list '" + p.m_Name + "'"; });
+        const int64_t n = readInteger(
+            [&] { return Worded("the count of list '" + p.m_Name + "'", "リスト '" + p.m_Name + "' の個数"); });
         if (n < 0)
-            failAt(m_Last, recordName() + ": list '" + p.m_Name + "' has a negative count " + std::to_string(n));
+            failAt(m_Last, kNegativeCount,
+                   recordValues(recordName(), {{"list", p.m_Name}, {"count", std::to_string(n)}}));
         // Each entry needs at least one character and a separator.
         const uint64_t left = static_cast<uint64_t>(m_End - m_P);
         if (static_cast<uint64_t>(n) > (left + 1) / 2)
-            failAt(m_Last, recordName() + ": list '" + p.m_Name + "' claims " + std::to_string(n) +
-                               " entries, more than the " + std::to_string(left) + " bytes left in the file can hold");
+            failAt(m_Last,
+                   {"{record}: list '{list}' claims {count} entries, more than the {left} bytes left in the file can "
+                    "hold",
+                    "{record}: リスト '{list}' は要素が {count} 個あるとしていますが、"
+                    "ファイルの残り {left} バイトには入りきりません"},
+                   recordValues(recordName(),
+                                {{"list", p.m_Name}, {"count", std::to_string(n)}, {"left", std::to_string(left)}}));
         return static_cast<uint64_t>(n);
     }
     void skipList(const PlyProperty &p)
@@ -404,9 +470,10 @@ public:
     }
 
     Mark lastMark() const { return m_Last; }
-    [[noreturn]] void failAt(const Mark &mark, const std::string &message) const
+    [[noreturn]] void failAt(const Mark &mark, const Text &message, const WordedValues &values) const
     {
-        throw InputError(SourcePos{m_File, mark.m_Line, static_cast<long>(mark.m_Ptr - mark.m_LineStart) + 1}, message);
+        throw InputError::worded(SourcePos{m_File, mark.m_Line, static_cast<long>(mark.m_Ptr - mark.m_LineStart) + 1},
+                                 message, values);
     }
 
 private:
@@ -430,7 +497,7 @@ private:
             }
         }
         if (m_P == m_End)
-            failAt(Mark{m_P, m_Line, m_LineStart}, "file ends inside " + recordName());
+            failAt(Mark{m_P, m_Line, m_LineStart}, kFileEndsInside, recordValues(recordName()));
         m_Last = Mark{m_P, m_Line, m_LineStart};
         const char *start = m_P;
         while (m_P != m_End && !meshtext::isSpace(*m_P))
@@ -446,8 +513,11 @@ private:
         int64_t value = 0;
         std::from_chars_result r = std::from_chars(t.data(), t.data() + t.size(), value);
         if (r.ec != std::errc() || r.ptr != t.data() + t.size())
-            failAt(m_Last, recordName() + ": expected an integer for " + what() + ", found " + meshtext::quote(t) +
-                               binaryHint(t));
+            failAt(
+                m_Last,
+                {"{record}: expected an integer for {what}, found {found}{hint}",
+                 "{record}: {what}には整数が必要ですが、{found} があります{hint}"},
+                recordValues(recordName(), {{"what", what()}, {"found", meshtext::quote(t)}, {"hint", binaryHint(t)}}));
         return value;
     }
 };
@@ -496,8 +566,8 @@ private:
     {
         const double value = m_Src.readReal(p);
         if (!std::isfinite(value))
-            m_Src.failAt(m_Src.lastMark(), m_Src.recordName() + ": property '" + p.m_Name +
-                                               "' is not a finite number (" + std::to_string(value) + ")");
+            m_Src.failAt(m_Src.lastMark(), kNotFinite,
+                         recordValues(m_Src.recordName(), {{"property", p.m_Name}, {"value", std::to_string(value)}}));
         return value;
     }
 
@@ -535,9 +605,9 @@ private:
             for (const Field &f : fields) {
                 v[f.m_Slot] = loadAs<double, Source::kSwap>(record + f.m_Offset, f.m_Type);
                 if (!std::isfinite(v[f.m_Slot]))
-                    m_Src.failAt(Mark{record + f.m_Offset, 0, nullptr}, recordName(&element, r) + ": property '" +
-                                                                            *f.m_Name + "' is not a finite number (" +
-                                                                            std::to_string(v[f.m_Slot]) + ")");
+                    m_Src.failAt(Mark{record + f.m_Offset, 0, nullptr}, kNotFinite,
+                                 recordValues(recordName(&element, r),
+                                              {{"property", *f.m_Name}, {"value", std::to_string(v[f.m_Slot])}}));
             }
             addVertex(v);
         }
@@ -590,10 +660,18 @@ private:
     void checkIndex(int64_t index, const Mark &mark) const
     {
         if (index < 0 || static_cast<uint64_t>(index) >= m_VertexCount)
-            m_Src.failAt(mark, m_Src.recordName() + ": vertex index " + std::to_string(index) +
-                                   " is out of range: the file has " + std::to_string(m_VertexCount) + " vertices" +
-                                   (m_VertexCount > 0 ? " (indices 0 to " + std::to_string(m_VertexCount - 1) + ")"
-                                                      : std::string()));
+            m_Src.failAt(
+                mark,
+                {"{record}: vertex index {index} is out of range: the file has {count} vertices{indices}",
+                 "{record}: 頂点のインデックス {index} は範囲外です: このファイルの頂点は {count} 個です{indices}"},
+                recordValues(
+                    m_Src.recordName(),
+                    {{"index", std::to_string(index)},
+                     {"count", std::to_string(m_VertexCount)},
+                     {"indices", m_VertexCount > 0
+                                     ? Worded(" (indices 0 to " + std::to_string(m_VertexCount - 1) + ")",
+                                              " (インデックスは 0 から " + std::to_string(m_VertexCount - 1) + ")")
+                                     : Worded("")}}));
     }
 
     void readIndexList(const PlyProperty &p)
@@ -601,11 +679,15 @@ private:
         const uint64_t n = m_Src.readListCount(p);
         if (n < 3)
             m_Src.failAt(m_Src.lastMark(),
-                         m_Src.recordName() + ": a face needs at least 3 vertices, found " + std::to_string(n));
+                         {"{record}: a face needs at least 3 vertices, found {count}",
+                          "{record}: 面には 3 個以上の頂点が必要ですが、{count} 個しかありません"},
+                         recordValues(m_Src.recordName(), {{"count", std::to_string(n)}}));
         if (n > kMaxFaceCorners)
-            m_Src.failAt(m_Src.lastMark(), m_Src.recordName() + ": a face may have at most " +
-                                               std::to_string(kMaxFaceCorners) + " vertices, found " +
-                                               std::to_string(n));
+            m_Src.failAt(m_Src.lastMark(),
+                         {"{record}: a face may have at most {max} vertices, found {count}",
+                          "{record}: 面の頂点は {max} 個までですが、{count} 個あります"},
+                         recordValues(m_Src.recordName(),
+                                      {{"max", std::to_string(kMaxFaceCorners)}, {"count", std::to_string(n)}}));
         if constexpr (Source::kBinary) {
             // The count check above guarantees that the items are in the file.
             const size_t size = plyTypeSize(p.m_Type);
@@ -653,9 +735,12 @@ private:
                     skip(element.m_Properties[i]);
             }
             if (m_Layout.m_HasFaceTexcoords && m_PolygonTexcoords.size() != 2 * m_Polygon.size())
-                m_Src.failAt(texcoordMark, m_Src.recordName() + ": list 'texcoord' has " +
-                                               std::to_string(m_PolygonTexcoords.size()) + " values, expected " +
-                                               std::to_string(2 * m_Polygon.size()) + " (2 per corner)");
+                m_Src.failAt(
+                    texcoordMark,
+                    {"{record}: list 'texcoord' has {count} values, expected {expected} (2 per corner)",
+                     "{record}: リスト 'texcoord' の値は {expected} 個 (角ごとに 2 個) のはずですが、{count} 個です"},
+                    recordValues(m_Src.recordName(), {{"count", std::to_string(m_PolygonTexcoords.size())},
+                                                      {"expected", std::to_string(2 * m_Polygon.size())}}));
             addPolygon();
         }
     }
