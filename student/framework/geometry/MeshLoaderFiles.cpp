@@ -34,7 +34,10 @@ MeshData MeshLoader::read(const std::string &path) const
         return readObj(path);
     if (ext == "ply")
         return readPly(path);
-    throw InputError(SourcePos{path}, "unsupported mesh format '." + ext + "'; expected a .obj or .ply file");
+    throw InputError(SourcePos{path},
+                     Text{"unsupported mesh format '.{ext}'; expected a .obj or .ply file",
+                          "'.{ext}' はメッシュの形式として扱えません。.obj か .ply のファイルを指定してください"},
+                     {{"ext", ext}});
 }
 
 std::vector<Triangle> MeshLoader::makeTriangles(const MeshData &mesh, ShadingType shading,

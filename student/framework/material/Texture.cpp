@@ -13,12 +13,15 @@ Texture Texture::load(const std::string &path)
     // stb_image's fopen, which would take a UTF-8 name as ANSI on Windows.
     const std::string bytes = readWholeFile(path, "texture image");
     if (bytes.size() > static_cast<std::size_t>(INT_MAX))
-        throw InputError(SourcePos{path}, "cannot read texture image: the file is too large");
+        throw InputError(SourcePos{path}, Text{"cannot read texture image: the file is too large",
+                                               "テクスチャ画像を読めません: ファイルが大きすぎます"});
     int w = 0, h = 0, channels = 0;
     unsigned char *data = stbi_load_from_memory(reinterpret_cast<const stbi_uc *>(bytes.data()),
                                                 static_cast<int>(bytes.size()), &w, &h, &channels, 3);
     if (!data)
-        throw InputError(SourcePos{path}, std::string("cannot read texture image: ") + stbi_failure_reason());
+        throw InputError(SourcePos{path},
+                         Text{"cannot read texture image: {reason}", "テクスチャ画像を読めません: {reason}"},
+                         {{"reason", stbi_failure_reason()}});
     std::vector<vec3> texels(static_cast<size_t>(w) * h);
     for (size_t i = 0; i < texels.size(); i++)
         texels[i] = vec3(data[3 * i], data[3 * i + 1], data[3 * i + 2]) / Real(255);
