@@ -56,9 +56,10 @@ render: build
 test: build
 	$(CTEST) "$(BUILD)" -LE package
 
+# One command runs the public tests and the renders, and its status is make's.
 check: build
-	-"$(BIN)/public_tests_student" --gtest_brief=1
-	"$(BIN)/raylab_check" --raytracer "$(BIN)/raytracer_student" --out "$(or $(OUT),out/check)" scenes/*.cfg
+	@"$(BIN)/raylab_check" --tests "$(BIN)/public_tests_student" --raytracer "$(BIN)/raytracer_student" \
+	   --out "$(or $(OUT),out/check)" scenes/*.cfg
 
 grade: build
 	@test -n "$(SUBMISSION)" || { echo "usage: make grade SUBMISSION=<folder or archive> [OUT=<folder>]"; exit 2; }

@@ -1,12 +1,14 @@
 #!/bin/sh
 # Renders every reference image with the reference solution, and prints each path:
 #  - scenes/references/<scene name>.png: each public scene at its own size, what the
-#    students' self-check compares with;
+#    students' self-check compares with, and scenes/references/scenes.txt, what each was
+#    rendered from;
 #  - the grading references, grader/references/<scene name>.png: each scene of the
 #    rubric at the size the grader renders it (raylab_grade --list-renders).
 #   sh tools/references.sh <bin folder> [output root]
 # With an output root the images go below <root> instead (the staleness test renders
-# there and compares). The bin folder holds raytracer_solution and raylab_grade.
+# there and compares). The bin folder holds raytracer_solution, raylab_check and
+# raylab_grade.
 set -eu
 bin=$1
 root=${2:-.}
@@ -17,9 +19,17 @@ render() { # scene, output, then the raytracer's other arguments
     "$bin/raytracer_solution" "$scene" -o "$out" -q "$@"
     echo "$out"
 }
+# What each image was rendered from (SceneReference.h): a scene the student changes into
+# another one is compared with that one's image.
+contents="$root/scenes/references/scenes.txt"
+mkdir -p "$(dirname "$contents")"
+: >"$contents"
 for scene in scenes/*.cfg; do
-    render "$scene" "$root/scenes/references/$(basename "$scene" .cfg).png"
+    name=$(basename "$scene" .cfg)
+    render "$scene" "$root/scenes/references/$name.png"
+    printf '%s\t%s\n' "$name.png" "$("$bin/raylab_check" --scene-content "$scene")" >>"$contents"
 done
+echo "$contents"
 renders=$("$bin/raylab_grade" --list-renders)
 tab=$(printf '\t')
 while IFS=$tab read -r scene width height reference; do

@@ -64,10 +64,17 @@ std::string replaceOnce(std::string text, const std::string &from, const std::st
     return text;
 }
 
-// The handout's block with extra statements inserted after `shading_type = flat;`.
-std::string handoutWith(const std::string &block, const std::string &extra)
+// The handout's block with extra statements inserted after its shading_type line (13).
+std::string handoutWith(const HandoutBlock &block, const std::string &extra)
 {
-    return replaceOnce(block, "shading_type = flat;\n", "shading_type = flat;\n" + extra);
+    const std::string line = block.shadingStatement() + "\n";
+    return replaceOnce(block.m_Text, line, line + extra);
+}
+
+// The handout's block with line 13 replaced by statement.
+std::string withShadingLine(const HandoutBlock &block, const std::string &statement)
+{
+    return replaceOnce(block.m_Text, block.shadingStatement(), statement);
 }
 
 bool contains(const std::string &text, const std::string &part) { return text.find(part) != std::string::npos; }
@@ -211,10 +218,10 @@ TEST_F(framework_scene_builder, HandoutBlockLoadsWithDefaults)
 
 TEST_F(framework_scene_builder, HandoutBlockIsNormalisedIntoAUnitBoxAtTheOrigin)
 {
-    std::string block;
+    HandoutBlock block;
     if (!readHandoutBlock(block))
         return;
-    const Scene scene = load("mesh test.cfg", block);
+    const Scene scene = load("mesh test.cfg", block.m_Text);
     const TriangleMesh *mesh = onlyMesh(scene);
     ASSERT_NE(mesh, nullptr);
     ASSERT_EQ(mesh->m_Triangles.size(), 4u);
@@ -232,9 +239,11 @@ TEST_F(framework_scene_builder, HandoutBlockIsNormalisedIntoAUnitBoxAtTheOrigin)
     EXPECT_VEC3_NEAR(vec3(-0.5, -0.25, -0.25), t0.m_Vertices[0], kTol);
     EXPECT_VEC3_NEAR(vec3(-0.5, 0.25, -0.25), t0.m_Vertices[1], kTol);
     EXPECT_VEC3_NEAR(vec3(0.5, -0.25, -0.25), t0.m_Vertices[2], kTol);
-    // Flat shading: all three normals are the face normal (0,0,-1).
-    for (const vec3 &n : t0.m_Normals)
-        EXPECT_VEC3_NEAR(vec3(0, 0, -1), n, kTol);
+    // Flat shading: all three normals are the face normal (0,0,-1). Smooth normals are
+    // the assignment's (computeSmoothNormals), checked by the assignment_* tests.
+    if (block.m_Shading == "flat")
+        for (const vec3 &n : t0.m_Normals)
+            EXPECT_VEC3_NEAR(vec3(0, 0, -1), n, kTol);
     // The OBJ has no vt: texture coordinates are (0,0).
     for (const vec2 &uv : t0.m_Texcoords)
         EXPECT_EQ(uv, vec2(0));
@@ -242,12 +251,13 @@ TEST_F(framework_scene_builder, HandoutBlockIsNormalisedIntoAUnitBoxAtTheOrigin)
 
 TEST_F(framework_scene_builder, SmoothShadingLoadsTheSameGeometry)
 {
-    std::string block;
+    HandoutBlock block;
     if (!readHandoutBlock(block))
         return;
-    // `shading_type = smooth;` changes only the normals (the assignment's part, not
-    // checked here); the vertices are the same as with flat.
-    const Scene scene = load("smooth.cfg", replaceOnce(block, "shading_type = flat;", "shading_type = smooth;"));
+    // The other shading type changes only the normals (smooth ones are the assignment's
+    // part, not checked here); the vertices are the same as with the block's own.
+    const std::string other = block.m_Shading == "flat" ? "smooth" : "flat";
+    const Scene scene = load("other.cfg", withShadingLine(block, "shading_type = " + other + ";"));
     const TriangleMesh *mesh = onlyMesh(scene);
     ASSERT_NE(mesh, nullptr);
     ASSERT_EQ(mesh->m_Triangles.size(), 4u);
@@ -256,7 +266,7 @@ TEST_F(framework_scene_builder, SmoothShadingLoadsTheSameGeometry)
 
 TEST_F(framework_scene_builder, NormalizeFalseKeepsTheCoordinates)
 {
-    std::string block;
+    HandoutBlock block;
     if (!readHandoutBlock(block))
         return;
     const Scene scene = load("scene.cfg", handoutWith(block, "normalize = false;\n"));
@@ -296,7 +306,7 @@ TwoVertices transformed(const Scene &scene)
 
 TEST_F(framework_scene_builder, ScaleRotateTranslate)
 {
-    std::string block;
+    HandoutBlock block;
     if (!readHandoutBlock(block))
         return;
     struct Case
@@ -334,9 +344,11 @@ TEST_F(framework_scene_builder, ScaleRotateTranslate)
 
 TEST_F(framework_scene_builder, NormaliseComesBeforeTheTransformAndNormalsFollow)
 {
-    std::string block;
+    HandoutBlock block;
     if (!readHandoutBlock(block))
         return;
+    // The block made flat: the normal checked is the face normal, not the assignment's.
+    block = {withShadingLine(block, "shading_type = flat;"), "flat"};
     // Normalised v1 = (-0.5,-0.25,-0.25); scale 2 -> (-1,-0.5,-0.5); rotate y 90 ->
     // (z, y, -x) = (-0.5,-0.5,1); translate (0,0,-1) -> (-0.5,-0.5,0).
     // The flat normal (0,0,-1) of triangle 0 turns with the mesh to (-1,0,0).
@@ -580,15 +592,15 @@ TEST_F(framework_scene_builder, NonAsciiFolderAndFileNames)
 
 TEST_F(framework_scene_builder, UnknownKeySuggestsTheNearestName)
 {
-    std::string block;
+    HandoutBlock block;
     if (!readHandoutBlock(block))
         return;
     // Line 13 of the block, column 1.
-    expectError(replaceOnce(block, "shading_type = flat;", "shadng_type = flat;"), 13, 1,
+    const std::string misspelt = "shadng_type = " + block.m_Shading + ";";
+    expectError(withShadingLine(block, misspelt), 13, 1,
                 {"unknown key 'shadng_type' in triangle_mesh; did you mean 'shading_type'?"});
     // Indented by 4: column 5.
-    expectError(replaceOnce(block, "shading_type = flat;", "    shadng_type = flat;"), 13, 5,
-                {"did you mean 'shading_type'"});
+    expectError(withShadingLine(block, "    " + misspelt), 13, 5, {"did you mean 'shading_type'"});
     // At the top level: "sphere" misspelt on line 1.
     expectError("spher { radius = 1; }\n", 1, 1, {"unknown key 'spher'", "did you mean 'sphere'"});
     // Nothing close: no suggestion.
@@ -597,12 +609,11 @@ TEST_F(framework_scene_builder, UnknownKeySuggestsTheNearestName)
 
 TEST_F(framework_scene_builder, MisspeltChoiceSuggestsTheValue)
 {
-    std::string block;
+    HandoutBlock block;
     if (!readHandoutBlock(block))
         return;
     // "shading_type = " is 15 characters: the value starts at column 16 of line 13.
-    expectError(replaceOnce(block, "shading_type = flat;", "shading_type = smoth;"), 13, 16,
-                {"'smoth'", "did you mean 'smooth'"});
+    expectError(withShadingLine(block, "shading_type = smoth;"), 13, 16, {"'smoth'", "did you mean 'smooth'"});
     expectError(handoutWith(block, "normalize = yes;\n"), 14, 13, {"expected true or false for 'normalize'"});
 }
 
@@ -643,7 +654,7 @@ TEST_F(framework_scene_builder, ValuesOutOfRange)
 
 TEST_F(framework_scene_builder, SameKeyTwice)
 {
-    std::string block;
+    HandoutBlock block;
     if (!readHandoutBlock(block))
         return;
     // The second radius, line 3 column 3; the first was on line 2.

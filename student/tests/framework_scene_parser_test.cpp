@@ -76,8 +76,9 @@ void expectPos(const SourcePos &pos, long line, long column)
 // The handout block must give exactly one top-level block with three children.
 // lineOf maps a line number of the block as printed (kHandoutBlockLines, TestSupport.h)
 // to the line expected in the variant being checked (the identity, except for the
-// blank-line variant).
-void expectHandoutTree(const SceneSyntax &syntax, const std::function<long(long)> &lineOf)
+// blank-line variant); shadingType is the block's shading type ("flat" as printed).
+void expectHandoutTree(const SceneSyntax &syntax, const std::string &shadingType,
+                       const std::function<long(long)> &lineOf)
 {
     EXPECT_EQ(syntax.m_File, kFile);
     ASSERT_EQ(syntax.m_Statements.size(), 1u);
@@ -98,7 +99,7 @@ void expectHandoutTree(const SceneSyntax &syntax, const std::function<long(long)
     EXPECT_EQ(shading.m_Name, "shading_type");
     expectPos(shading.m_Pos, lineOf(13), 1);
     EXPECT_EQ(shading.m_Value.m_Kind, ValueKind::Identifier);
-    EXPECT_EQ(shading.m_Value.m_Text, "flat");
+    EXPECT_EQ(shading.m_Value.m_Text, shadingType);
     expectPos(shading.m_Value.m_Pos, lineOf(13), 16); // "shading_type = " is 15 characters
 
     const SceneStatement &file = mesh.m_Children[2];
@@ -119,52 +120,52 @@ long sameLine(long line) { return line; }
 
 TEST(framework_scene_parser, handout_block)
 {
-    std::string block;
+    HandoutBlock block;
     if (!readHandoutBlock(block))
         return;
-    expectHandoutTree(parse(block), sameLine);
+    expectHandoutTree(parse(block.m_Text), block.m_Shading, sameLine);
 }
 
 // Windows line ends must not change the tree or any line number, and columns
 // must not count the '\r'.
 TEST(framework_scene_parser, handout_block_crlf)
 {
-    std::string block;
+    HandoutBlock block;
     if (!readHandoutBlock(block))
         return;
-    const std::string crlf = replaceAll(block, "\n", "\r\n");
-    ASSERT_NE(crlf, block);
-    expectHandoutTree(parse(crlf), sameLine);
+    const std::string crlf = replaceAll(block.m_Text, "\n", "\r\n");
+    ASSERT_NE(crlf, block.m_Text);
+    expectHandoutTree(parse(crlf), block.m_Shading, sameLine);
 }
 
 // Old Mac line ends (a lone CR) are line ends too.
 TEST(framework_scene_parser, handout_block_cr)
 {
-    std::string block;
+    HandoutBlock block;
     if (!readHandoutBlock(block))
         return;
-    expectHandoutTree(parse(replaceAll(block, "\n", "\r")), sameLine);
+    expectHandoutTree(parse(replaceAll(block.m_Text, "\n", "\r")), block.m_Shading, sameLine);
 }
 
 // The handout's text file shows the block with a blank line after every line:
 // line L of the block becomes line 2L-1.
 TEST(framework_scene_parser, handout_block_with_blank_lines)
 {
-    std::string block;
+    HandoutBlock block;
     if (!readHandoutBlock(block))
         return;
-    const std::string spaced = replaceAll(block, "\n", "\n\n");
-    expectHandoutTree(parse(spaced), [](long line) { return 2 * line - 1; });
+    const std::string spaced = replaceAll(block.m_Text, "\n", "\n\n");
+    expectHandoutTree(parse(spaced), block.m_Shading, [](long line) { return 2 * line - 1; });
 }
 
 // An editor may save the file with a UTF-8 byte order mark; it is skipped and
 // does not count as a column.
 TEST(framework_scene_parser, handout_block_with_bom)
 {
-    std::string block;
+    HandoutBlock block;
     if (!readHandoutBlock(block))
         return;
-    expectHandoutTree(parse("\xEF\xBB\xBF" + block), sameLine);
+    expectHandoutTree(parse("\xEF\xBB\xBF" + block.m_Text), block.m_Shading, sameLine);
 }
 
 TEST(framework_scene_parser, parse_scene_file_reads_binary_and_names_the_file)
@@ -419,16 +420,18 @@ TEST(framework_scene_parser, depth_limit_allows_64)
 // Errors. Each expected string is "test.cfg:line:column: error: message".
 
 // The value is followed by the next statement: the ';' belongs right after
-// `flat`. Line 13 is "shading_type = flat", 'f' is column 16, so column 20 is
-// just after the 't'.
+// `flat` (or `smooth`). Line 13 is "shading_type = flat", the value starts at column
+// 16, so column 20 is just after its 't' (22 after the 'h' of smooth).
 TEST(framework_scene_parser, error_missing_semicolon_after_value)
 {
-    std::string block;
+    HandoutBlock block;
     if (!readHandoutBlock(block))
         return;
-    const std::string text = replaceOnce(block, "shading_type = flat;", "shading_type = flat");
-    EXPECT_EQ(errorOf(text), "test.cfg:13:20: error: expected ';' after the value of 'shading_type', "
-                             "found 'filename'");
+    const std::string statement = block.shadingStatement();
+    const std::string text = replaceOnce(block.m_Text, statement, statement.substr(0, statement.size() - 1));
+    const std::string column = block.m_Shading == "flat" ? "20" : "22";
+    EXPECT_EQ(errorOf(text),
+              "test.cfg:13:" + column + ": error: expected ';' after the value of 'shading_type', found 'filename'");
 }
 
 // After a tuple the ';' belongs after the ')': line 2 is " 2)", the ')' is

@@ -24,9 +24,12 @@
 #ifdef _WIN32
 #include <windows.h>
 #include <shellapi.h> // CommandLineToArgvW (shell32)
-#include <io.h>       // _isatty, _fileno
+#include <fcntl.h>    // _O_WRONLY, ... for _wopen
+#include <io.h>       // _isatty, _fileno, _wopen, _dup, _dup2
 #include <process.h>  // _wspawnv, _getpid
+#include <sys/stat.h> // _S_IREAD, _S_IWRITE
 #else
+#include <fcntl.h>
 #include <spawn.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -178,6 +181,25 @@ int runProgram(const std::vector<std::string> &argv)
     return static_cast<int>(status);
 }
 
+// The child inherits the C runtime's descriptors: stderr (2) points at the file while it
+// starts, and back at our own after.
+int runProgram(const std::vector<std::string> &argv, const fs::path &errorFile)
+{
+    const int file = _wopen(errorFile.c_str(), _O_WRONLY | _O_CREAT | _O_TRUNC | _O_BINARY, _S_IREAD | _S_IWRITE);
+    if (file < 0)
+        return -1;
+    std::fflush(stderr);
+    const int saved = _dup(2);
+    _dup2(file, 2);
+    _close(file);
+    const int status = runProgram(argv);
+    if (saved >= 0) {
+        _dup2(saved, 2);
+        _close(saved);
+    }
+    return status;
+}
+
 // The path's own UTF-16 name: no code page in between, and no exception for bytes
 // that are not UTF-8 (std::filesystem::u8path would throw there).
 fs::path pathFromUtf8(const std::string &utf8) { return fs::path(widen(utf8)); }
@@ -224,17 +246,18 @@ bool setEnvironment(const std::string &name, const std::string *value)
     return (value ? ::setenv(name.c_str(), value->c_str(), 1) : ::unsetenv(name.c_str())) == 0;
 }
 
-int runProgram(const std::vector<std::string> &argv)
+namespace {
+
+// Starts argv (not empty) with the file actions given (nullptr: none) and waits for it.
+int spawnAndWait(const std::vector<std::string> &argv, const posix_spawn_file_actions_t *actions)
 {
-    if (argv.empty())
-        return -1;
     std::vector<char *> pointers;
     for (const std::string &argument : argv)
         pointers.push_back(const_cast<char *>(argument.c_str()));
     pointers.push_back(nullptr);
     std::fflush(nullptr); // what we printed comes before what the program prints
     pid_t pid = 0;
-    if (posix_spawn(&pid, pointers[0], nullptr, nullptr, pointers.data(), environ) != 0)
+    if (posix_spawn(&pid, pointers[0], actions, nullptr, pointers.data(), environ) != 0)
         return -1;
     int status = 0;
     while (waitpid(pid, &status, 0) < 0) {
@@ -242,6 +265,27 @@ int runProgram(const std::vector<std::string> &argv)
             return -1;
     }
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+} // namespace
+
+int runProgram(const std::vector<std::string> &argv) { return argv.empty() ? -1 : spawnAndWait(argv, nullptr); }
+
+int runProgram(const std::vector<std::string> &argv, const fs::path &errorFile)
+{
+    if (argv.empty())
+        return -1;
+    // The child opens the file as its stderr before it runs (posix_spawn fails when it
+    // cannot): nothing of ours changes.
+    posix_spawn_file_actions_t actions;
+    if (posix_spawn_file_actions_init(&actions) != 0)
+        return -1;
+    int status = -1;
+    const int flags = O_WRONLY | O_CREAT | O_TRUNC;
+    if (posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, errorFile.c_str(), flags, 0644) == 0)
+        status = spawnAndWait(argv, &actions);
+    posix_spawn_file_actions_destroy(&actions);
+    return status;
 }
 
 // File names are bytes here (UTF-8 by convention, as on macOS and Linux): taken as they are.

@@ -50,6 +50,11 @@ bool setEnvironment(const std::string &name, const std::string *value);
 // (killed by a signal, crashed).
 int runProgram(const std::vector<std::string> &argv);
 
+// The same, with the program's stderr written to the file errorFile (created or
+// truncated) instead of this process's: for a message to be shown elsewhere. -1 also
+// when errorFile cannot be created.
+int runProgram(const std::vector<std::string> &argv, const std::filesystem::path &errorFile);
+
 // --- Files --------------------------------------------------------------------------
 
 // A path from UTF-8 text (std::filesystem::path(std::string) would read the text in

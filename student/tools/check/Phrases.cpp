@@ -57,12 +57,32 @@ const Row kTexts[] = {
     {Phrase::VerdictColumn, {"Verdict", "判定"}},
 
     {Phrase::SelfCheckName, {"self-check", "自己チェック"}},
+    {Phrase::SelfCheckTitle, {"Self-check", "自己チェック"}},
+    {Phrase::PublicTestsHeading, {"Public tests", "公開テスト"}},
+    {Phrase::YoursCaption, {"Yours", "あなたの画像"}},
+    {Phrase::TestPassed, {"passed", "成功"}},
+    {Phrase::TestFailed, {"failed", "失敗"}},
+    {Phrase::TestSkipped, {"skipped", "スキップ"}},
+    {Phrase::VerdictPass, {"PASS", "一致"}},
+    {Phrase::VerdictWarning, {"WARNING", "ほぼ一致"}},
+    {Phrase::VerdictFailure, {"FAILURE", "不一致"}},
+    {Phrase::VerdictSizeMismatch, {"SIZE MISMATCH", "大きさが違う"}},
+    {Phrase::VerdictFileError, {"FILE ERROR", "ファイルのエラー"}},
+    {Phrase::VerdictNoImage, {"NO IMAGE", "画像なし"}},
+    {Phrase::TestsDidNotRun,
+     {"the public tests did not run to the end: {error}", "公開テストが最後まで実行されませんでした: {error}"}},
     {Phrase::Rendering, {"rendering {scene} ...", "{scene} をレンダリング中 ..."}},
-    {Phrase::RaytracerFailed, {"the raytracer failed on this scene", "このシーンでレイトレーサが失敗しました"}},
+    {Phrase::RaytracerFailed,
+     {"the raytracer failed on this scene (exit status {status}):\n{message}",
+      "このシーンでレイトレーサが失敗しました (終了コード {status}):\n{message}"}},
+    {Phrase::SameSceneAs,
+     {"now the same scene as {other}: compared with {reference}",
+      "{other} と同じシーンになったので {reference} と比べます"}},
     {Phrase::PixelsDiffer, {"{percent}% of pixels differ", "画素の {percent}% が異なる"}},
-    {Phrase::ImagesMatch,
-     {"{passed} of {compared} images match their references; report: {report}",
-      "{compared} 枚中 {passed} 枚の画像が参照画像と一致しました。レポート: {report}"}},
+    {Phrase::ReportAt, {"report: {report}", "レポート: {report}"}},
+    {Phrase::CheckSummary,
+     {"{failed} of {tests} tests failed, {differ} of {images} images differ",
+      "テスト {tests} 個中 {failed} 個が失敗、画像 {images} 枚中 {differ} 枚が参照画像と異なります"}},
 };
 
 std::string formatted(const char *format, double value)
@@ -116,4 +136,21 @@ std::string diffSummary(const DiffResult &r, const DiffOptions &options, Lang la
                    {"max", formatted("%.3f", r.m_MaxError)},
                    {"x", std::to_string(r.m_MaxX)},
                    {"y", std::to_string(r.m_MaxY)}});
+}
+
+std::string verdictWords(DiffResult::Verdict verdict, Lang lang)
+{
+    switch (verdict) {
+    case DiffResult::Verdict::Pass:
+        return phrase(Phrase::VerdictPass, lang);
+    case DiffResult::Verdict::Warning:
+        return phrase(Phrase::VerdictWarning, lang);
+    case DiffResult::Verdict::Fail:
+        return phrase(Phrase::VerdictFailure, lang);
+    case DiffResult::Verdict::SizeMismatch:
+        return phrase(Phrase::VerdictSizeMismatch, lang);
+    case DiffResult::Verdict::FileError:
+        break;
+    }
+    return phrase(Phrase::VerdictFileError, lang);
 }

@@ -46,12 +46,27 @@ enum class Phrase {
     MaxErrorColumn,
     VerdictColumn,
 
-    // The self-check (raylab_check).
+    // The self-check (raylab_check) and its report.
     SelfCheckName,
-    Rendering, // {scene}
-    RaytracerFailed,
-    PixelsDiffer, // {percent}
-    ImagesMatch,  // {passed} {compared} {report}
+    SelfCheckTitle,
+    PublicTestsHeading,
+    YoursCaption,
+    TestPassed,
+    TestFailed,
+    TestSkipped,
+    VerdictPass,
+    VerdictWarning,
+    VerdictFailure,
+    VerdictSizeMismatch,
+    VerdictFileError,
+    VerdictNoImage,
+    TestsDidNotRun,  // {error}
+    Rendering,       // {scene}
+    RaytracerFailed, // {status} {message}
+    SameSceneAs,     // {other} {reference}
+    PixelsDiffer,    // {percent}
+    ReportAt,        // {report}
+    CheckSummary,    // {failed} {tests} {differ} {images}
 
     Count // the number of phrases
 };
@@ -67,3 +82,6 @@ std::string diffMessage(const DiffResult &result, const DiffOptions &options, La
 
 // The verdict and the numbers of a graded image in one sentence.
 std::string diffSummary(const DiffResult &result, const DiffOptions &options, Lang lang);
+
+// The verdict in lang, for students (verdictName is the grader's, in English).
+std::string verdictWords(DiffResult::Verdict verdict, Lang lang);

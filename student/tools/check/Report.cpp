@@ -260,21 +260,37 @@ std::vector<SuiteTally> suites(const std::vector<ReportTestRow> &tests)
     return out;
 }
 
-void appendSummary(std::string &html, const std::vector<SuiteTally> &all, Lang lang)
+// The score column's heading, and a cell of it: only in a grading report.
+std::string scoreHeading(const ReportData &data, const char *cellClass)
 {
+    return data.m_Kind == ReportKind::Grading
+               ? "<th" + std::string(cellClass) + ">" + phrase(Phrase::ScoreLabel, data.m_Lang) + "</th>"
+               : "";
+}
+
+std::string scoreCell(const ReportData &data, double score, double maxScore)
+{
+    return data.m_Kind == ReportKind::Grading
+               ? "<td class=\"num\">" + number(score) + " / " + number(maxScore) + "</td>"
+               : "";
+}
+
+void appendSummary(std::string &html, const ReportData &data)
+{
+    const Lang lang = data.m_Lang;
+    const std::vector<SuiteTally> all = suites(data.m_Tests);
     html += "<h2>" + phrase(Phrase::SummaryHeading, lang) + "</h2>\n<table class=\"suites\">\n<tr><th>" +
             phrase(Phrase::SuiteColumn, lang) + "</th><th class=\"num\">" + phrase(Phrase::TestsColumn, lang) +
             "</th><th class=\"num\">" + phrase(Phrase::PassedColumn, lang) + "</th><th class=\"num\">" +
-            phrase(Phrase::FailedColumn, lang) + "</th><th class=\"num\">" + phrase(Phrase::ScoreLabel, lang) +
-            "</th></tr>\n";
+            phrase(Phrase::FailedColumn, lang) + "</th>" + scoreHeading(data, " class=\"num\"") + "</tr>\n";
     for (const SuiteTally &s : all) {
         if (s.m_Passed + s.m_Failed == 0)
             continue; // only information, nothing graded
         html += "<tr><td><a href=\"#" + anchor("suite-", s.m_Name) + "\">" + htmlEscape(s.m_Name) +
                 "</a></td><td class=\"num\">" + std::to_string(s.m_Passed + s.m_Failed) +
                 "</td><td class=\"num pass\">" + std::to_string(s.m_Passed) + "</td><td class=\"num" +
-                (s.m_Failed > 0 ? " fail" : "") + "\">" + std::to_string(s.m_Failed) + "</td><td class=\"num\">" +
-                number(s.m_Score) + " / " + number(s.m_MaxScore) + "</td></tr>\n";
+                (s.m_Failed > 0 ? " fail" : "") + "\">" + std::to_string(s.m_Failed) + "</td>" +
+                scoreCell(data, s.m_Score, s.m_MaxScore) + "</tr>\n";
     }
     html += "</table>\n";
 }
@@ -285,7 +301,8 @@ void appendTest(std::string &html, const ReportTestRow &t, const std::string &su
     const bool inSuite = t.m_Name.size() > suite.size() && t.m_Name.compare(0, suite.size() + 1, suite + "/") == 0;
     html += "<details class=\"test is-" + c + "\"" + (c == "fail" ? " open" : "") + "><summary><span class=\"name\">" +
             htmlEscape(inSuite ? t.m_Name.substr(suite.size() + 1) : t.m_Name) + "</span><span class=\"status " + c +
-            "\">" + htmlEscape(oneLine(t.m_Status)) + "</span><span class=\"score\">";
+            "\">" + htmlEscape(oneLine(t.m_StatusShown.empty() ? t.m_Status : t.m_StatusShown)) +
+            "</span><span class=\"score\">";
     if (t.m_MaxScore > 0 || t.m_Score != 0)
         html += number(t.m_Score) + " / " + number(t.m_MaxScore);
     html += "</span></summary>";
@@ -297,9 +314,10 @@ void appendTest(std::string &html, const ReportTestRow &t, const std::string &su
     html += "</details>\n";
 }
 
-void appendTests(std::string &html, const std::vector<ReportTestRow> &tests, Lang lang)
+void appendTests(std::string &html, const std::vector<ReportTestRow> &tests, ReportKind kind, Lang lang)
 {
-    html += "<h2>" + phrase(Phrase::TestsHeading, lang) + "</h2>\n";
+    html += "<h2>" + phrase(kind == ReportKind::Grading ? Phrase::TestsHeading : Phrase::PublicTestsHeading, lang) +
+            "</h2>\n";
     if (tests.empty()) {
         html += "<p>" + phrase(Phrase::NoTests, lang) + "</p>\n";
         return;
@@ -316,8 +334,10 @@ void appendTests(std::string &html, const std::vector<ReportTestRow> &tests, Lan
     }
 }
 
-void appendImages(std::string &html, const std::vector<ReportImageRow> &images, Lang lang)
+void appendImages(std::string &html, const ReportData &data)
 {
+    const std::vector<ReportImageRow> &images = data.m_Images;
+    const Lang lang = data.m_Lang;
     html += "<h2>" + phrase(Phrase::ImagesHeading, lang) + "</h2>\n";
     if (images.empty()) {
         html += "<p>" + phrase(Phrase::NoImages, lang) + "</p>\n";
@@ -332,12 +352,17 @@ void appendImages(std::string &html, const std::vector<ReportImageRow> &images, 
             phrase(Phrase::HeatMapForgiven, lang) + "</p>\n";
     for (const ReportImageRow &img : images) {
         const ZoomRegion &zoom = img.m_Zoom;
+        const std::string verdict =
+            htmlEscape(oneLine(img.m_VerdictShown.empty() ? img.m_Verdict : img.m_VerdictShown));
         html += "<section class=\"scene\" id=\"" + anchor("scene-", img.m_Scene) + "\">\n<h3>" +
-                htmlEscape(img.m_Scene) + " — <span class=\"" + statusClass(img.m_Verdict) + "\">" +
-                htmlEscape(oneLine(img.m_Verdict)) + "</span></h3>\n";
+                htmlEscape(img.m_Scene) + " — <span class=\"" + statusClass(img.m_Verdict) + "\">" + verdict +
+                "</span></h3>\n";
         html += "<div class=\"images\">\n";
         appendFigure(html, img.m_RefPng, phrase(Phrase::ReferenceCaption, lang), zoom, lang);
-        appendFigure(html, img.m_TestPng, phrase(Phrase::SubmissionCaption, lang), zoom, lang);
+        appendFigure(
+            html, img.m_TestPng,
+            phrase(data.m_Kind == ReportKind::Grading ? Phrase::SubmissionCaption : Phrase::YoursCaption, lang), zoom,
+            lang);
         appendFigure(html, img.m_DiffPng, phrase(Phrase::DifferenceCaption, lang), zoom, lang);
         html += "</div>\n";
         if (zoom.valid()) {
@@ -351,12 +376,11 @@ void appendImages(std::string &html, const std::vector<ReportImageRow> &images, 
         }
         html += "<table class=\"numbers\">\n<tr><th>" + phrase(Phrase::FailingPixelsColumn, lang) + "</th><th>" +
                 phrase(Phrase::ForgivenPixelsColumn, lang) + "</th><th>" + phrase(Phrase::MaxErrorColumn, lang) +
-                "</th><th>" + phrase(Phrase::VerdictColumn, lang) + "</th><th>" + phrase(Phrase::ScoreLabel, lang) +
-                "</th></tr>\n";
+                "</th><th>" + phrase(Phrase::VerdictColumn, lang) + "</th>" + scoreHeading(data, "") + "</tr>\n";
         html += "<tr><td class=\"num\">" + percent(img.m_FailingPercent) + "</td><td class=\"num\">" +
                 std::to_string(img.m_ForgivenPixels) + "</td><td class=\"num\">" + number(img.m_MaxError * 100) +
-                " %</td><td class=\"" + statusClass(img.m_Verdict) + "\">" + htmlEscape(oneLine(img.m_Verdict)) +
-                "</td><td class=\"num\">" + number(img.m_Score) + " / " + number(img.m_MaxScore) + "</td></tr>\n";
+                " %</td><td class=\"" + statusClass(img.m_Verdict) + "\">" + verdict + "</td>" +
+                scoreCell(data, img.m_Score, img.m_MaxScore) + "</tr>\n";
         html += "</table>\n";
         if (!img.m_Message.empty())
             html +=
@@ -474,18 +498,23 @@ std::string renderHtmlReport(const ReportData &data)
     const Lang lang = data.m_Lang;
     html += "<!DOCTYPE html>\n<html lang=\"" + std::string(langCode(lang)) + "\">\n<head>\n<meta charset=\"utf-8\">\n";
     html += "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n";
-    html += "<title>" + phrase(Phrase::ReportTitle, lang) + ": " + htmlEscape(data.m_Submission) + "</title>\n";
+    const bool grading = data.m_Kind == ReportKind::Grading;
+    const std::string title = phrase(grading ? Phrase::ReportTitle : Phrase::SelfCheckTitle, lang);
+    html += "<title>" + title + ": " + htmlEscape(data.m_Submission) + "</title>\n";
     html += "<style>" + style() + "</style>\n</head>\n<body>\n";
-    html += "<h1>" + phrase(Phrase::ReportTitle, lang) + "</h1>\n";
-    html += "<p class=\"summary\">" + phrase(Phrase::SubmissionLabel, lang) + ": <b>" + htmlEscape(data.m_Submission) +
-            "</b> &nbsp; " + phrase(Phrase::ScoreLabel, lang) + ": <b>" + number(data.m_Score) + " / " +
-            number(data.m_MaxScore) + "</b></p>\n";
+    html += "<h1>" + title + "</h1>\n";
+    if (grading)
+        html += "<p class=\"summary\">" + phrase(Phrase::SubmissionLabel, lang) + ": <b>" +
+                htmlEscape(data.m_Submission) + "</b> &nbsp; " + phrase(Phrase::ScoreLabel, lang) + ": <b>" +
+                number(data.m_Score) + " / " + number(data.m_MaxScore) + "</b></p>\n";
+    else
+        html += "<p class=\"summary\"><b>" + htmlEscape(data.m_Headline) + "</b></p>\n";
     if (!data.m_Sandbox.empty())
         html +=
             "<p class=\"sandbox\">" + phrase(Phrase::SandboxLabel, lang) + ": " + htmlEscape(data.m_Sandbox) + "</p>\n";
-    appendSummary(html, suites(data.m_Tests), lang);
-    appendTests(html, data.m_Tests, lang);
-    appendImages(html, data.m_Images, lang);
+    appendSummary(html, data);
+    appendTests(html, data.m_Tests, data.m_Kind, lang);
+    appendImages(html, data);
     html += "</body>\n</html>\n";
     return html;
 }

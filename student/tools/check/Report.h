@@ -1,4 +1,5 @@
-// The grader's HTML report: one self-contained file that reads like a test report at
+// The grader's HTML report (and, as ReportKind::SelfCheck, the students' self-check's):
+// one self-contained file that reads like a test report at
 // 1280 px: a summary table with a row per suite; then per suite one row per test (name,
 // status, score) with its feedback full-width under it, open for a failure and folded for
 // a pass; then per grading scene the reference, the submission's image and the
@@ -20,9 +21,10 @@ struct ReportTestRow
     std::string m_Name;
     double m_Score = 0;
     double m_MaxScore = 0;
-    std::string m_Status; // "passed", "failed", or anything else (shown as is)
-    std::string m_Output; // feedback text; may hold anything a submission printed (the
-                          // report shows the first 64 KiB)
+    std::string m_Status;        // "passed", "failed", or anything else (shown as is)
+    std::string m_Output;        // feedback text; may hold anything a submission printed (the
+                                 // report shows the first 64 KiB)
+    std::string m_StatusShown{}; // when not empty, shown instead of m_Status (in the report's language)
 };
 
 struct ReportImageRow
@@ -41,11 +43,18 @@ struct ReportImageRow
     std::string m_Message; // optional: one more line, e.g. why there is no image
     // The region shown enlarged; when invalid, writeHtmlReport finds it in m_DiffPng.
     ZoomRegion m_Zoom;
+    std::string m_VerdictShown{}; // when not empty, shown instead of m_Verdict (verdictWords)
 };
+
+// A grading report shows a submission's score; a self-check's has no score, its own title
+// and words, and a headline (what raylab_check printed last).
+enum class ReportKind { Grading, SelfCheck };
 
 struct ReportData
 {
+    ReportKind m_Kind = ReportKind::Grading;
     Lang m_Lang = Lang::En; // the language of the report's own words
+    std::string m_Headline; // the self-check's: under the title
     std::string m_Submission;
     double m_Score = 0;
     double m_MaxScore = 0;

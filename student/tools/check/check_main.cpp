@@ -1,25 +1,32 @@
-// raylab_check: the students' self-check. Renders each scene with their raytracer,
-// compares it with the scene's reference image the way the grader does, and writes
-// an HTML report.
+// raylab_check: the students' self-check. Runs the public tests on their code, renders
+// each scene with their raytracer, compares it with the scene's reference image the way
+// the grader does (SceneReference.h says which reference), and writes an HTML report of
+// both. Its last line says how many tests failed and how many images differ; it exits
+// with 0 only when no test failed and every image matches.
 //
-//   raylab_check --raytracer PATH --out DIR [--lang en|ja] SCENE.cfg...
+//   raylab_check --tests PATH --raytracer PATH --out DIR [--lang en|ja] SCENE.cfg...
+//   raylab_check --scene-content SCENE.cfg   (the line tools/references.sh records)
 //
 // The language of what it prints and of the report is --lang, else the environment's
-// (RAYLAB_LANG, else LANG, see Language.h).
+// (RAYLAB_LANG, else the locale, see Language.h).
 //
 // Paths are UTF-8 throughout (core/Platform.h), so folders named in Japanese work on
 // Windows too.
 #include <cstdio>
 #include <exception>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
+#include "GtestResults.h"
 #include "ImageDiff.h"
-#include "core/Language.h"
 #include "Phrases.h"
 #include "RenderThresholds.h"
 #include "Report.h"
+#include "SceneReference.h"
+#include "core/Language.h"
 #include "core/Platform.h"
 
 namespace fs = std::filesystem;
@@ -30,7 +37,7 @@ namespace {
 
 struct Arguments
 {
-    std::string m_Raytracer, m_OutDir;
+    std::string m_Tests, m_Raytracer, m_OutDir;
     std::vector<std::string> m_Scenes;
     Lang m_Lang = langFromEnvironment();
 };
@@ -41,7 +48,9 @@ bool parseArguments(const std::vector<std::string> &args, Arguments &a)
     bool badLang = false;
     for (std::size_t i = 1; i < args.size(); i++) {
         const bool valued = i + 1 < args.size();
-        if (args[i] == "--raytracer" && valued)
+        if (args[i] == "--tests" && valued)
+            a.m_Tests = args[++i];
+        else if (args[i] == "--raytracer" && valued)
             a.m_Raytracer = args[++i];
         else if (args[i] == "--out" && valued)
             a.m_OutDir = args[++i];
@@ -50,10 +59,148 @@ bool parseArguments(const std::vector<std::string> &args, Arguments &a)
         else
             a.m_Scenes.push_back(args[i]);
     }
-    if (!a.m_Raytracer.empty() && !a.m_OutDir.empty() && !a.m_Scenes.empty() && !badLang)
+    if (!a.m_Tests.empty() && !a.m_Raytracer.empty() && !a.m_OutDir.empty() && !a.m_Scenes.empty() && !badLang)
         return true;
-    std::fprintf(stderr, "usage: raylab_check --raytracer PATH --out DIR [--lang en|ja] SCENE.cfg...\n");
+    std::fprintf(stderr, "usage: raylab_check --tests PATH --raytracer PATH --out DIR [--lang en|ja] SCENE.cfg...\n");
     return false;
+}
+
+// What the self-check counted, for its last line.
+struct Tally
+{
+    int m_Tests = 0, m_FailedTests = 0, m_Images = 0, m_DifferingImages = 0;
+};
+
+std::string fileText(const fs::path &path)
+{
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
+
+// Runs the public tests (their own output goes to the console as it comes) and puts each
+// test in the report. A run that wrote no results counts as one failed test.
+void runPublicTests(const Arguments &a, const fs::path &out, ReportData &report, Tally &tally)
+{
+    const Lang lang = a.m_Lang;
+    const fs::path results = out / "public_tests.json";
+    fs::remove(results);
+    const int status = platform::runProgram(
+        {a.m_Tests, "--gtest_brief=1", "--gtest_color=no", "--gtest_output=json:" + pathToUtf8(results)});
+    std::vector<GtestCase> cases;
+    std::string error;
+    if (!readGtestJson(pathToUtf8(results), cases, error)) {
+        error = a.m_Tests + " (exit status " + std::to_string(status) + "): " + error;
+        ReportTestRow row;
+        row.m_Name = "public_tests";
+        row.m_Status = "failed";
+        row.m_StatusShown = phrase(Phrase::TestFailed, lang);
+        row.m_Output = phrase(Phrase::TestsDidNotRun, lang, {{"error", error}});
+        std::printf("%s\n", row.m_Output.c_str());
+        report.m_Tests.push_back(row);
+        tally.m_Tests++;
+        tally.m_FailedTests++;
+        return;
+    }
+    for (const GtestCase &c : cases) {
+        ReportTestRow row;
+        // The report groups by the part before the first '/'; a parameterised suite's own
+        // '/' ("Instance/Suite") stays inside the group's name.
+        std::string suite = c.m_Suite;
+        for (char &ch : suite)
+            if (ch == '/')
+                ch = '.';
+        row.m_Name = suite + "/" + c.m_Name;
+        row.m_Output = c.m_Message;
+        switch (c.m_Outcome) {
+        case GtestCase::Outcome::Passed:
+            row.m_Status = "passed";
+            row.m_StatusShown = phrase(Phrase::TestPassed, lang);
+            break;
+        case GtestCase::Outcome::Failed:
+            row.m_Status = "failed";
+            row.m_StatusShown = phrase(Phrase::TestFailed, lang);
+            tally.m_FailedTests++;
+            break;
+        case GtestCase::Outcome::Skipped:
+            row.m_Status = "skipped";
+            row.m_StatusShown = phrase(Phrase::TestSkipped, lang);
+            break;
+        }
+        tally.m_Tests++;
+        report.m_Tests.push_back(row);
+    }
+}
+
+// Renders one scene and compares it with its reference; false when the scene has none.
+bool checkScene(const Arguments &a, const std::string &scene, const fs::path &out, ReportData &report, Tally &tally)
+{
+    const Lang lang = a.m_Lang;
+    const fs::path s = pathFromUtf8(scene);
+    const std::string name = pathToUtf8(s.stem());
+    std::string sameAs;
+    const fs::path reference = referenceFor(s, sameAs);
+    if (!fs::exists(reference))
+        return false;
+    const fs::path ref = out / "images" / pathFromUtf8(name + ".reference.png");
+    const fs::path img = out / "images" / pathFromUtf8(name + ".png");
+    const fs::path diff = out / "images" / pathFromUtf8(name + ".diff.png");
+    const fs::path errors = out / "images" / pathFromUtf8(name + ".stderr.txt");
+    // Removed first rather than copied with overwrite_existing, which libstdc++ on
+    // Windows (mingw-w64) refuses with "File exists".
+    fs::remove(ref);
+    fs::copy_file(reference, ref);
+    fs::remove(img);
+    fs::remove(diff);
+    std::printf("%s\n", phrase(Phrase::Rendering, lang, {{"scene", scene}}).c_str());
+    ReportImageRow row;
+    row.m_Scene = name;
+    row.m_MaxScore = 1;
+    row.m_RefPng = "images/" + pathToUtf8(ref.filename());
+    std::string note;
+    if (!sameAs.empty())
+        note = phrase(
+            Phrase::SameSceneAs, lang,
+            {{"other", sameAs}, {"reference", pathToUtf8(reference.parent_path().filename() / reference.filename())}});
+    const int status = platform::runProgram({a.m_Raytracer, scene, "-o", pathToUtf8(img), "-q"}, errors);
+    if (status != 0 || !fs::exists(img)) {
+        row.m_Verdict = "NO IMAGE";
+        row.m_VerdictShown = phrase(Phrase::VerdictNoImage, lang);
+        std::string message = fileText(errors);
+        while (!message.empty() && (message.back() == '\n' || message.back() == '\r'))
+            message.pop_back();
+        row.m_Message =
+            phrase(Phrase::RaytracerFailed, lang, {{"status", std::to_string(status)}, {"message", message}});
+        std::printf("  %-22s %s\n", name.c_str(), row.m_VerdictShown.c_str());
+        std::printf("    %s\n", row.m_Message.c_str());
+        tally.m_DifferingImages++;
+    } else {
+        const DiffResult d = compareFiles(pathToUtf8(ref), pathToUtf8(img), renderThresholds(), pathToUtf8(diff));
+        row.m_TestPng = "images/" + pathToUtf8(img.filename());
+        if (fs::exists(diff))
+            row.m_DiffPng = "images/" + pathToUtf8(diff.filename());
+        row.m_FailingPercent = d.m_FailingPercent;
+        row.m_ForgivenPixels = d.m_ForgivenPixels;
+        row.m_MaxError = d.m_MaxError;
+        row.m_Verdict = verdictName(d.m_Verdict);
+        row.m_VerdictShown = verdictWords(d.m_Verdict, lang);
+        row.m_Message = diffMessage(d, renderThresholds(), lang);
+        row.m_Score = partialCredit(d, renderThresholds());
+        const bool matches = d.m_Verdict == DiffResult::Verdict::Pass || d.m_Verdict == DiffResult::Verdict::Warning;
+        tally.m_DifferingImages += matches ? 0 : 1;
+        char percent[32];
+        std::snprintf(percent, sizeof percent, "%.3f", row.m_FailingPercent);
+        std::printf("  %-22s %s (%s)\n", name.c_str(), row.m_VerdictShown.c_str(),
+                    phrase(Phrase::PixelsDiffer, lang, {{"percent", percent}}).c_str());
+    }
+    if (!note.empty()) {
+        std::printf("    %s\n", note.c_str());
+        row.m_Message = note + "\n" + row.m_Message;
+    }
+    tally.m_Images++;
+    report.m_Images.push_back(row);
+    return true;
 }
 
 int check(const std::vector<std::string> &args)
@@ -61,69 +208,27 @@ int check(const std::vector<std::string> &args)
     Arguments a;
     if (!parseArguments(args, a))
         return 2;
-    const std::string &raytracer = a.m_Raytracer;
     const Lang lang = a.m_Lang;
     const fs::path out = fs::absolute(pathFromUtf8(a.m_OutDir));
     fs::create_directories(out / "images");
-    const DiffOptions options = renderThresholds();
     ReportData report;
+    report.m_Kind = ReportKind::SelfCheck;
     report.m_Lang = lang;
     report.m_Submission = phrase(Phrase::SelfCheckName, lang);
-    int passed = 0, compared = 0;
-    for (const std::string &scene : a.m_Scenes) {
-        const fs::path s = pathFromUtf8(scene);
-        const std::string name = pathToUtf8(s.stem());
-        const fs::path reference = s.parent_path() / "references" / pathFromUtf8(name + ".png");
-        if (!fs::exists(reference))
-            continue;
-        const fs::path ref = out / "images" / pathFromUtf8(name + ".reference.png");
-        const fs::path img = out / "images" / pathFromUtf8(name + ".png");
-        const fs::path diff = out / "images" / pathFromUtf8(name + ".diff.png");
-        // Removed first rather than copied with overwrite_existing, which libstdc++ on
-        // Windows (mingw-w64) refuses with "File exists".
-        fs::remove(ref);
-        fs::copy_file(reference, ref);
-        fs::remove(img);
-        std::printf("%s\n", phrase(Phrase::Rendering, lang, {{"scene", scene}}).c_str());
-        std::fflush(stdout);
-        ReportImageRow row;
-        row.m_Scene = name;
-        row.m_MaxScore = 1;
-        row.m_RefPng = "images/" + pathToUtf8(ref.filename());
-        if (platform::runProgram({raytracer, scene, "-o", pathToUtf8(img), "-q"}) != 0 || !fs::exists(img)) {
-            row.m_Verdict = "NO IMAGE";
-            row.m_Message = phrase(Phrase::RaytracerFailed, lang);
-        } else {
-            const DiffResult d = compareFiles(pathToUtf8(ref), pathToUtf8(img), options, pathToUtf8(diff));
-            row.m_TestPng = "images/" + pathToUtf8(img.filename());
-            if (fs::exists(diff))
-                row.m_DiffPng = "images/" + pathToUtf8(diff.filename());
-            row.m_FailingPercent = d.m_FailingPercent;
-            row.m_ForgivenPixels = d.m_ForgivenPixels;
-            row.m_MaxError = d.m_MaxError;
-            row.m_Verdict = verdictName(d.m_Verdict);
-            row.m_Message = diffMessage(d, options, lang);
-            row.m_Score = partialCredit(d, options);
-            if (d.m_Verdict == DiffResult::Verdict::Pass || d.m_Verdict == DiffResult::Verdict::Warning)
-                passed++;
-        }
-        compared++;
-        char percent[32];
-        std::snprintf(percent, sizeof percent, "%.3f", row.m_FailingPercent);
-        std::printf("  %-22s %s (%s)\n", name.c_str(), row.m_Verdict.c_str(),
-                    phrase(Phrase::PixelsDiffer, lang, {{"percent", percent}}).c_str());
-        report.m_Score += row.m_Score;
-        report.m_MaxScore += 1;
-        report.m_Images.push_back(row);
-    }
+    Tally tally;
+    runPublicTests(a, out, report, tally);
+    for (const std::string &scene : a.m_Scenes)
+        checkScene(a, scene, out, report, tally);
+    report.m_Headline = phrase(Phrase::CheckSummary, lang,
+                               {{"failed", std::to_string(tally.m_FailedTests)},
+                                {"tests", std::to_string(tally.m_Tests)},
+                                {"differ", std::to_string(tally.m_DifferingImages)},
+                                {"images", std::to_string(tally.m_Images)}});
     const std::string reportPath = pathToUtf8(out / "report.html");
     writeHtmlReport(reportPath, report);
-    std::printf(
-        "%s\n",
-        phrase(Phrase::ImagesMatch, lang,
-               {{"passed", std::to_string(passed)}, {"compared", std::to_string(compared)}, {"report", reportPath}})
-            .c_str());
-    return passed == compared ? 0 : 1;
+    std::printf("%s\n%s\n", phrase(Phrase::ReportAt, lang, {{"report", reportPath}}).c_str(),
+                report.m_Headline.c_str());
+    return tally.m_FailedTests == 0 && tally.m_DifferingImages == 0 ? 0 : 1;
 }
 
 } // namespace
@@ -132,7 +237,14 @@ int main(int argc, char **argv)
 {
     platform::useUtf8Console();
     try {
-        return check(platform::utf8Arguments(argc, argv));
+        const std::vector<std::string> args = platform::utf8Arguments(argc, argv);
+        // For tools/references.sh: what SceneReference.h records of a scene.
+        if (args.size() == 3 && args[1] == "--scene-content") {
+            const std::string content = sceneContent(pathFromUtf8(args[2]));
+            std::printf("%s\n", content.c_str());
+            return content.empty() ? 2 : 0;
+        }
+        return check(args);
     } catch (const std::exception &e) { // a folder or file that cannot be made or copied
         std::fprintf(stderr, "raylab_check: error: %s\n", e.what());
         return 2;
