@@ -1,8 +1,13 @@
 # raylab_bench: the BVH against brute force and Embree 3, render scaling, mesh reader
 # throughput. Embree (Debian libembree-dev) and tinyobjloader (libtinyobjloader-dev)
-# are optional: without them the program builds and says what it skipped.
-find_package(embree 3 CONFIG QUIET)
-find_package(tinyobjloader CONFIG QUIET)
+# are optional: without them the program builds and says what it skipped. Both are
+# installed libraries, never bundled: with RAYLAB_BUNDLED_ONLY the system is not asked
+# (an installed one was built for the system's compiler and standard library, not for
+# the one a bundled-only build may use, such as clang with libc++).
+if(NOT RAYLAB_BUNDLED_ONLY)
+  find_package(embree 3 CONFIG QUIET)
+  find_package(tinyobjloader CONFIG QUIET)
+endif()
 
 # Brute force is TriangleMesh::hit of the reference solution, or of the skeleton (the
 # student's own code) in a handout that has no solution.
