@@ -72,15 +72,19 @@ function(raylab_add_implementation name dir)
   target_link_libraries(raytracer_${name} PRIVATE raylab_framework)
   target_compile_options(raytracer_${name} PRIVATE ${RAYLAB_WARNINGS})
 
-  add_executable(public_tests_${name} ${RAYLAB_PUBLIC_TEST_SOURCES} $<TARGET_OBJECTS:impl_${name}>)
-  target_link_libraries(public_tests_${name} PRIVATE raylab_framework GTest::gtest GTest::gtest_main)
+  # Their own main (public_tests_main.cpp), not GTest::gtest_main: it sets the Windows
+  # console to UTF-8 first, so that the tests' Japanese messages read right there.
+  add_executable(public_tests_${name} ${RAYLAB_PUBLIC_TEST_SOURCES} ${CMAKE_SOURCE_DIR}/student/tests/public_tests_main.cpp
+                 $<TARGET_OBJECTS:impl_${name}>)
+  target_link_libraries(public_tests_${name} PRIVATE raylab_framework GTest::gtest)
   target_compile_options(public_tests_${name} PRIVATE ${RAYLAB_WARNINGS})
-  target_compile_definitions(public_tests_${name} PRIVATE
-    RAYLAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-    RAYLAB_SHARED_MODELS_DIR="${CMAKE_SOURCE_DIR}/../shared/models")
-  # In the lab's own tree the public tests' data must be as shipped (TestSupport.h).
+  target_compile_definitions(public_tests_${name} PRIVATE RAYLAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  # In the lab's own tree the public tests' data must be as shipped (TestSupport.h), and
+  # the tests of the scanned meshes in ../shared/models are compiled in. A packed lab has
+  # no ../shared beside it: there those tests do not exist (rather than skip).
   if("solution" IN_LIST RAYLAB_IMPLEMENTATIONS)
-    target_compile_definitions(public_tests_${name} PRIVATE RAYLAB_LAB_TREE)
+    target_compile_definitions(public_tests_${name} PRIVATE RAYLAB_LAB_TREE
+      RAYLAB_SHARED_MODELS_DIR="${CMAKE_SOURCE_DIR}/../shared/models")
   endif()
 endfunction()
 
@@ -99,8 +103,18 @@ foreach(impl ${RAYLAB_IMPLEMENTATIONS})
   endif()
 endforeach()
 
-# make bench: the acceleration structures against brute force and Embree.
-add_subdirectory(bench)
+# make bench: the acceleration structures against brute force and Embree. Built by
+# default in the lab's own tree only: a student's build (the handout) leaves it out
+# unless asked for with -DRAYLAB_BUILD_BENCH=ON.
+if("solution" IN_LIST RAYLAB_IMPLEMENTATIONS)
+  set(RAYLAB_BUILD_BENCH_DEFAULT ON)
+else()
+  set(RAYLAB_BUILD_BENCH_DEFAULT OFF)
+endif()
+option(RAYLAB_BUILD_BENCH "Build raylab_bench (make bench)" ${RAYLAB_BUILD_BENCH_DEFAULT})
+if(RAYLAB_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
 
 enable_testing()
 include(GoogleTest)

@@ -35,9 +35,9 @@
 #include "material/DebugMaterials.h"
 #include "scene/SceneBuilder.h"
 
-#ifndef RAYLAB_SHARED_MODELS_DIR
-#define RAYLAB_SHARED_MODELS_DIR "../shared/models"
-#endif
+// RAYLAB_SHARED_MODELS_DIR: the scanned meshes beside the lab (../shared/models). The
+// lab's own build defines it; a packed lab (the handout) has no such folder and compiles
+// the test of those meshes out.
 
 namespace {
 
@@ -406,8 +406,6 @@ void expectSameAsBruteForce(const std::string &name, std::vector<Triangle> tris,
     expectSameAsBruteForce(mesh, allKindsOfRays(mesh.m_Triangles, raysPerKind, seed));
 }
 
-std::filesystem::path sharedModel(const char *file) { return platform::pathFromUtf8(RAYLAB_SHARED_MODELS_DIR) / file; }
-
 // ---- agreement with brute force ---------------------------------------------------------------
 
 TEST(framework_AcceleratorAgreement, FlatGridThroughSharedEdgesAndVertices)
@@ -448,10 +446,12 @@ TEST(framework_AcceleratorAgreement, LabModels)
 
 // The scanned meshes: fewer rays (brute force over ~50,000 triangles is the cost), and
 // a patch of the bunny with many rays (real scanned geometry, cheaper to check).
+#ifdef RAYLAB_SHARED_MODELS_DIR
 TEST(framework_AcceleratorAgreement, ScannedMeshes)
 {
-    const std::filesystem::path bunny = sharedModel("stanford-bunny.obj");
-    const std::filesystem::path dragon = sharedModel("dragon_vrip_res3.ply");
+    const std::filesystem::path shared = platform::pathFromUtf8(RAYLAB_SHARED_MODELS_DIR);
+    const std::filesystem::path bunny = shared / "stanford-bunny.obj";
+    const std::filesystem::path dragon = shared / "dragon_vrip_res3.ply";
     if (!std::filesystem::exists(bunny) || !std::filesystem::exists(dragon))
         GTEST_SKIP() << "no " << bunny << " or " << dragon << " (RAYLAB_SHARED_MODELS_DIR): "
                      << "the scanned meshes are not checked";
@@ -468,6 +468,7 @@ TEST(framework_AcceleratorAgreement, ScannedMeshes)
     ASSERT_GT(patch.size(), 1000u);
     expectSameAsBruteForce("bunny patch", std::move(patch), 8000, 13);
 }
+#endif // RAYLAB_SHARED_MODELS_DIR
 
 // ---- small and odd cases -------------------------------------------------------------------------
 

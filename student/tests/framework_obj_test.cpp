@@ -14,9 +14,9 @@
 #include "core/Platform.h"
 #include "mesh/ObjReader.h"
 
-#ifndef RAYLAB_SHARED_MODELS_DIR
-#define RAYLAB_SHARED_MODELS_DIR "../shared/models"
-#endif
+// RAYLAB_SHARED_MODELS_DIR: the scanned meshes beside the lab (../shared/models). The
+// lab's own build defines it; a packed lab (the handout) has no such folder and compiles
+// the tests of those meshes out.
 
 namespace {
 
@@ -381,7 +381,8 @@ TEST(framework_obj, read_obj_from_a_file_names_the_path_in_errors)
 }
 
 // ---------------------------------------------------------------------------
-// Real files from ../shared/models (skipped when the folder is absent)
+// Real files from ../shared/models (in the lab's own build; skipped when the folder is absent)
+#ifdef RAYLAB_SHARED_MODELS_DIR
 
 TEST(framework_obj_real, every_shared_obj_loads_or_fails_with_a_position)
 {
@@ -408,3 +409,4 @@ TEST(framework_obj_real, every_shared_obj_loads_or_fails_with_a_position)
     }
     EXPECT_GT(files, 0) << "the folder " << dir << " has no .obj files";
 }
+#endif // RAYLAB_SHARED_MODELS_DIR

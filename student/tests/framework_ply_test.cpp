@@ -18,9 +18,9 @@
 #include "mesh/ObjReader.h"
 #include "mesh/PlyReader.h"
 
-#ifndef RAYLAB_SHARED_MODELS_DIR
-#define RAYLAB_SHARED_MODELS_DIR "../shared/models"
-#endif
+// RAYLAB_SHARED_MODELS_DIR: the scanned meshes beside the lab (../shared/models). The
+// lab's own build defines it; a packed lab (the handout) has no such folder and compiles
+// the tests of those meshes out.
 
 namespace {
 
@@ -791,7 +791,8 @@ TEST(framework_ply, every_truncation_fails_cleanly)
 }
 
 // ---------------------------------------------------------------------------
-// Real files from ../shared/models (skipped when the folder is absent)
+// Real files from ../shared/models (in the lab's own build; skipped when the folder is absent)
+#ifdef RAYLAB_SHARED_MODELS_DIR
 
 namespace {
 
@@ -853,3 +854,4 @@ TEST(framework_ply_real, stanford_bunny_loads)
     if (bunnies == 0)
         GTEST_SKIP() << "no file with 'bunny' in its name under " << dir;
 }
+#endif // RAYLAB_SHARED_MODELS_DIR
