@@ -34,6 +34,27 @@ skipped() {
     summary="$summary\n  $platform: skipped"
 }
 
+# prints_japanese_utf8 (mingw, in the unpacked handout): the public tests, run under wine
+# with RAYLAB_LANG=ja and scenes/mesh_test.cfg switched to smooth as a student switches
+# it, skip the tests of its block with a message whose Japanese half must come out as
+# valid UTF-8 holding that Japanese (not code page 932, not '?'). Their output is read
+# through a pipe, byte for byte as the program writes it: wine's console cannot show what
+# a Windows console shows, as its msvcrt re-encodes a program's console output byte by
+# byte whatever the console's code page (the public tests' main sets it to UTF-8 for a
+# real Windows console: student/tests/public_tests_main.cpp).
+prints_japanese_utf8() {
+    cp "$h/scenes/mesh_test.cfg" "$dir/mesh_test.cfg.orig"
+    sed 's/^shading_type = flat;/shading_type = smooth;/' "$dir/mesh_test.cfg.orig" >"$h/scenes/mesh_test.cfg"
+    (cd "$h" && RAYLAB_LANG=ja $run build/bin/public_tests_student.exe --gtest_filter='framework_scene_builder.*') \
+        >"$dir/japanese.log" 2>&1 </dev/null || true
+    cp "$dir/mesh_test.cfg.orig" "$h/scenes/mesh_test.cfg"
+    iconv -f UTF-8 -t UTF-8 "$dir/japanese.log" >/dev/null 2>&1 ||
+        { tail -20 "$dir/japanese.log"; fail "$platform: the public tests' output is not valid UTF-8"; }
+    grep -q 'scenes/mesh_test.cfg がレジュメのブロックと異なるため' "$dir/japanese.log" ||
+        { tail -20 "$dir/japanese.log"; fail "$platform: the public tests did not print their Japanese message"; }
+    say "$platform: the public tests print their Japanese as UTF-8"
+}
+
 tarball=$work/raylab-handout.tar.gz
 sh tools/make_handout.sh "$tarball" >/dev/null
 
@@ -119,7 +140,10 @@ for platform in $platforms; do
           -DWORK_DIR="$dir/skeleton-check" -P tools/check_skeleton.cmake >"$dir/tests.log" 2>&1 ||
         { cat "$dir/tests.log"; fail "$platform: the public tests did not give the skeleton's result"; }
     tests=$(sed -n 's/.*skeleton: //p' "$dir/tests.log")
-    say "$platform: $tests"
+    skipped=$(cmake -DREPORT="$dir/skeleton-check/skeleton-results.json" -P tools/gtest_skipped.cmake)
+    [ -z "$skipped" ] || fail "$platform: public tests skipped (they need what the handout lacks): $skipped"
+    say "$platform: $tests, none skipped"
+    if [ "$platform" = mingw ]; then prints_japanese_utf8; fi
 
     # Paths relative to the handout, as a student types them.
     cd "$h"
