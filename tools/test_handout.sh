@@ -2,8 +2,9 @@
 # CI test of the handout: unpacks it into an empty folder and
 #   contents  proves that it holds only what tools/package-files.txt lets leave and no
 #             line of the solution's answers, and that it is portable;
-#   build     builds it there on its own and runs its public tests (on the skeleton: the
-#             framework tests pass, exactly the assignment tests fail).
+#   build     builds it there on its own with its own Makefile and runs its public tests
+#             (on the skeleton: the framework tests pass, exactly the assignment tests
+#             fail, none is skipped), make render, make check and make test.
 #   sh tools/test_handout.sh <work folder> [contents|build]   (default: both)
 set -eu
 work=$1
@@ -64,13 +65,29 @@ check_contents() {
 }
 
 check_build() {
-    # It builds on its own and its public tests run.
-    cmake -S "$h" -B "$h/build" -DCMAKE_BUILD_TYPE=Release >/dev/null
-    cmake --build "$h/build" -j 2 --target public_tests_student raytracer_student raylab_check
-    cmake -DTEST_BINARY="$h/build/bin/public_tests_student" -DWORK_DIR="$work/skeleton-check" \
+    # It builds on its own, through its own Makefile as a student runs it (make build,
+    # make check, make render, make test), and its public tests run, none skipped.
+    make -C "$h" build JOBS=2 >"$work/build.log" 2>&1 || { tail -50 "$work/build.log"; fail "make build failed"; }
+    bin="$h/build/release/bin"
+    [ ! -e "$bin/raylab_bench" ] || fail "make build built raylab_bench: a student's build leaves the benchmark out"
+    cmake -DTEST_BINARY="$bin/public_tests_student" -DWORK_DIR="$work/skeleton-check" \
           -P tools/check_skeleton.cmake
-    "$h/build/bin/raytracer_student" "$h/scenes/mesh_test.cfg" -o "$work/skeleton.png" -q
-    echo "handout: builds on its own and runs its public tests"
+    skipped=$(cmake -DREPORT="$work/skeleton-check/skeleton-results.json" -P tools/gtest_skipped.cmake)
+    [ -z "$skipped" ] || fail "public tests skipped in the handout (they need what it lacks): $skipped"
+
+    make -C "$h" render OUT="$work/skeleton.png" >"$work/render.log" 2>&1 ||
+        { cat "$work/render.log"; fail "make render failed"; }
+    [ -f "$work/skeleton.png" ] || fail "make render wrote no image"
+    # On the skeleton the assignment tests fail, so make check and make test fail too:
+    # what counts is that they ran the tests and the self-check.
+    make -C "$h" check >"$work/check.log" 2>&1 || true
+    grep -q 'tests from .* ran' "$work/check.log" || { cat "$work/check.log"; fail "make check ran no public test"; }
+    [ -f "$h/out/check/report.html" ] || { cat "$work/check.log"; fail "make check wrote no out/check/report.html"; }
+    make -C "$h" test JOBS=2 >"$work/test.log" 2>&1 && { cat "$work/test.log"; fail "make test passed on the skeleton"; }
+    grep -q 'tests failed out of' "$work/test.log" || { cat "$work/test.log"; fail "make test ran no CTest test"; }
+    others=$(sed -n 's/^ *[0-9]* - \([^ ]*\) (Failed).*/\1/p' "$work/test.log" | grep -v '^student\.assignment_' || true)
+    [ -z "$others" ] || fail "make test: tests other than the assignment tests failed on the skeleton: $others"
+    echo "handout: builds on its own; make render, make check and make test run its public tests, none skipped"
 }
 
 case $part in
