@@ -26,40 +26,17 @@
 #   make clean
 
 HAVE_SOLUTION := $(wildcard solution/TriangleMesh.cpp)
-SCENE ?= scenes/mesh_test.cfg
 IMPL  ?= $(if $(HAVE_SOLUTION),solution,student)
-JOBS  ?= $(shell nproc 2>/dev/null || echo 2)
-BUILD := build/release
-BIN   := $(BUILD)/bin
 FUZZ_SECONDS ?= 60
-# Every test target runs CTest the same way; only the build folder and the labels differ.
-CTEST  = ctest --output-on-failure -j $(JOBS) --test-dir
+TEST_EXCLUDE := package
+CLEAN := build out dist
 
-.PHONY: all deps build render test check grade grade-class references handout gradescope prairielearn autolab \
-        bench bench-grade test-sanitize test-platforms fuzz clean
+# all, deps, build, render, test, check and clean: the student's Makefile, which the
+# handout carries as its own.
+include docs/handout/Makefile
 
-all: build
-
-deps:
-	@sh tools/install-deps.sh
-
-# No target is named after $(BUILD): make cannot handle a file name with a space, and
-# BUILD may be a full path (a folder named "My Documents", or Japanese with a space).
-build: deps
-	@test -f "$(BUILD)/CMakeCache.txt" || cmake --preset release >/dev/null
-	cmake --build "$(BUILD)" -j $(JOBS)
-
-render: build
-	@out="$(or $(OUT),out/$(basename $(notdir $(SCENE))).png)"; mkdir -p "$$(dirname "$$out")"; \
-	"$(BIN)/raytracer_$(IMPL)" "$(SCENE)" -o "$$out"
-
-test: build
-	$(CTEST) "$(BUILD)" -LE package
-
-# One command runs the public tests and the renders, and its status is make's.
-check: build
-	@"$(BIN)/raylab_check" --tests "$(BIN)/public_tests_student" --raytracer "$(BIN)/raytracer_student" \
-	   --out "$(or $(OUT),out/check)" scenes/*.cfg
+.PHONY: grade grade-class references handout gradescope prairielearn autolab \
+        bench bench-grade test-sanitize test-platforms fuzz
 
 grade: build
 	@test -n "$(SUBMISSION)" || { echo "usage: make grade SUBMISSION=<folder or archive> [OUT=<folder>]"; exit 2; }
@@ -108,6 +85,3 @@ test-platforms: build
 fuzz: deps
 	@sh tools/install-deps.sh fuzz
 	FUZZ_SECONDS=$(FUZZ_SECONDS) sh fuzz/run.sh
-
-clean:
-	rm -rf build out dist

@@ -79,9 +79,12 @@ check_build() {
         { cat "$work/render.log"; fail "make render failed"; }
     [ -f "$work/skeleton.png" ] || fail "make render wrote no image"
     # On the skeleton the assignment tests fail, so make check and make test fail too:
-    # what counts is that they ran the tests and the self-check.
-    make -C "$h" check >"$work/check.log" 2>&1 || true
-    grep -q 'tests from .* ran' "$work/check.log" || { cat "$work/check.log"; fail "make check ran no public test"; }
+    # make check says how many (in English here), make test runs them through CTest.
+    if RAYLAB_LANG=en make -C "$h" check >"$work/check.log" 2>&1; then
+        cat "$work/check.log"; fail "make check passed on the skeleton"
+    fi
+    grep -Eq '^[1-9][0-9]* of [0-9]+ tests failed, [0-9]+ of 7 images differ$' "$work/check.log" ||
+        { cat "$work/check.log"; fail "make check did not end with how many tests failed and images differ"; }
     [ -f "$h/out/check/report.html" ] || { cat "$work/check.log"; fail "make check wrote no out/check/report.html"; }
     make -C "$h" test JOBS=2 >"$work/test.log" 2>&1 && { cat "$work/test.log"; fail "make test passed on the skeleton"; }
     grep -q 'tests failed out of' "$work/test.log" || { cat "$work/test.log"; fail "make test ran no CTest test"; }

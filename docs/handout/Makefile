@@ -1,5 +1,4 @@
-# The student's Makefile, a thin driver over CMake (the handout's own; the lab's has the
-# instructors' targets too). Quick start:  make render  and  make test
+# A thin driver over CMake. Quick start:  make render  and  make test
 #
 #   make render [SCENE=scenes/x.cfg] [OUT=out/x.png]
 #                         render a scene with your code (default: scenes/mesh_test.cfg
@@ -9,11 +8,19 @@
 #                         compared with the reference images (out/check/report.html)
 #   make build            build only
 #   make clean            remove build/ and out/
+#
+# (The lab's own Makefile includes this file for these targets and adds the instructors'.)
 
 SCENE ?= scenes/mesh_test.cfg
+IMPL  ?= student
 JOBS  ?= $(shell nproc 2>/dev/null || echo 2)
 BUILD := build/release
 BIN   := $(BUILD)/bin
+# Every test target runs CTest the same way; only the build folder and the labels differ.
+CTEST  = ctest --output-on-failure -j $(JOBS) --test-dir
+# The labels `make test` leaves out (the lab's own tree: its packed trees' builds).
+TEST_EXCLUDE ?=
+CLEAN ?= build out
 
 .PHONY: all deps build render test check clean
 
@@ -30,15 +37,15 @@ build: deps
 
 render: build
 	@out="$(or $(OUT),out/$(basename $(notdir $(SCENE))).png)"; mkdir -p "$$(dirname "$$out")"; \
-	"$(BIN)/raytracer_student" "$(SCENE)" -o "$$out"
+	"$(BIN)/raytracer_$(IMPL)" "$(SCENE)" -o "$$out"
 
 test: build
-	ctest --output-on-failure -j $(JOBS) --test-dir "$(BUILD)"
+	$(CTEST) "$(BUILD)" $(if $(TEST_EXCLUDE),-LE $(TEST_EXCLUDE))
 
-# The same recipe as the lab's Makefile's check target.
+# One command runs the public tests and the renders, and its status is make's.
 check: build
-	-"$(BIN)/public_tests_student" --gtest_brief=1
-	"$(BIN)/raylab_check" --raytracer "$(BIN)/raytracer_student" --out "$(or $(OUT),out/check)" scenes/*.cfg
+	@"$(BIN)/raylab_check" --tests "$(BIN)/public_tests_student" --raytracer "$(BIN)/raytracer_student" \
+	   --out "$(or $(OUT),out/check)" scenes/*.cfg
 
 clean:
-	rm -rf build out
+	rm -rf $(CLEAN)
