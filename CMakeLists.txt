@@ -154,6 +154,7 @@ foreach(impl ${RAYLAB_IMPLEMENTATIONS})
                    -P ${CMAKE_SOURCE_DIR}/student/tests/cli_test.cmake)
 endforeach()
 # The students' self-check (`make check`) and the image comparison it shares with the grader.
+raylab_find_nlohmann_json()
 add_subdirectory(student/tools/check)
 # The grader (not in the handout).
 if(EXISTS ${CMAKE_SOURCE_DIR}/grader/CMakeLists.txt)

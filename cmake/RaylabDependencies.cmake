@@ -72,7 +72,7 @@ macro(raylab_find_gtest)
   endif()
 endmacro()
 
-# The grader's own parts read and write JSON; the student handout has no need of it.
+# The self-check reads the public tests' JSON results; the grader reads and writes JSON.
 function(raylab_find_nlohmann_json)
   if(TARGET nlohmann_json::nlohmann_json)
     return()

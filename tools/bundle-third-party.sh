@@ -4,11 +4,9 @@
 # handout (or the Gradescope package) builds with CMake and a compiler alone, offline.
 # cmake/RaylabDependencies.cmake uses these copies where no installed library is found.
 #
-#   sh tools/bundle-third-party.sh DEST            GoogleTest, GLM, stb, fast_float
-#   sh tools/bundle-third-party.sh DEST --grader   the same and nlohmann-json
+#   sh tools/bundle-third-party.sh DEST      GoogleTest, GLM, stb, fast_float, nlohmann-json
 set -eu
 dest=$1
-grader=${2:-}
 
 fail() { echo "bundle-third-party: $*" >&2; exit 1; }
 
@@ -27,6 +25,7 @@ need /usr/include/glm/glm.hpp
 need /usr/include/stb/stb_image.h
 need /usr/include/stb/stb_image_write.h
 need /usr/include/fast_float/fast_float.h
+need /usr/include/nlohmann/json.hpp
 
 rm -rf "$dest"
 mkdir -p "$dest/glm" "$dest/stb" "$dest/fast_float/include"
@@ -44,14 +43,12 @@ licence libstb-dev "$dest/stb"
 cp -R /usr/include/fast_float "$dest/fast_float/include/fast_float"
 licence libfast-float-dev "$dest/fast_float"
 
-packages="googletest libglm-dev libstb-dev libfast-float-dev"
-if [ "$grader" = "--grader" ]; then
-    need /usr/include/nlohmann/json.hpp
-    mkdir -p "$dest/nlohmann_json"
-    cp -R /usr/include/nlohmann "$dest/nlohmann_json/nlohmann"
-    licence nlohmann-json3-dev "$dest/nlohmann_json"
-    packages="$packages nlohmann-json3-dev"
-fi
+# nlohmann-json: the self-check reads the public tests' results with it, the grader its JSON.
+mkdir -p "$dest/nlohmann_json"
+cp -R /usr/include/nlohmann "$dest/nlohmann_json/nlohmann"
+licence nlohmann-json3-dev "$dest/nlohmann_json"
+
+packages="googletest libglm-dev libstb-dev libfast-float-dev nlohmann-json3-dev"
 
 {
     echo "# Third-party sources"

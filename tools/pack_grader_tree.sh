@@ -17,7 +17,7 @@ grade=${RAYLAB_GRADE:-build/release/bin/raylab_grade}
 mkdir -p "$dest"
 . tools/package-files.sh
 package_copy grader "$dest"
-sh tools/bundle-third-party.sh "$dest/third_party" --grader
+sh tools/bundle-third-party.sh "$dest/third_party"
 [ ! -e "$dest/solution" ] || { echo "pack_grader_tree: the tree holds the solution" >&2; exit 1; }
 
 failed="$dest/grader/package/failed"

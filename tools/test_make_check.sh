@@ -30,10 +30,10 @@ GTEST_FILTER='-framework_AcceleratorAgreement.*'
 export GTEST_FILTER
 show() { cat "$1" >&2; }
 
-# A copy of what make check uses, in $1.
+# A copy of what make check uses, in $1, with the handout's Makefile (the lab's includes it).
 copy_lab() {
     mkdir -p "$1/tools"
-    cp Makefile "$1/"
+    cp docs/handout/Makefile "$1/Makefile"
     cp tools/install-deps.sh "$1/tools/"
     cp -R scenes "$1/"
 }

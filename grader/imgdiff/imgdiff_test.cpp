@@ -15,6 +15,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "GtestResults.h"
 #include "ImageDiff.h"
 #include "Phrases.h"
 #include "Report.h"
@@ -1268,4 +1269,52 @@ TEST(HtmlReport, ZoomsOnTheRegionWithTheMostDifference)
         marks++;
     EXPECT_EQ(marks, 3u);
     EXPECT_EQ(renderHtmlReport(sampleReport()).find("class=\"zooms\""), std::string::npos);
+}
+
+// ---- The public tests' results (GtestResults.h) ------------------------------------------
+
+// GoogleTest 1.12 writes each byte >= 0x80 of a message as its own \u00XX escape: "あ"
+// (UTF-8 E3 81 82) as \u00E3\u0081\u0082. The self-check must show "あ", not "ã\u0081\u0082".
+TEST(GtestResults, BytesEscapedOneByOneReadAsTheirUtf8)
+{
+    const fs::path file = fs::path(::testing::TempDir()) / "gtest_results_test.json";
+    {
+        std::ofstream out(file, std::ios::binary);
+        out << R"({"testsuites": [{"name": "assignment_x", "testsuite": [
+                 {"name": "fails", "status": "RUN", "result": "COMPLETED",
+                  "failures": [{"failure": "\u00E3\u0081\u0082 t = 2"}, {"failure": "second"}]},
+                 {"name": "passes", "status": "RUN", "result": "COMPLETED"},
+                 {"name": "skips", "status": "RUN", "result": "SKIPPED", "skipped": [{"message": "caf\u00E9"}]},
+                 {"name": "filtered_out", "status": "NOTRUN", "result": "SUPPRESSED"}]}]})";
+    }
+    std::vector<GtestCase> cases;
+    std::string error;
+    ASSERT_TRUE(readGtestJson(file.string(), cases, error)) << error;
+    ASSERT_EQ(cases.size(), 3u); // the test not run is not listed
+    EXPECT_EQ(cases[0].m_Suite, "assignment_x");
+    EXPECT_EQ(cases[0].m_Name, "fails");
+    EXPECT_EQ(cases[0].m_Outcome, GtestCase::Outcome::Failed);
+    EXPECT_EQ(cases[0].m_Message, "\xE3\x81\x82 t = 2\n\nsecond"); // both failures, a blank line between
+    EXPECT_EQ(cases[1].m_Outcome, GtestCase::Outcome::Passed);
+    EXPECT_EQ(cases[1].m_Message, "");
+    // The single byte E9 is not UTF-8 on its own: the character U+00E9 stays as it came.
+    EXPECT_EQ(cases[2].m_Outcome, GtestCase::Outcome::Skipped);
+    EXPECT_EQ(cases[2].m_Message, "caf\xC3\xA9");
+    fs::remove(file);
+}
+
+TEST(GtestResults, WhatIsNotGoogleTestsJsonIsAnError)
+{
+    const fs::path file = fs::path(::testing::TempDir()) / "gtest_results_bad.json";
+    for (const char *text : {"{\"testsuites\": [", "{\"tests\": 3}", "[1, 2]"}) {
+        std::ofstream(file, std::ios::binary) << text;
+        std::vector<GtestCase> cases;
+        std::string error;
+        EXPECT_FALSE(readGtestJson(file.string(), cases, error)) << text;
+        EXPECT_NE(error.find(file.string()), std::string::npos) << error;
+    }
+    std::vector<GtestCase> cases;
+    std::string error;
+    fs::remove(file);
+    EXPECT_FALSE(readGtestJson(file.string(), cases, error));
 }

@@ -8,7 +8,9 @@ add_library(raylab_imgdiff STATIC ImageDiff.cpp ZoomRegion.cpp Report.cpp Phrase
 target_include_directories(raylab_imgdiff PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_features(raylab_imgdiff PUBLIC cxx_std_17)
 target_compile_options(raylab_imgdiff PRIVATE ${RAYLAB_WARNINGS})
-target_link_libraries(raylab_imgdiff PUBLIC raylab_framework)
+# The public tests' results come as GoogleTest's JSON (GtestResults.cpp): nlohmann-json,
+# installed or from the packed lab's third_party/.
+target_link_libraries(raylab_imgdiff PUBLIC raylab_framework PRIVATE nlohmann_json::nlohmann_json)
 
 add_executable(raylab_check check_main.cpp)
 target_link_libraries(raylab_check PRIVATE raylab_imgdiff)
