@@ -34,25 +34,28 @@ skipped() {
     summary="$summary\n  $platform: skipped"
 }
 
-# prints_japanese_utf8 (mingw, in the unpacked handout): the public tests, run under wine
-# with RAYLAB_LANG=ja and scenes/mesh_test.cfg switched to smooth as a student switches
-# it, skip the tests of its block with a message whose Japanese half must come out as
-# valid UTF-8 holding that Japanese (not code page 932, not '?'). Their output is read
+# prints_japanese_utf8 (mingw, in the unpacked handout): under wine with RAYLAB_LANG=ja,
+# the skeleton's public tests of TriangleMesh::hit fail with Japanese messages, and the
+# raytracer refuses a scene file that does not exist in Japanese; both must come out as
+# valid UTF-8 holding that Japanese (not code page 932, not '?'). The output is read
 # through a pipe, byte for byte as the program writes it: wine's console cannot show what
 # a Windows console shows, as its msvcrt re-encodes a program's console output byte by
-# byte whatever the console's code page (the public tests' main sets it to UTF-8 for a
-# real Windows console: student/tests/public_tests_main.cpp).
+# byte whatever the console's code page (the public tests' main and the raytracer set it
+# to UTF-8 for a real Windows console: platform::useUtf8Console).
 prints_japanese_utf8() {
-    cp "$h/scenes/mesh_test.cfg" "$dir/mesh_test.cfg.orig"
-    sed 's/^shading_type = flat;/shading_type = smooth;/' "$dir/mesh_test.cfg.orig" >"$h/scenes/mesh_test.cfg"
-    (cd "$h" && RAYLAB_LANG=ja $run build/bin/public_tests_student.exe --gtest_filter='framework_scene_builder.*') \
-        >"$dir/japanese.log" 2>&1 </dev/null || true
-    cp "$dir/mesh_test.cfg.orig" "$h/scenes/mesh_test.cfg"
+    # Both fail, as they must: what counts is what they print.
+    (
+        cd "$h" || exit 1
+        RAYLAB_LANG=ja $run build/bin/public_tests_student.exe --gtest_filter='assignment_TriangleMesh_hit.*'
+        RAYLAB_LANG=ja $run build/bin/raytracer_student.exe no_such_scene.cfg
+    ) >"$dir/japanese.log" 2>&1 </dev/null || true
     iconv -f UTF-8 -t UTF-8 "$dir/japanese.log" >/dev/null 2>&1 ||
-        { tail -20 "$dir/japanese.log"; fail "$platform: the public tests' output is not valid UTF-8"; }
-    grep -q 'scenes/mesh_test.cfg がレジュメのブロックと異なるため' "$dir/japanese.log" ||
+        { tail -20 "$dir/japanese.log"; fail "$platform: the output in Japanese is not valid UTF-8"; }
+    grep -q 'TriangleMesh::hit が false を返しました' "$dir/japanese.log" ||
         { tail -20 "$dir/japanese.log"; fail "$platform: the public tests did not print their Japanese message"; }
-    say "$platform: the public tests print their Japanese as UTF-8"
+    grep -q 'no_such_scene.cfg: エラー: ' "$dir/japanese.log" ||
+        { tail -20 "$dir/japanese.log"; fail "$platform: the raytracer did not print its Japanese message"; }
+    say "$platform: the public tests and the raytracer print their Japanese as UTF-8"
 }
 
 tarball=$work/raylab-handout.tar.gz
