@@ -134,6 +134,40 @@ void runPublicTests(const Arguments &a, const fs::path &out, ReportData &report,
 }
 
 // Renders one scene and compares it with its reference; false when the scene has none.
+// The row of a scene the raytracer rendered no image of: what the raytracer said.
+void describeNoImage(ReportImageRow &row, int status, const fs::path &errors, Lang lang)
+{
+    row.m_Verdict = "NO IMAGE";
+    row.m_VerdictShown = phrase(Phrase::VerdictNoImage, lang);
+    std::string message = fileText(errors);
+    while (!message.empty() && (message.back() == '\n' || message.back() == '\r'))
+        message.pop_back();
+    row.m_Message = phrase(Phrase::RaytracerFailed, lang, {{"status", std::to_string(status)}, {"message", message}});
+    std::printf("  %-22s %s\n", row.m_Scene.c_str(), row.m_VerdictShown.c_str());
+    std::printf("    %s\n", row.m_Message.c_str());
+}
+
+// The row of a rendered scene, compared with its reference; true when they match.
+bool describeComparison(ReportImageRow &row, const fs::path &ref, const fs::path &img, const fs::path &diff, Lang lang)
+{
+    const DiffResult d = compareFiles(pathToUtf8(ref), pathToUtf8(img), renderThresholds(), pathToUtf8(diff));
+    row.m_TestPng = "images/" + pathToUtf8(img.filename());
+    if (fs::exists(diff))
+        row.m_DiffPng = "images/" + pathToUtf8(diff.filename());
+    row.m_FailingPercent = d.m_FailingPercent;
+    row.m_ForgivenPixels = d.m_ForgivenPixels;
+    row.m_MaxError = d.m_MaxError;
+    row.m_Verdict = verdictName(d.m_Verdict);
+    row.m_VerdictShown = verdictWords(d.m_Verdict, lang);
+    row.m_Message = diffMessage(d, renderThresholds(), lang);
+    row.m_Score = partialCredit(d, renderThresholds());
+    char percent[32];
+    std::snprintf(percent, sizeof percent, "%.3f", row.m_FailingPercent);
+    std::printf("  %-22s %s (%s)\n", row.m_Scene.c_str(), row.m_VerdictShown.c_str(),
+                phrase(Phrase::PixelsDiffer, lang, {{"percent", percent}}).c_str());
+    return d.m_Verdict == DiffResult::Verdict::Pass || d.m_Verdict == DiffResult::Verdict::Warning;
+}
+
 bool checkScene(const Arguments &a, const std::string &scene, const fs::path &out, ReportData &report, Tally &tally)
 {
     const Lang lang = a.m_Lang;
@@ -158,43 +192,17 @@ bool checkScene(const Arguments &a, const std::string &scene, const fs::path &ou
     row.m_Scene = name;
     row.m_MaxScore = 1;
     row.m_RefPng = "images/" + pathToUtf8(ref.filename());
-    std::string note;
-    if (!sameAs.empty())
-        note = phrase(
+    const int status = platform::runProgram({a.m_Raytracer, scene, "-o", pathToUtf8(img), "-q"}, errors);
+    bool matches = false;
+    if (status != 0 || !fs::exists(img))
+        describeNoImage(row, status, errors, lang);
+    else
+        matches = describeComparison(row, ref, img, diff, lang);
+    tally.m_DifferingImages += matches ? 0 : 1;
+    if (!sameAs.empty()) {
+        const std::string note = phrase(
             Phrase::SameSceneAs, lang,
             {{"other", sameAs}, {"reference", pathToUtf8(reference.parent_path().filename() / reference.filename())}});
-    const int status = platform::runProgram({a.m_Raytracer, scene, "-o", pathToUtf8(img), "-q"}, errors);
-    if (status != 0 || !fs::exists(img)) {
-        row.m_Verdict = "NO IMAGE";
-        row.m_VerdictShown = phrase(Phrase::VerdictNoImage, lang);
-        std::string message = fileText(errors);
-        while (!message.empty() && (message.back() == '\n' || message.back() == '\r'))
-            message.pop_back();
-        row.m_Message =
-            phrase(Phrase::RaytracerFailed, lang, {{"status", std::to_string(status)}, {"message", message}});
-        std::printf("  %-22s %s\n", name.c_str(), row.m_VerdictShown.c_str());
-        std::printf("    %s\n", row.m_Message.c_str());
-        tally.m_DifferingImages++;
-    } else {
-        const DiffResult d = compareFiles(pathToUtf8(ref), pathToUtf8(img), renderThresholds(), pathToUtf8(diff));
-        row.m_TestPng = "images/" + pathToUtf8(img.filename());
-        if (fs::exists(diff))
-            row.m_DiffPng = "images/" + pathToUtf8(diff.filename());
-        row.m_FailingPercent = d.m_FailingPercent;
-        row.m_ForgivenPixels = d.m_ForgivenPixels;
-        row.m_MaxError = d.m_MaxError;
-        row.m_Verdict = verdictName(d.m_Verdict);
-        row.m_VerdictShown = verdictWords(d.m_Verdict, lang);
-        row.m_Message = diffMessage(d, renderThresholds(), lang);
-        row.m_Score = partialCredit(d, renderThresholds());
-        const bool matches = d.m_Verdict == DiffResult::Verdict::Pass || d.m_Verdict == DiffResult::Verdict::Warning;
-        tally.m_DifferingImages += matches ? 0 : 1;
-        char percent[32];
-        std::snprintf(percent, sizeof percent, "%.3f", row.m_FailingPercent);
-        std::printf("  %-22s %s (%s)\n", name.c_str(), row.m_VerdictShown.c_str(),
-                    phrase(Phrase::PixelsDiffer, lang, {{"percent", percent}}).c_str());
-    }
-    if (!note.empty()) {
         std::printf("    %s\n", note.c_str());
         row.m_Message = note + "\n" + row.m_Message;
     }
