@@ -25,10 +25,12 @@ file(MAKE_DIRECTORY "${WORK_DIR}")
 # language checks at the end set it themselves.
 set(ENV{RAYLAB_LANG} en)
 
-# run(<name> <args>...): runs the program in WORK_DIR, with a time limit; sets
+# run(<name> <args>...): runs the program in WORK_DIR, with a time limit, in the
+# environment changed by RUN_ENV (cmake -E env's arguments: VAR=value, --unset=VAR); sets
 # <name>_rc, <name>_out (stdout) and <name>_err (stderr) in the caller.
+set(RUN_ENV)
 function(run name)
-  execute_process(COMMAND ${EMULATOR} "${RAYTRACER}" ${ARGN}
+  execute_process(COMMAND ${CMAKE_COMMAND} -E env ${RUN_ENV} ${EMULATOR} "${RAYTRACER}" ${ARGN}
                   WORKING_DIRECTORY "${WORK_DIR}"
                   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err
                   TIMEOUT 60)
@@ -231,43 +233,25 @@ endif()
 # The messages in the reader's language: RAYLAB_LANG=ja|en, else the locale (LC_ALL, then
 # LANG) starting with "ja". The typo scene's error and a bad option's, each in Japanese
 # (with the same position) or in plain ASCII English.
-# lang_run(<name> <env assignments>... -- <args>...): run with exactly that language setting.
-function(lang_run name)
-  set(env --unset=RAYLAB_LANG --unset=LC_ALL --unset=LC_MESSAGES --unset=LANG)
-  set(args)
-  set(in_args FALSE)
-  foreach(a ${ARGN})
-    if(a STREQUAL "--")
-      set(in_args TRUE)
-    elseif(in_args)
-      list(APPEND args "${a}")
-    else()
-      list(APPEND env "${a}")
-    endif()
-  endforeach()
-  execute_process(COMMAND ${CMAKE_COMMAND} -E env ${env} ${EMULATOR} "${RAYTRACER}" ${args}
-                  WORKING_DIRECTORY "${WORK_DIR}"
-                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 60)
-  set(${name}_rc "${rc}" PARENT_SCOPE)
-  set(${name}_out "${out}" PARENT_SCOPE)
-  set(${name}_err "${err}" PARENT_SCOPE)
-endfunction()
-
+# Each setting is exactly the language variables that are set.
+set(no_language --unset=RAYLAB_LANG --unset=LC_ALL --unset=LC_MESSAGES --unset=LANG)
 foreach(setting "RAYLAB_LANG=ja" "LANG=ja_JP.UTF-8" "LC_ALL=ja_JP.UTF-8;LANG=C")
-  lang_run(ja_typo ${setting} -- typo.cfg -o typo.png)
+  set(RUN_ENV ${no_language} ${setting})
+  run(ja_typo typo.cfg -o typo.png)
   expect_rc(ja_typo 2 "${setting}: a scene with a typo")
   expect_contains(ja_typo err "typo\\.cfg:6:5: エラー: " "${setting}: a scene with a typo, in Japanese")
   expect_contains(ja_typo err "'widht'" "${setting}: a scene with a typo names the key")
-  lang_run(ja_badopt ${setting} -- --no-such-option)
+  run(ja_badopt --no-such-option)
   expect_rc(ja_badopt 2 "${setting}: an unknown option")
   expect_contains(ja_badopt err "'--no-such-option' というオプションはありません" "${setting}: an unknown option, in Japanese")
 endforeach()
 foreach(setting "RAYLAB_LANG=en" "LANG=C" "LANG=en_US.UTF-8" "RAYLAB_LANG=en;LANG=ja_JP.UTF-8")
-  lang_run(en_typo ${setting} -- typo.cfg -o typo.png)
+  set(RUN_ENV ${no_language} ${setting})
+  run(en_typo typo.cfg -o typo.png)
   expect_rc(en_typo 2 "${setting}: a scene with a typo")
   expect_contains(en_typo err "^[\t\n\r -~]*$" "${setting}: a scene with a typo, in plain English")
   expect_contains(en_typo err "typo\\.cfg:6:5: error: " "${setting}: a scene with a typo, in English")
-  lang_run(en_badopt ${setting} -- --no-such-option)
+  run(en_badopt --no-such-option)
   expect_contains(en_badopt err "^[\t\n\r -~]*$" "${setting}: an unknown option, in plain English")
 endforeach()
 

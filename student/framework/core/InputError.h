@@ -60,9 +60,11 @@ inline MessageValues valuesIn(Lang lang, const WordedValues &values)
 class InputError : public std::runtime_error
 {
 public:
-    // A message written in every language: its pattern's values filled in.
-    InputError(const SourcePos &pos, const Text &message, const MessageValues &values = {})
-        : InputError(pos, say(message, Lang::En, values), say(message, Lang::Ja, values))
+    // A message written in every language, its values worded in each (kindName's "a number"
+    // / "数値"; a name or a number reads the same in all).
+    InputError(const SourcePos &pos, const Text &message, const WordedValues &values = {})
+        : InputError(pos, say(message, Lang::En, valuesIn(Lang::En, values)),
+                     say(message, Lang::Ja, valuesIn(Lang::Ja, values)))
     {}
 
     // A message in English only (the system's words for a failure, say); in Japanese it is
@@ -76,15 +78,6 @@ public:
     std::string text(Lang lang) const
     {
         return lang == Lang::Ja ? m_Pos.str() + ": エラー: " + m_MessageJa : std::string(what());
-    }
-
-    // A message written in every language whose values are worded in each too (kindName's
-    // "a number" / "数値"). A function, not a constructor, so that a braced list of values
-    // is never ambiguous between MessageValues and WordedValues.
-    static InputError worded(const SourcePos &pos, const Text &message, const WordedValues &values)
-    {
-        return InputError(pos, say(message, Lang::En, valuesIn(Lang::En, values)),
-                          say(message, Lang::Ja, valuesIn(Lang::Ja, values)));
     }
 
 private:

@@ -88,7 +88,7 @@ private:
     LineCol posOf(const char *p) const { return {m_Line, static_cast<long>(p - m_LineStart) + 1}; }
     [[noreturn]] void fail(LineCol pos, const Text &message, const WordedValues &values = {}) const
     {
-        throw InputError::worded(SourcePos{m_File, pos.m_Line, pos.m_Column}, message, values);
+        throw InputError(SourcePos{m_File, pos.m_Line, pos.m_Column}, message, values);
     }
     [[noreturn]] void fail(const char *p, const Text &message, const WordedValues &values = {}) const
     {

@@ -47,7 +47,7 @@ private:
 
     [[noreturn]] void fail(long column, const Text &message, const WordedValues &values = {}) const
     {
-        throw InputError::worded(SourcePos{m_File, m_Line, column}, message, values);
+        throw InputError(SourcePos{m_File, m_Line, column}, message, values);
     }
     // Column of token i, or of the line end when the line has fewer tokens.
     long columnOf(size_t i) const { return i < m_Tokens.size() ? m_Tokens[i].m_Column : m_LineEndColumn; }

@@ -57,7 +57,7 @@ struct Layout
 [[noreturn]] void failHeader(const std::string &file, long line, long column, const Text &message,
                              const WordedValues &values = {})
 {
-    throw InputError::worded(SourcePos{file, line, column}, message, values);
+    throw InputError(SourcePos{file, line, column}, message, values);
 }
 
 int findProperty(const PlyElement &element, const char *name)
@@ -370,11 +370,11 @@ public:
     [[noreturn]] void failAt(const Mark &mark, const Text &message, const WordedValues &values) const
     {
         const std::string offset = std::to_string(mark.m_Ptr - m_Begin);
-        throw InputError::worded(SourcePos{m_File, 0, 0},
-                                 {"{message} (at byte offset {offset})", "{message} (バイト位置 {offset})"},
-                                 {{"message", Worded(say(message, Lang::En, valuesIn(Lang::En, values)),
-                                                     say(message, Lang::Ja, valuesIn(Lang::Ja, values)))},
-                                  {"offset", offset}});
+        throw InputError(SourcePos{m_File, 0, 0},
+                         {"{message} (at byte offset {offset})", "{message} (バイト位置 {offset})"},
+                         {{"message", Worded(say(message, Lang::En, valuesIn(Lang::En, values)),
+                                             say(message, Lang::Ja, valuesIn(Lang::Ja, values)))},
+                          {"offset", offset}});
     }
 
 private:
@@ -472,8 +472,8 @@ public:
     Mark lastMark() const { return m_Last; }
     [[noreturn]] void failAt(const Mark &mark, const Text &message, const WordedValues &values) const
     {
-        throw InputError::worded(SourcePos{m_File, mark.m_Line, static_cast<long>(mark.m_Ptr - mark.m_LineStart) + 1},
-                                 message, values);
+        throw InputError(SourcePos{m_File, mark.m_Line, static_cast<long>(mark.m_Ptr - mark.m_LineStart) + 1}, message,
+                         values);
     }
 
 private:

@@ -14,7 +14,7 @@ namespace {
 
 [[noreturn]] void fail(const std::string &path, const Text &message, const WordedValues &values = {})
 {
-    throw InputError::worded(SourcePos{path, 0, 0}, message, values);
+    throw InputError(SourcePos{path, 0, 0}, message, values);
 }
 
 // What the lab's callers name the files they read, in Japanese too; any other name is

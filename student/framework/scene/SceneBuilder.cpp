@@ -39,7 +39,7 @@ std::string withForwardSlashes(std::string path)
 
 [[noreturn]] void fail(const SourcePos &pos, const Text &message, const WordedValues &values = {})
 {
-    throw InputError::worded(pos, message, values);
+    throw InputError(pos, message, values);
 }
 
 // What a value is, as the "found ..." of a message says it.

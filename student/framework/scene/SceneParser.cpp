@@ -111,7 +111,7 @@ char asciiLookalike(std::uint32_t cp)
 
 [[noreturn]] void fail(const SourcePos &pos, const Text &message, const WordedValues &values = {})
 {
-    throw InputError::worded(pos, message, values);
+    throw InputError(pos, message, values);
 }
 
 Worded describeAsciiChar(char c)

@@ -1,11 +1,9 @@
 #include "GtestResults.h"
 
-#include <cerrno>
-#include <cstdio>
-
 #include <nlohmann/json.hpp>
 
-#include "core/Platform.h"
+#include "core/InputError.h"
+#include "mesh/ReadFile.h"
 
 namespace {
 
@@ -70,16 +68,13 @@ std::string gtestText(const std::string &text)
 
 bool readGtestJson(const std::string &path, std::vector<GtestCase> &cases, std::string &error)
 {
-    std::FILE *file = platform::openFile(platform::pathFromUtf8(path), "rb");
-    if (!file) {
-        error = path + ": " + platform::errorText(errno);
+    std::string text;
+    try {
+        text = readWholeFile(path);
+    } catch (const InputError &e) {
+        error = e.what();
         return false;
     }
-    std::string text;
-    char buffer[65536];
-    for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, file)) > 0;)
-        text.append(buffer, n);
-    std::fclose(file);
     const json root = json::parse(text, nullptr, /*allow_exceptions=*/false);
     if (root.is_discarded()) {
         error = path + ": not JSON";

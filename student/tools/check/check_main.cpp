@@ -15,8 +15,6 @@
 #include <cstdio>
 #include <exception>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -27,7 +25,9 @@
 #include "Report.h"
 #include "SceneReference.h"
 #include "core/Language.h"
+#include "core/InputError.h"
 #include "core/Platform.h"
+#include "mesh/ReadFile.h"
 
 namespace fs = std::filesystem;
 using platform::pathFromUtf8;
@@ -65,23 +65,39 @@ bool parseArguments(const std::vector<std::string> &args, Arguments &a)
     return false;
 }
 
-// What the self-check counted, for its last line.
+// What the report holds, counted for its last line.
 struct Tally
 {
     int m_Tests = 0, m_FailedTests = 0, m_Images = 0, m_DifferingImages = 0;
 };
 
+bool imageMatches(const ReportImageRow &row) { return row.m_Verdict == "PASS" || row.m_Verdict == "WARNING"; }
+
+Tally tallyOf(const ReportData &report)
+{
+    Tally t;
+    t.m_Tests = static_cast<int>(report.m_Tests.size());
+    for (const ReportTestRow &row : report.m_Tests)
+        t.m_FailedTests += row.m_Status == "failed" ? 1 : 0;
+    t.m_Images = static_cast<int>(report.m_Images.size());
+    for (const ReportImageRow &row : report.m_Images)
+        t.m_DifferingImages += imageMatches(row) ? 0 : 1;
+    return t;
+}
+
+// What the raytracer wrote to its stderr file ("" when it wrote none).
 std::string fileText(const fs::path &path)
 {
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream text;
-    text << in.rdbuf();
-    return text.str();
+    try {
+        return readWholeFile(pathToUtf8(path));
+    } catch (const InputError &) {
+        return "";
+    }
 }
 
 // Runs the public tests (their own output goes to the console as it comes) and puts each
 // test in the report. A run that wrote no results counts as one failed test.
-void runPublicTests(const Arguments &a, const fs::path &out, ReportData &report, Tally &tally)
+void runPublicTests(const Arguments &a, const fs::path &out, ReportData &report)
 {
     const Lang lang = a.m_Lang;
     const fs::path results = out / "public_tests.json";
@@ -99,8 +115,6 @@ void runPublicTests(const Arguments &a, const fs::path &out, ReportData &report,
         row.m_Output = phrase(Phrase::TestsDidNotRun, lang, {{"error", error}});
         std::printf("%s\n", row.m_Output.c_str());
         report.m_Tests.push_back(row);
-        tally.m_Tests++;
-        tally.m_FailedTests++;
         return;
     }
     for (const GtestCase &c : cases) {
@@ -121,14 +135,12 @@ void runPublicTests(const Arguments &a, const fs::path &out, ReportData &report,
         case GtestCase::Outcome::Failed:
             row.m_Status = "failed";
             row.m_StatusShown = phrase(Phrase::TestFailed, lang);
-            tally.m_FailedTests++;
             break;
         case GtestCase::Outcome::Skipped:
             row.m_Status = "skipped";
             row.m_StatusShown = phrase(Phrase::TestSkipped, lang);
             break;
         }
-        tally.m_Tests++;
         report.m_Tests.push_back(row);
     }
 }
@@ -147,8 +159,8 @@ void describeNoImage(ReportImageRow &row, int status, const fs::path &errors, La
     std::printf("    %s\n", row.m_Message.c_str());
 }
 
-// The row of a rendered scene, compared with its reference; true when they match.
-bool describeComparison(ReportImageRow &row, const fs::path &ref, const fs::path &img, const fs::path &diff, Lang lang)
+// The row of a rendered scene, compared with its reference.
+void describeComparison(ReportImageRow &row, const fs::path &ref, const fs::path &img, const fs::path &diff, Lang lang)
 {
     const DiffResult d = compareFiles(pathToUtf8(ref), pathToUtf8(img), renderThresholds(), pathToUtf8(diff));
     row.m_TestPng = "images/" + pathToUtf8(img.filename());
@@ -165,10 +177,9 @@ bool describeComparison(ReportImageRow &row, const fs::path &ref, const fs::path
     std::snprintf(percent, sizeof percent, "%.3f", row.m_FailingPercent);
     std::printf("  %-22s %s (%s)\n", row.m_Scene.c_str(), row.m_VerdictShown.c_str(),
                 phrase(Phrase::PixelsDiffer, lang, {{"percent", percent}}).c_str());
-    return d.m_Verdict == DiffResult::Verdict::Pass || d.m_Verdict == DiffResult::Verdict::Warning;
 }
 
-bool checkScene(const Arguments &a, const std::string &scene, const fs::path &out, ReportData &report, Tally &tally)
+bool checkScene(const Arguments &a, const std::string &scene, const fs::path &out, ReportData &report)
 {
     const Lang lang = a.m_Lang;
     const fs::path s = pathFromUtf8(scene);
@@ -193,12 +204,10 @@ bool checkScene(const Arguments &a, const std::string &scene, const fs::path &ou
     row.m_MaxScore = 1;
     row.m_RefPng = "images/" + pathToUtf8(ref.filename());
     const int status = platform::runProgram({a.m_Raytracer, scene, "-o", pathToUtf8(img), "-q"}, errors);
-    bool matches = false;
     if (status != 0 || !fs::exists(img))
         describeNoImage(row, status, errors, lang);
     else
-        matches = describeComparison(row, ref, img, diff, lang);
-    tally.m_DifferingImages += matches ? 0 : 1;
+        describeComparison(row, ref, img, diff, lang);
     if (!sameAs.empty()) {
         const std::string note = phrase(
             Phrase::SameSceneAs, lang,
@@ -206,7 +215,6 @@ bool checkScene(const Arguments &a, const std::string &scene, const fs::path &ou
         std::printf("    %s\n", note.c_str());
         row.m_Message = note + "\n" + row.m_Message;
     }
-    tally.m_Images++;
     report.m_Images.push_back(row);
     return true;
 }
@@ -223,10 +231,10 @@ int check(const std::vector<std::string> &args)
     report.m_Kind = ReportKind::SelfCheck;
     report.m_Lang = lang;
     report.m_Submission = phrase(Phrase::SelfCheckName, lang);
-    Tally tally;
-    runPublicTests(a, out, report, tally);
+    runPublicTests(a, out, report);
     for (const std::string &scene : a.m_Scenes)
-        checkScene(a, scene, out, report, tally);
+        checkScene(a, scene, out, report);
+    const Tally tally = tallyOf(report);
     report.m_Headline = phrase(Phrase::CheckSummary, lang,
                                {{"failed", std::to_string(tally.m_FailedTests)},
                                 {"tests", std::to_string(tally.m_Tests)},
