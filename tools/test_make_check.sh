@@ -48,8 +48,9 @@ make_check() {
     echo "$status"
 }
 
-# What make check printed last of its own (make's "*** ... Error" line after it aside).
-last_line() { grep -v '^make: \*\*\*' "$1" | tail -n 1; }
+# What make check printed last of its own (make's "*** ... Error" line after it aside,
+# "make[1]: ***" where this runs under make, as in make test).
+last_line() { grep -Ev '^make(\[[0-9]+\])?: \*\*\*' "$1" | tail -n 1; }
 
 # Whether a file holds Japanese (the UTF-8 lead bytes of kana and kanji, E3 to E9),
 # the copy's folder name aside.
