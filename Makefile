@@ -5,7 +5,10 @@
 #   make check            self-check: public tests on your code, and your renders
 #                         compared with the reference images (out/check/report.html)
 #   make grade SUBMISSION=<folder|archive> [OUT=<folder>] [LANG=ja]
-#   make grade-class SUBMISSIONS=<folder> [OUT=<folder>] [JOBS=n]
+#   make grade-class SUBMISSIONS=<folder> [OUT=<folder>] [JOBS=n] [PAST=<folder>]
+#                         + gradebook.csv, class.html, similarity.csv/.html (docs/similarity.md)
+#   make similarity SUBMISSIONS=<folder> [OUT=<folder>] [PAST=<folder>]
+#                         similarity.csv and similarity.html alone (docs/similarity.md)
 #   make references       re-render every reference image with the solution
 #   make handout          dist/raylab-handout.tar.gz for students
 #   make gradescope       dist/raylab-gradescope.zip (Gradescope autograder; docs/gradescope.md)
@@ -35,7 +38,7 @@ CLEAN := build out dist
 # handout carries as its own.
 include docs/handout/Makefile
 
-.PHONY: grade grade-class references handout gradescope prairielearn autolab \
+.PHONY: grade grade-class similarity references handout gradescope prairielearn autolab \
         bench bench-grade test-sanitize test-platforms fuzz
 
 grade: build
@@ -44,7 +47,13 @@ grade: build
 
 grade-class: build
 	@test -n "$(SUBMISSIONS)" || { echo "usage: make grade-class SUBMISSIONS=<folder> [OUT=<folder>] [JOBS=n]"; exit 2; }
-	"$(BIN)/raylab_grade" --class "$(SUBMISSIONS)" --out "$(or $(OUT),out/class)" --jobs $(JOBS) $(if $(filter ja%,$(LANG)),--lang ja)
+	"$(BIN)/raylab_grade" --class "$(SUBMISSIONS)" --out "$(or $(OUT),out/class)" --jobs $(JOBS) \
+	   $(if $(PAST),--past "$(PAST)") $(if $(filter ja%,$(LANG)),--lang ja)
+
+similarity: build
+	@test -n "$(SUBMISSIONS)" || { echo "usage: make similarity SUBMISSIONS=<folder> [OUT=<folder>] [PAST=<folder>]"; exit 2; }
+	@sh tools/install-deps.sh similarity
+	"$(BIN)/raylab_similarity" --class "$(SUBMISSIONS)" --out "$(or $(OUT),out/similarity)" $(if $(PAST),--past "$(PAST)")
 
 references: build
 	sh tools/references.sh "$(BIN)"

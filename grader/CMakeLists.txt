@@ -106,6 +106,10 @@ endif()
 add_subdirectory(imgdiff)
 add_subdirectory(hidden_tests)
 add_subdirectory(grade)
+# Similarity over the assignment regions (needs tools/regions: the lab's own tree only).
+if(RAYLAB_HAVE_SOLUTION AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/similarity/CMakeLists.txt)
+  add_subdirectory(similarity)
+endif()
 
 if(RAYLAB_HAVE_SOLUTION AND NOT RAYLAB_SANITIZE)
   # The corpus of known-wrong and valid submissions (corpus/README.md) is well formed, and

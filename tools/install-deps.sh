@@ -5,6 +5,10 @@
 #   sh tools/install-deps.sh fuzz       what `make fuzz` needs besides (clang, libFuzzer)
 #   sh tools/install-deps.sh platforms  what `make test-platforms` needs besides (mingw-w64,
 #                                       wine, libc++, g++-11)
+#   sh tools/install-deps.sh similarity what `make similarity` and the class's similarity need:
+#                                       Node.js and npm, then Dolos (@dodona/dolos-lib) with
+#                                       `npm ci` into build/similarity/ (grader/similarity/
+#                                       package-lock.json; node-gyp builds its parsers)
 #   sh tools/install-deps.sh grader     a grading machine (the Gradescope, PrairieLearn or
 #                                       Autolab image: grader/package/Dockerfile)
 #
@@ -20,10 +24,12 @@ here=$(cd "$(dirname "$0")/.." && pwd)
 # Packages apt may install; OPTIONAL ones are skipped where this apt does not know them
 # (Ubuntu 22.04 has no libfast-float-dev): the bundled copy serves then.
 OPTIONAL=""
+DOLOS=0
 case "${1:-}" in
     bench)     PACKAGES="libembree-dev libtinyobjloader-dev" ;;
     fuzz)      PACKAGES="clang libclang-rt-14-dev llvm" ;;
     platforms) PACKAGES="g++-mingw-w64-x86-64-posix wine64 clang-14 libc++-14-dev libc++abi-14-dev g++-11" ;;
+    similarity) PACKAGES="nodejs npm python3 make g++"; DOLOS=1 ;;
     grader)    PACKAGES="cmake make g++ bubblewrap tar unzip"
                OPTIONAL="libgtest-dev libglm-dev libstb-dev libfast-float-dev nlohmann-json3-dev" ;;
     *)         if [ -d "$here/third_party" ]; then
@@ -64,6 +70,28 @@ if ! command -v dpkg-query >/dev/null 2>&1; then
     exit 1
 fi
 
+# Dolos from npm into build/similarity/, exactly the versions of our package-lock.json;
+# nothing to do when that lock file is what was installed last.
+finish() {
+    [ "$DOLOS" = 1 ] || exit 0
+    lock=$here/grader/similarity/package-lock.json
+    dir=$here/build/similarity
+    if cmp -s "$lock" "$dir/installed-lock.json" && [ -d "$dir/node_modules/@dodona/dolos-lib" ]; then
+        exit 0
+    fi
+    mkdir -p "$dir"
+    rm -f "$dir/installed-lock.json"
+    cp "$here/grader/similarity/package.json" "$lock" "$dir/"
+    echo "raylab: installing Dolos into build/similarity (npm ci; its parsers are compiled, a few minutes)" >&2
+    if ! (cd "$dir" && npm ci --no-audit --no-fund --loglevel=error >npm-ci.log 2>&1); then
+        echo "raylab: npm ci failed in $dir (its log: $dir/npm-ci.log); the last lines:" >&2
+        tail -n 5 "$dir/npm-ci.log" >&2
+        exit 1
+    fi
+    cp "$lock" "$dir/installed-lock.json"
+    exit 0
+}
+
 installed() { dpkg-query -W -f='${Status}' "$1" 2>/dev/null | grep -q "install ok installed"; }
 missing=""
 for p in $PACKAGES; do
@@ -73,7 +101,7 @@ optional=""
 for p in $OPTIONAL; do
     installed "$p" || optional="$optional $p"
 done
-[ -z "$missing$optional" ] && exit 0
+[ -z "$missing$optional" ] && finish
 
 if [ "$(id -u)" -eq 0 ]; then
     SUDO=""
@@ -93,7 +121,8 @@ for p in $optional; do
         echo "raylab: $p is not packaged here; the copy in third_party/ serves" >&2
     fi
 done
-[ -z "$missing" ] && exit 0
+[ -z "$missing" ] && finish
 echo "raylab: installing missing Debian packages:$missing" >&2
 # shellcheck disable=SC2086
 $SUDO apt-get install -y -qq --no-install-recommends $missing
+finish

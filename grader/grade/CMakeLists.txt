@@ -37,11 +37,17 @@ target_include_directories(raylab_results PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(raylab_results PUBLIC raylab_imgdiff nlohmann_json::nlohmann_json)
 target_compile_options(raylab_results PRIVATE ${RAYLAB_WARNINGS})
 
-add_executable(raylab_grade grade_main.cpp Grade.cpp GradeClass.cpp Build.cpp Submission.cpp
-                            Rubric.cpp TrustedRun.cpp Limits.cpp Calibration.cpp Isolation.cpp
-                            results/FailedGrading.cpp)
+# A submission's files, a class's submissions, the grader's own programs run: shared
+# with raylab_similarity.
+add_library(raylab_submission STATIC Submission.cpp ClassFolder.cpp TrustedRun.cpp)
+target_include_directories(raylab_submission PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(raylab_submission PUBLIC raylab_sandbox)
+target_compile_options(raylab_submission PRIVATE ${RAYLAB_WARNINGS})
+
+add_executable(raylab_grade grade_main.cpp Grade.cpp GradeClass.cpp ClassReport.cpp Build.cpp
+                            Rubric.cpp Limits.cpp Calibration.cpp Isolation.cpp results/FailedGrading.cpp)
 target_include_directories(raylab_grade PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
-target_link_libraries(raylab_grade PRIVATE raylab_sandbox raylab_probe_client raylab_results
+target_link_libraries(raylab_grade PRIVATE raylab_submission raylab_probe_client raylab_results raylab_hidden_support
                                            nlohmann_json::nlohmann_json Threads::Threads)
 target_compile_options(raylab_grade PRIVATE ${RAYLAB_WARNINGS})
 # Everything a grading run links or runs is built with the grader.

@@ -27,6 +27,7 @@
 #include "Rubric.h"
 #include "Submission.h"
 #include "TrustedRun.h"
+#include "WorkDir.h"
 #include "probe/ProbeClient.h"
 #include "results/ResultWriters.h"
 #include "sandbox/Sandbox.h"
@@ -58,37 +59,6 @@ std::string utf8FromGtestJson(const std::string &text)
     }
     return bytes;
 }
-
-// A folder of this grading run's own under sandboxTempDir(), open to the sandbox group of this
-// grading only (Sandbox.h) so that its throwaway users reach what they are shown,
-// wherever the lab and the output folder lie, and no other grading's do. Its
-// subfolder grader/ holds what only the grader may read (the hidden tests' reports).
-// Removed when grading ends.
-class PrivateWorkDir
-{
-public:
-    PrivateWorkDir()
-    {
-        std::string tmpl = sandboxTempDir() + "/raylab-grade-XXXXXX";
-        if (!mkdtemp(tmpl.data()))
-            throw std::runtime_error("cannot make a work folder in " + sandboxTempDir());
-        m_Path = tmpl;
-        if (!openToSandboxGroup(m_Path.string()))
-            throw std::runtime_error("cannot open " + m_Path.string() + " to the sandbox's group");
-        fs::create_directory(m_Path / "grader");
-        fs::permissions(m_Path / "grader", fs::perms::owner_all);
-    }
-    ~PrivateWorkDir()
-    {
-        std::error_code ignored;
-        if (!std::getenv("RAYLAB_KEEP_WORK"))
-            fs::remove_all(m_Path, ignored);
-    }
-    const fs::path &path() const { return m_Path; }
-
-private:
-    fs::path m_Path;
-};
 
 // "suite.test" names of the hidden tests, in their order.
 std::vector<std::pair<std::string, std::string>> listHiddenTests()

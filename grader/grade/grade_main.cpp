@@ -1,7 +1,7 @@
 // raylab_grade: grades one submission, or a whole class.
 //
 //   raylab_grade --submission DIR|ARCHIVE --out DIR [--format F] [--lang en|ja] [--threads N] [--deadline S] [--quiet]
-//   raylab_grade --class DIR --out DIR [--jobs N] [--lang en|ja] [--deadline S]
+//   raylab_grade --class DIR --out DIR [--jobs N] [--past DIR] [--lang en|ja] [--deadline S]
 //   raylab_grade --failed-with REASON_FILE --out DIR [--format F] [--lang en|ja]
 //   raylab_grade --calibrate
 //   raylab_grade --list-renders
@@ -22,35 +22,38 @@
 
 namespace {
 
-const char *kUsage = "usage: raylab_grade --submission DIR|ARCHIVE --out DIR [--format FORMAT] [--lang en|ja]\n"
-                     "                    [--threads N] [--deadline SECONDS] [--unsafe-no-isolation] [--quiet]\n"
-                     "       raylab_grade --class DIR --out DIR [--jobs N] [--lang en|ja] [--deadline SECONDS]\n"
-                     "       raylab_grade --failed-with REASON_FILE --out DIR [--format FORMAT] [--lang en|ja]\n"
-                     "       raylab_grade --calibrate\n"
-                     "       raylab_grade --list-renders\n"
-                     "\n"
-                     "Grades a submission (a folder or a .zip/.tar.gz holding any of TriangleMesh.cpp,\n"
-                     "MeshLoader.cpp, Triangle.cpp) against the pristine framework: hidden tests, grading\n"
-                     "renders compared with the references. Writes the platform's results file and\n"
-                     "OUT/report.html. --format: gradescope (the default: OUT/results.json, Gradescope's\n"
-                     "schema), prairielearn (OUT/results.json, PrairieLearn's, images inside, under 1 MB) or\n"
-                     "autolab (OUT/autolab-output.txt: the feedback, then {\"scores\": ...} as its last line).\n"
-                     "With --class, grades every folder and archive in DIR into OUT/<name>/ and writes\n"
-                     "OUT/gradebook.csv. --failed-with writes the results file of a grading that could not\n"
-                     "be done: score 0, the reason read from REASON_FILE (its last 4000 bytes).\n"
-                     "--list-renders prints the grading renders of the rubric, one per line: the scene,\n"
-                     "width, height and reference image, separated by tabs (`make references` reads it).\n"
-                     "\n"
-                     "Every job's time limit is a multiple of the reference solution's time for it on this\n"
-                     "machine, measured once and cached in the build folder (--calibrate measures again).\n"
-                     "--deadline: the whole grading of one submission ends within SECONDS; what there was\n"
-                     "no time for scores 0 with \"not run: the time budget was used up\".\n"
-                     "Where the submission cannot be isolated (no bubblewrap, not root), grading is refused\n"
-                     "unless --unsafe-no-isolation is given; the results then say so.\n"
-                     "\n"
-                     "Exit status: 0 when grading completed (whatever the score), 1 when the grader failed,\n"
-                     "2 for bad arguments. The feedback language is --lang, else RAYLAB_LANG (en or ja), else ja\n"
-                     "when LANG starts with ja, else en.\n";
+const char *kUsage =
+    "usage: raylab_grade --submission DIR|ARCHIVE --out DIR [--format FORMAT] [--lang en|ja]\n"
+    "                    [--threads N] [--deadline SECONDS] [--unsafe-no-isolation] [--quiet]\n"
+    "       raylab_grade --class DIR --out DIR [--jobs N] [--past DIR] [--lang en|ja] [--deadline SECONDS]\n"
+    "       raylab_grade --failed-with REASON_FILE --out DIR [--format FORMAT] [--lang en|ja]\n"
+    "       raylab_grade --calibrate\n"
+    "       raylab_grade --list-renders\n"
+    "\n"
+    "Grades a submission (a folder or a .zip/.tar.gz holding any of TriangleMesh.cpp,\n"
+    "MeshLoader.cpp, Triangle.cpp) against the pristine framework: hidden tests, grading\n"
+    "renders compared with the references. Writes the platform's results file and\n"
+    "OUT/report.html. --format: gradescope (the default: OUT/results.json, Gradescope's\n"
+    "schema), prairielearn (OUT/results.json, PrairieLearn's, images inside, under 1 MB) or\n"
+    "autolab (OUT/autolab-output.txt: the feedback, then {\"scores\": ...} as its last line).\n"
+    "With --class, grades every folder and archive in DIR into OUT/<name>/ and writes\n"
+    "OUT/gradebook.csv, OUT/class.html and (where Dolos is installed) OUT/similarity.csv and\n"
+    "OUT/similarity.html; --past DIR: past terms' submissions, compared but never graded.\n"
+    "--failed-with writes the results file of a grading that could not\n"
+    "be done: score 0, the reason read from REASON_FILE (its last 4000 bytes).\n"
+    "--list-renders prints the grading renders of the rubric, one per line: the scene,\n"
+    "width, height and reference image, separated by tabs (`make references` reads it).\n"
+    "\n"
+    "Every job's time limit is a multiple of the reference solution's time for it on this\n"
+    "machine, measured once and cached in the build folder (--calibrate measures again).\n"
+    "--deadline: the whole grading of one submission ends within SECONDS; what there was\n"
+    "no time for scores 0 with \"not run: the time budget was used up\".\n"
+    "Where the submission cannot be isolated (no bubblewrap, not root), grading is refused\n"
+    "unless --unsafe-no-isolation is given; the results then say so.\n"
+    "\n"
+    "Exit status: 0 when grading completed (whatever the score), 1 when the grader failed,\n"
+    "2 for bad arguments. The feedback language is --lang, else RAYLAB_LANG (en or ja), else ja\n"
+    "when LANG starts with ja, else en.\n";
 
 [[noreturn]] void usage(const std::string &message)
 {
@@ -100,7 +103,7 @@ int listRenders()
 int main(int argc, char **argv)
 {
     GradeOptions o;
-    std::string classDir, failedWith;
+    std::string classDir, pastDir, failedWith;
     bool formatGiven = false;
     int jobs = 1;
     bool calibrate = false;
@@ -116,6 +119,8 @@ int main(int argc, char **argv)
             o.m_Submission = next();
         else if (a == "--class")
             classDir = next();
+        else if (a == "--past")
+            pastDir = next();
         else if (a == "--out")
             o.m_OutDir = next();
         else if (a == "--lang") {
@@ -178,7 +183,7 @@ int main(int argc, char **argv)
         usage("--jobs must be at least 1");
     try {
         if (!classDir.empty())
-            return gradeClass(classDir, o, jobs, argv[0]);
+            return gradeClass(classDir, o, jobs, argv[0], pastDir);
         gradeSubmission(o);
         return 0;
     } catch (const std::exception &e) {
