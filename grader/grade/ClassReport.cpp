@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <map>
 #include <set>
+#include <sstream>
 
 #include "Messages.h"
 #include "Report.h"
@@ -77,18 +78,34 @@ bool ranOutOfTime(const std::string &output)
     return false;
 }
 
+// The first line of a failed build's log that names an error (else its first line): what
+// follows Grade.cpp's "did not build" line, in either language.
+std::string buildError(const std::string &output)
+{
+    static const char *const kDidNotBuild[] = {"The submission did not build:\n", "ビルドできませんでした:\n"};
+    std::string log = output;
+    for (const char *heading : kDidNotBuild) {
+        const std::size_t at = output.find(heading);
+        if (at != std::string::npos) {
+            log = output.substr(at + std::string(heading).size());
+            break;
+        }
+    }
+    std::istringstream lines(log);
+    for (std::string line; std::getline(lines, line);)
+        if (line.find("error") != std::string::npos)
+            return firstLine(line);
+    return firstLine(log);
+}
+
 // What kept a graded submission from a fair run: it did not build, or ran out of time;
 // {"", ""} when neither. The second is the first line of the reason.
 std::pair<Text, std::string> trouble(const json &results)
 {
     for (const json &t : results.at("tests")) {
         const std::string name = t.value("name", ""), output = t.value("output", "");
-        if (name == "build" && t.value("status", "") != "passed") {
-            // The compiler's first line: after "did not build:" (its log follows).
-            const std::size_t at = output.find(":\n", output.find("uild"));
-            return {{"did not build", "ビルドできず"},
-                    firstLine(at == std::string::npos ? output : output.substr(at + 2))};
-        }
+        if (name == "build" && t.value("status", "") != "passed")
+            return {{"did not build", "ビルドできず"}, buildError(output)};
         if (t.value("status", "") != "passed" && ranOutOfTime(output))
             return {{"ran out of time", "時間切れ"}, name + ": " + firstLine(output)};
     }
@@ -232,8 +249,10 @@ std::vector<TestTally> tallyTests(const std::vector<ClassMember> &members)
 void appendTests(std::string &html, const ClassReportData &data)
 {
     html += "<h2>" + bi("Hidden tests and scenes, most failed first", "隠しテストとシーン (失敗の多い順)") +
-            "</h2>\n<table class=\"wide\"><tr><th>" + bi("test or scene", "テスト・シーン") + "</th><th>" +
-            bi("passed", "合格") + "</th><th>" + bi("failed", "不合格") + "</th><th>" +
+            "</h2>\n<table class=\"wide\"><colgroup><col style=\"width: 30%\"><col style=\"width: 9%\"><col "
+            "style=\"width: 9%\"><col></colgroup><tr><th>" +
+            bi("test or scene", "テスト・シーン") + "</th><th>" + bi("passed", "合格") + "</th><th>" +
+            bi("failed", "不合格") + "</th><th>" +
             bi("most frequent diagnosis among the failures", "不合格で最も多かった診断") + "</th></tr>\n";
     for (const TestTally &t : tallyTests(data.m_Members)) {
         const long failed = t.m_Run - t.m_Passed;
@@ -267,10 +286,12 @@ void appendTrouble(std::string &html, const ClassReportData &data)
                     "</a></td><td>" + bi(what) + "</td><td><code>" + htmlEscape(reason) + "</code></td></tr>\n";
     }
     html += "<h2>" + bi("Did not build, ran out of time, not graded", "ビルドできず・時間切れ・採点できず") + "</h2>\n";
-    html += rows.empty() ? "<p>" + bi("None.", "ありません。") + "</p>\n"
-                         : "<table class=\"wide\"><tr><th>" + bi("submission", "提出") + "</th><th>" +
-                               bi("what", "内容") + "</th><th>" + bi("the first line of the reason", "理由の 1 行目") +
-                               "</th></tr>\n" + rows + "</table>\n";
+    html += rows.empty()
+                ? "<p>" + bi("None.", "ありません。") + "</p>\n"
+                : "<table class=\"wide\"><colgroup><col style=\"width: 20%\"><col style=\"width: 15%\">"
+                  "<col></colgroup><tr><th>" +
+                      bi("submission", "提出") + "</th><th>" + bi("what", "内容") + "</th><th>" +
+                      bi("the first line of the reason", "理由の 1 行目") + "</th></tr>\n" + rows + "</table>\n";
 }
 
 // The limits of the first graded submission's run, by phase (the part of a job's name
@@ -362,7 +383,6 @@ table { border-collapse: collapse; margin-bottom: 12px; }
 td, th { border: 1px solid #ccc; padding: 2px 8px; text-align: left; vertical-align: top; }
 table.wide { width: 100%; table-layout: fixed; }
 table.wide td { overflow-wrap: anywhere; }
-td.name { width: 30%; }
 .charts { display: flex; flex-wrap: wrap; gap: 16px; }
 figure { margin: 0; }
 figcaption, .note { color: #555; font-size: 90%; }

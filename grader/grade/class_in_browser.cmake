@@ -55,6 +55,11 @@ foreach(expected "no_build" "broken" "did not build" "TriangleMesh::hit")
   endif()
 endforeach()
 
+# The submission that did not build is listed with the compiler's first error line.
+if(NOT page MATCHES "no_build</a></td><td>did not build[^\n]*<code>[^<\n]*error")
+  message(FATAL_ERROR "class.html does not give no_build's compiler error")
+endif()
+
 find_program(CHROMIUM NAMES chromium chromium-browser google-chrome)
 if(NOT CHROMIUM)
   message("SKIP: Chromium is not installed (Debian: apt-get install chromium); class.html was not checked")
