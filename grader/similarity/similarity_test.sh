@@ -13,6 +13,10 @@
 #     unmarked_copy, each at least 0.9;
 #   - every other pair (independent valid alternatives, solution) stays below them;
 #   - the two skeletons score at most 0.2 (the template does not count).
+# Then with --past (two past terms' copies of nearest_index): each is compared with this
+# term's submissions (past/old_a with nearest_index scores 1), never with the other; and
+# without Dolos (--node-modules of an empty folder): exit 1, the reason on one line, no
+# similarity.csv nor similarity.html (old ones removed).
 # Exit 0 when all hold; 1 when one does not (said on stderr); 77 (skipped) is never used:
 # Dolos missing is a failure.
 set -eu
@@ -77,3 +81,30 @@ END {
     printf "copies: at least %.3f; the most similar other pair: %s %.3f; skeletons: %.3f%s\n", lowest, otherPair, other, skeletons, seen ? "" : " (no pair listed)"
     exit bad
 }' "$CSV"
+
+# Past terms.
+mkdir -p "$WORK/past"
+cp -r "$CLASS/nearest_index" "$WORK/past/old_a"
+cp -r "$CLASS/renamed_copy" "$WORK/past/old_b"
+"$SIM" --class "$CLASS" --past "$WORK/past" --out "$WORK/out"
+grep -q '^nearest_index,past/old_a,1\.000,' "$CSV" || { echo "similarity_test: no nearest_index,past/old_a,1.000" >&2; exit 1; }
+if grep -q '^past/.*,past/' "$CSV"; then
+    echo "similarity_test: two past terms' submissions were compared" >&2
+    exit 1
+fi
+
+# No Dolos.
+mkdir -p "$WORK/no-dolos"
+set +e
+line=$("$SIM" --class "$CLASS" --out "$WORK/out" --node-modules "$WORK/no-dolos")
+rc=$?
+set -e
+echo "$line"
+[ "$rc" = 1 ] || { echo "similarity_test: without Dolos the exit status is $rc, not 1" >&2; exit 1; }
+case "$line" in "similarity: not computed: Dolos is not installed in $WORK/no-dolos"*) ;;
+    *) echo "similarity_test: without Dolos it says: $line" >&2; exit 1 ;; esac
+if [ -e "$WORK/out/similarity.csv" ] || [ -e "$WORK/out/similarity.html" ]; then
+    echo "similarity_test: without Dolos similarity.csv or .html is still there" >&2
+    exit 1
+fi
+echo "similarity_test: all hold"
