@@ -60,4 +60,10 @@ if(RAYLAB_HAVE_SOLUTION AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/results/results_t
   target_compile_options(results_tests PRIVATE ${RAYLAB_WARNINGS})
   target_compile_definitions(results_tests PRIVATE RAYLAB_RUBRIC="${CMAKE_SOURCE_DIR}/grader/rubric.json")
   gtest_discover_tests(results_tests TEST_PREFIX "grader.results." DISCOVERY_TIMEOUT 60)
+  # class.html's parts on hand-written classes (ClassReport.h).
+  add_executable(class_report_tests class_report_test.cpp ClassReport.cpp)
+  target_link_libraries(class_report_tests PRIVATE raylab_hidden_support raylab_imgdiff nlohmann_json::nlohmann_json
+                                                   GTest::gtest GTest::gtest_main)
+  target_compile_options(class_report_tests PRIVATE ${RAYLAB_WARNINGS})
+  gtest_discover_tests(class_report_tests TEST_PREFIX "grader.class_report." DISCOVERY_TIMEOUT 60)
 endif()
