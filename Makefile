@@ -38,7 +38,7 @@ CLEAN := build out dist
 # handout carries as its own.
 include docs/handout/Makefile
 
-.PHONY: grade grade-class similarity references handout gradescope prairielearn autolab \
+.PHONY: grade grade-class similarity similarity-deps references handout gradescope prairielearn autolab \
         bench bench-grade test-sanitize test-platforms fuzz
 
 grade: build
@@ -50,10 +50,14 @@ grade-class: build
 	"$(BIN)/raylab_grade" --class "$(SUBMISSIONS)" --out "$(or $(OUT),out/class)" --jobs $(JOBS) \
 	   $(if $(PAST),--past "$(PAST)") $(if $(filter ja%,$(LANG)),--lang ja)
 
-similarity: build
+similarity: build similarity-deps
 	@test -n "$(SUBMISSIONS)" || { echo "usage: make similarity SUBMISSIONS=<folder> [OUT=<folder>] [PAST=<folder>]"; exit 2; }
-	@sh tools/install-deps.sh similarity
 	"$(BIN)/raylab_similarity" --class "$(SUBMISSIONS)" --out "$(or $(OUT),out/similarity)" $(if $(PAST),--past "$(PAST)")
+
+# Dolos (grader/similarity): make test checks the similarity of a class too.
+test: similarity-deps
+similarity-deps:
+	@sh tools/install-deps.sh similarity
 
 references: build
 	sh tools/references.sh "$(BIN)"

@@ -29,7 +29,11 @@ case "${1:-}" in
     bench)     PACKAGES="libembree-dev libtinyobjloader-dev" ;;
     fuzz)      PACKAGES="clang libclang-rt-14-dev llvm" ;;
     platforms) PACKAGES="g++-mingw-w64-x86-64-posix wine64 clang-14 libc++-14-dev libc++abi-14-dev g++-11" ;;
-    similarity) PACKAGES="nodejs npm python3 make g++"; DOLOS=1 ;;
+    similarity) PACKAGES="python3 make g++"; DOLOS=1
+               # Node.js with its npm: Debian's nodejs and npm, unless a Node.js is there
+               # already (NodeSource's nodejs carries npm and conflicts with Debian's npm)
+               command -v node >/dev/null 2>&1 || PACKAGES="$PACKAGES nodejs"
+               command -v npm >/dev/null 2>&1 || PACKAGES="$PACKAGES npm" ;;
     grader)    PACKAGES="cmake make g++ bubblewrap tar unzip"
                OPTIONAL="libgtest-dev libglm-dev libstb-dev libfast-float-dev nlohmann-json3-dev" ;;
     *)         if [ -d "$here/third_party" ]; then
