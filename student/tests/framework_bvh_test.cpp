@@ -20,6 +20,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <limits>
+#include <memory>
 #include <random>
 #include <set>
 #include <string>
@@ -347,7 +348,7 @@ std::vector<TestRay> allKindsOfRays(const std::vector<Triangle> &tris, size_t pe
 template <class Accelerator>
 struct Checked
 {
-    const char *m_Name;
+    std::string m_Name;
     Accelerator m_Structure;
     size_t m_Wrong = 0;
 
@@ -378,26 +379,36 @@ struct Checked
     }
 };
 
+// The BVH is checked on each of its kernels (plain C++, SSE2, AVX2: those this
+// processor has), each on a tree of its own.
 void expectSameAsBruteForce(const TaggedMesh &mesh, const std::vector<TestRay> &rays)
 {
     const auto start = std::chrono::steady_clock::now();
-    Checked<BvhMesh> bvh{"BVH", BvhMesh(mesh.m_Triangles)};
+    std::vector<std::unique_ptr<Checked<BvhMesh>>> bvhs;
+    for (BvhKernel kernel : BvhMesh::availableKernels()) {
+        bvhs.emplace_back(
+            new Checked<BvhMesh>{std::string("BVH (") + BvhMesh::kernelName(kernel) + ")", BvhMesh(mesh.m_Triangles)});
+        bvhs.back()->m_Structure.useKernel(kernel);
+    }
     Checked<GridMesh> grid{"grid", GridMesh(mesh.m_Triangles)};
     size_t hits = 0;
     for (size_t i = 0; i < rays.size(); i++) {
         const Nearest expected = bruteForceNearest(mesh.m_Triangles, rays[i]);
         hits += expected.m_Hit;
-        bvh.check(mesh, i, rays[i], expected);
+        for (auto &bvh : bvhs)
+            bvh->check(mesh, i, rays[i], expected);
         grid.check(mesh, i, rays[i], expected);
     }
-    EXPECT_EQ(bvh.m_Wrong, 0u) << mesh.m_Name << ": " << bvh.m_Wrong << " of " << rays.size() << " rays differ (BVH)";
+    for (auto &bvh : bvhs)
+        EXPECT_EQ(bvh->m_Wrong, 0u) << mesh.m_Name << ": " << bvh->m_Wrong << " of " << rays.size() << " rays differ ("
+                                    << bvh->m_Name << ")";
     EXPECT_EQ(grid.m_Wrong, 0u) << mesh.m_Name << ": " << grid.m_Wrong << " of " << rays.size()
                                 << " rays differ (grid)";
     const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    std::printf("  %s: %zu triangles, %zu rays (%zu hit), BVH and grid (%d x %d x %d cells) compared with brute "
-                "force in %.2f s\n",
-                mesh.m_Name.c_str(), mesh.m_Triangles.size(), rays.size(), hits, grid.m_Structure.resolution(0),
-                grid.m_Structure.resolution(1), grid.m_Structure.resolution(2), secs);
+    std::printf("  %s: %zu triangles, %zu rays (%zu hit), BVH on %zu kernels and grid (%d x %d x %d cells) compared "
+                "with brute force in %.2f s\n",
+                mesh.m_Name.c_str(), mesh.m_Triangles.size(), rays.size(), hits, bvhs.size(),
+                grid.m_Structure.resolution(0), grid.m_Structure.resolution(1), grid.m_Structure.resolution(2), secs);
 }
 
 void expectSameAsBruteForce(const std::string &name, std::vector<Triangle> tris, size_t raysPerKind, unsigned seed = 1)
@@ -592,10 +603,22 @@ TEST(framework_Bvh, EveryBoxHoldsWhatIsBelowIt)
             }
             // A leaf: at most kMaxLeafSize triangles, each inside the box.
             EXPECT_LE(n.m_Count[c], BvhMesh::kMaxLeafSize);
+            // A leaf is one block: its first position is a block's lane 0.
+            EXPECT_EQ(n.m_First[c] % BvhLeafBlock::kLanes, 0u);
             for (uint32_t k = n.m_First[c]; k < n.m_First[c] + n.m_Count[c]; k++) {
                 seen.insert(k);
-                for (const vec3 &v : tris[bvh.leafTriangle(k)].m_Vertices)
+                ASSERT_LT(bvh.leafTriangle(k), tris.size());
+                const Triangle &t = tris[bvh.leafTriangle(k)];
+                for (const vec3 &v : t.m_Vertices)
                     EXPECT_TRUE(contains(n, c, v)) << "triangle " << bvh.leafTriangle(k) << " pokes out of its leaf";
+                // The block's lane holds v0 and the edges as intersectTriangle computes them.
+                const BvhLeafBlock &block = bvh.block(k / BvhLeafBlock::kLanes);
+                const size_t lane = k % BvhLeafBlock::kLanes;
+                for (int a = 0; a < 3; a++) {
+                    EXPECT_EQ(block.m_V0[a][lane], t.m_Vertices[0][a]);
+                    EXPECT_EQ(block.m_E1[a][lane], t.m_Vertices[1][a] - t.m_Vertices[0][a]);
+                    EXPECT_EQ(block.m_E2[a][lane], t.m_Vertices[2][a] - t.m_Vertices[0][a]);
+                }
             }
         }
     }
@@ -610,6 +633,34 @@ TEST(framework_Bvh, EveryBoxHoldsWhatIsBelowIt)
     EXPECT_GT(bvh.numThinTriangles(), 0u);
     EXPECT_LE(bvh.numTreeTriangles() + bvh.numThinTriangles(), tris.size());
     EXPECT_GE(bvh.numTreeTriangles(), tris.size() * 8 / 10);
+}
+
+TEST(framework_Bvh, LeavesHoldUpToFourTriangles)
+{
+    // The build counts a leaf's cost in blocks of four, so most leaves are full: on a
+    // regular grid of 2 x 64 x 64 triangles fewer than a third of the lanes go unused.
+    const BvhMesh bvh(flatGrid(64));
+    ASSERT_EQ(bvh.numTreeTriangles(), 2u * 64 * 64);
+    EXPECT_EQ(bvh.numThinTriangles(), 0u);
+    EXPECT_EQ(bvh.firstThinBlock(), bvh.numBlocks());
+    EXPECT_LT(bvh.numBlocks() * BvhLeafBlock::kLanes, bvh.numTreeTriangles() * 3 / 2);
+}
+
+TEST(framework_Bvh, KernelsOfThisProcessor)
+{
+    // Plain C++ runs everywhere and comes first; every x86-64 processor has SSE2; a
+    // new tree runs on the last (fastest) one.
+    const std::vector<BvhKernel> kernels = BvhMesh::availableKernels();
+    ASSERT_FALSE(kernels.empty());
+    EXPECT_EQ(kernels.front(), BvhKernel::Scalar);
+#if defined(__x86_64__) || defined(_M_X64)
+    EXPECT_NE(std::find(kernels.begin(), kernels.end(), BvhKernel::Sse2), kernels.end());
+#endif
+    BvhMesh bvh(flatGrid(4));
+    EXPECT_EQ(bvh.kernel(), kernels.back());
+    bvh.useKernel(BvhKernel::Scalar);
+    EXPECT_EQ(bvh.kernel(), BvhKernel::Scalar);
+    EXPECT_STREQ(BvhMesh::kernelName(BvhKernel::Avx2), "avx2");
 }
 
 TEST(framework_Bvh, EveryTriangleIsFoundAtItsCentroid)

@@ -1,213 +1,185 @@
-// Traversing the BVH (the build is in BvhBuild.cpp).
+// Traversing the BVH: the plain C++ and SSE2 kernels (the walk itself is in
+// BvhTraverse.h, AVX2 in BvhAvx2.cpp, the build in BvhBuild.cpp), and the choice
+// between them.
 #include "accel/Bvh.h"
 
-#include <cfloat>
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
+#include <stdexcept>
+#include <string>
 
 #include "accel/Bits.h"
+#include "accel/BvhAvx2.h"
 #include "geometry/TriangleIntersection.h"
 
 #if defined(__SSE2__) || defined(_M_X64)
 #include <emmintrin.h>
-#define RAYLAB_BOX_SSE2 1 // two doubles per instruction; every x86-64 processor has it
+#define RAYLAB_BVH_SSE2 1 // two doubles per instruction; every x86-64 processor has it
 #endif
+
+#include "accel/BvhTraverse.h"
 
 namespace {
 
-constexpr std::uint32_t kNoTriangle = std::numeric_limits<std::uint32_t>::max();
-// Each node visited pushes at most all but one of its children, and each level of
-// the tree is visited once on the way down.
-constexpr int kStackSize = (BvhNode::kWidth - 1) * BvhMesh::kMaxDepth + 1;
-
-// The ray as the box test wants it: origin, inverse direction, and for each axis
-// whether the ray meets the high face first (a negative direction component).
-struct BoxRay
+// Plain C++: intersectTriangleEdges itself on each triangle, the box test one child at a time.
+struct ScalarKernel
 {
-    vec3 m_Origin;
-    vec3 m_InvDir;
-    bool m_Negative[3];
-#ifdef RAYLAB_BOX_SSE2
-    __m128d m_O[3], m_Inv[3]; // the same, in both lanes
-#endif
-
-    explicit BoxRay(const Ray &r) : m_Origin(r.m_Origin)
+    struct Ray
     {
-        for (int a = 0; a < 3; a++) {
-            const Real d = r.m_Direction[a];
-            Real inv = 1 / d;
-            // A zero (or denormal) component: the huge finite stand-in keeps
-            // (bound - origin) * inv from ever being 0 * infinity = NaN.
-            if (!std::isfinite(inv))
-                inv = std::copysign(DBL_MAX, d);
-            m_InvDir[a] = inv;
-            m_Negative[a] = std::signbit(d);
-#ifdef RAYLAB_BOX_SSE2
-            m_O[a] = _mm_set1_pd(m_Origin[a]);
-            m_Inv[a] = _mm_set1_pd(inv);
-#endif
-        }
-    }
+        const ::Ray &m_Ray;
+        vec3 m_InvDir;
+        bool m_Negative[3];
 
-    // Where the ray enters each of the node's child boxes (entry[c]), and as
-    // a bit mask the children it enters within [tmin, tmax]. In double precision:
-    //     t = (bound - origin) * inverse direction
-    // for the entry and exit face of each axis; entered if the latest entry is not
-    // after the earliest exit.
-    int enter(const BvhNode &n, Real tmin, Real tmax, Real entry[4]) const
-    {
-#ifdef RAYLAB_BOX_SSE2
-        // Four children at a time, two per register: lanes 0, 1 in ...01, 2, 3 in ...23.
-        int mask = 0;
-        for (int g = 0; g < BvhNode::kWidth; g += 4) {
-            __m128d near01 = _mm_set1_pd(tmin), near23 = near01;
-            __m128d far01 = _mm_set1_pd(tmax), far23 = far01;
+        explicit Ray(const ::Ray &r) : m_Ray(r)
+        {
             for (int a = 0; a < 3; a++) {
-                const __m128 nearFace = _mm_load_ps((m_Negative[a] ? n.m_Hi[a] : n.m_Lo[a]) + g);
-                const __m128 farFace = _mm_load_ps((m_Negative[a] ? n.m_Lo[a] : n.m_Hi[a]) + g);
-                const __m128d n01 = _mm_cvtps_pd(nearFace), n23 = _mm_cvtps_pd(_mm_movehl_ps(nearFace, nearFace));
-                const __m128d f01 = _mm_cvtps_pd(farFace), f23 = _mm_cvtps_pd(_mm_movehl_ps(farFace, farFace));
-                near01 = _mm_max_pd(near01, _mm_mul_pd(_mm_sub_pd(n01, m_O[a]), m_Inv[a]));
-                near23 = _mm_max_pd(near23, _mm_mul_pd(_mm_sub_pd(n23, m_O[a]), m_Inv[a]));
-                far01 = _mm_min_pd(far01, _mm_mul_pd(_mm_sub_pd(f01, m_O[a]), m_Inv[a]));
-                far23 = _mm_min_pd(far23, _mm_mul_pd(_mm_sub_pd(f23, m_O[a]), m_Inv[a]));
+                const Real d = r.m_Direction[a];
+                Real inv = 1 / d;
+                // As PackBoxRay (BvhTraverse.h): no 0 * infinity.
+                if (!std::isfinite(inv))
+                    inv = std::copysign(std::numeric_limits<Real>::max(), d);
+                m_InvDir[a] = inv;
+                m_Negative[a] = std::signbit(d);
             }
-            _mm_storeu_pd(entry + g, near01);
-            _mm_storeu_pd(entry + g + 2, near23);
-            mask |= (_mm_movemask_pd(_mm_cmple_pd(near01, far01)) | _mm_movemask_pd(_mm_cmple_pd(near23, far23)) << 2)
-                    << g;
         }
-        return mask;
-#else
+    };
+
+    static int enter(const BvhNode &n, const Ray &ray, Real tmin, Real tmax, Real entry[BvhNode::kWidth])
+    {
         int mask = 0;
         for (int c = 0; c < BvhNode::kWidth; c++) {
             Real tNear = tmin, tFar = tmax;
             for (int a = 0; a < 3; a++) {
-                const Real lo = (Real(n.m_Lo[a][c]) - m_Origin[a]) * m_InvDir[a];
-                const Real hi = (Real(n.m_Hi[a][c]) - m_Origin[a]) * m_InvDir[a];
-                tNear = std::max(tNear, m_Negative[a] ? hi : lo);
-                tFar = std::min(tFar, m_Negative[a] ? lo : hi);
+                const Real lo = (Real(n.m_Lo[a][c]) - ray.m_Ray.m_Origin[a]) * ray.m_InvDir[a];
+                const Real hi = (Real(n.m_Hi[a][c]) - ray.m_Ray.m_Origin[a]) * ray.m_InvDir[a];
+                tNear = std::max(tNear, ray.m_Negative[a] ? hi : lo);
+                tFar = std::min(tFar, ray.m_Negative[a] ? lo : hi);
             }
             entry[c] = tNear;
             if (tNear <= tFar)
                 mask |= 1 << c;
         }
         return mask;
-#endif
+    }
+
+    static int hits(const BvhLeafBlock &b, unsigned count, const Ray &ray, Real tmin, Real tmax,
+                    Real t[BvhLeafBlock::kLanes])
+    {
+        int mask = 0;
+        for (unsigned l = 0; l < count; l++) {
+            const vec3 v0(b.m_V0[0][l], b.m_V0[1][l], b.m_V0[2][l]);
+            const vec3 e1(b.m_E1[0][l], b.m_E1[1][l], b.m_E1[2][l]);
+            const vec3 e2(b.m_E2[0][l], b.m_E2[1][l], b.m_E2[2][l]);
+            TriangleIntersection hit;
+            if (intersectTriangleEdges(ray.m_Ray, v0, e1, e2, tmin, tmax, hit)) {
+                t[l] = hit.m_ParamT;
+                mask |= 1 << l;
+            }
+        }
+        return mask;
     }
 };
 
-struct StackEntry
+#ifdef RAYLAB_BVH_SSE2
+// Two doubles per register.
+struct Sse2Pack
 {
-    std::uint32_t m_Node;
-    Real m_Entry; // where the ray enters its box
+    using V = __m128d;
+    static constexpr int kLanes = 2;
+
+    static V load(const Real *p) { return _mm_load_pd(p); }
+    // Two floats, widened to double (exactly).
+    static V loadFloats(const float *p)
+    {
+        return _mm_cvtps_pd(_mm_castpd_ps(_mm_load_sd(reinterpret_cast<const double *>(p))));
+    }
+    static void store(Real *p, V v) { _mm_storeu_pd(p, v); }
+    static V set1(Real x) { return _mm_set1_pd(x); }
+    static V add(V a, V b) { return _mm_add_pd(a, b); }
+    static V sub(V a, V b) { return _mm_sub_pd(a, b); }
+    static V mul(V a, V b) { return _mm_mul_pd(a, b); }
+    static V div(V a, V b) { return _mm_div_pd(a, b); }
+    static V min(V a, V b) { return _mm_min_pd(a, b); }
+    static V max(V a, V b) { return _mm_max_pd(a, b); }
+    static V andv(V a, V b) { return _mm_and_pd(a, b); }
+    // Comparisons as the scalar code writes them: "not less" is true for NaN.
+    static V notEqual(V a, V b) { return _mm_cmpneq_pd(a, b); }
+    static V less(V a, V b) { return _mm_cmplt_pd(a, b); }
+    static V lessEqual(V a, V b) { return _mm_cmple_pd(a, b); }
+    static V greater(V a, V b) { return _mm_cmpgt_pd(a, b); }
+    static V notLess(V a, V b) { return _mm_cmpnlt_pd(a, b); }
+    static V notGreater(V a, V b) { return _mm_cmpngt_pd(a, b); }
+    // |x| < infinity: false for infinities and NaN.
+    static V finite(V x)
+    {
+        return _mm_cmplt_pd(_mm_andnot_pd(_mm_set1_pd(-0.0), x), _mm_set1_pd(std::numeric_limits<Real>::infinity()));
+    }
+    static int mask(V v) { return _mm_movemask_pd(v); }
 };
 
-constexpr Real kMiss = std::numeric_limits<Real>::quiet_NaN();
+using Sse2Kernel = PackKernel<Sse2Pack>;
+#endif
 
 } // namespace
 
-// Triangle k of the leaf order against the ray: t, or NaN on a miss. intersectTriangle's
-// own test, on the same subtractions of the same vertices.
-inline Real BvhMesh::hitT(std::uint32_t k, const Ray &r, Real tmin, Real tmax) const
+std::vector<BvhKernel> BvhMesh::availableKernels()
 {
-    const TriangleCorners &tri = m_Corners[k];
-    const vec3 &v0 = m_Vertices[tri.m_V[0]];
-    TriangleIntersection hit;
-    return intersectTriangleEdges(r, v0, m_Vertices[tri.m_V[1]] - v0, m_Vertices[tri.m_V[2]] - v0, tmin, tmax, hit)
-               ? hit.m_ParamT
-               : kMiss;
+    std::vector<BvhKernel> kernels{BvhKernel::Scalar};
+#ifdef RAYLAB_BVH_SSE2
+    kernels.push_back(BvhKernel::Sse2);
+#endif
+    if (bvhAvx2Available())
+        kernels.push_back(BvhKernel::Avx2);
+    return kernels;
 }
 
-void BvhMesh::nearestIn(std::uint32_t first, std::uint32_t end, const Ray &r, Real tmin, Real tmax, Real &bestT,
-                        std::uint32_t &best) const
+const char *BvhMesh::kernelName(BvhKernel kernel)
 {
-    for (std::uint32_t k = first; k < end; k++) {
-        const Real t = hitT(k, r, tmin, tmax);
-        // A tie goes to the lower triangle index, as in brute force.
-        if (t < bestT || (t == bestT && best != kNoTriangle && m_TriangleIndex[k] < m_TriangleIndex[best])) {
-            bestT = t;
-            best = k;
-        }
+    switch (kernel) {
+    case BvhKernel::Scalar:
+        return "scalar";
+    case BvhKernel::Sse2:
+        return "sse2";
+    case BvhKernel::Avx2:
+        return "avx2";
     }
+    return "?";
 }
 
-bool BvhMesh::blockedIn(std::uint32_t first, std::uint32_t end, const Ray &r, Real tmin, Real tmax) const
+void BvhMesh::useKernel(BvhKernel kernel)
 {
-    for (std::uint32_t k = first; k < end; k++) {
-        if (!std::isnan(hitT(k, r, tmin, tmax)))
-            return true;
-    }
-    return false;
-}
-
-template <bool kAnyHit>
-bool BvhMesh::traverse(const Ray &r, Real tmin, Real tmax, Real &bestT, std::uint32_t &best) const
-{
-    if (m_Nodes.empty())
-        return false;
-    const BoxRay ray(r);
-    StackEntry stack[kStackSize];
-    int top = 0;
-    std::uint32_t node = 0;
-    for (;;) {
-        const BvhNode &n = m_Nodes[node];
-        Real entry[BvhNode::kWidth];
-        // The children the ray enters before the best hit so far, nearest first.
-        int order[BvhNode::kWidth];
-        int count = 0;
-        for (int mask = ray.enter(n, tmin, bestT, entry); mask != 0; mask &= mask - 1) {
-            const int c = lowestSetBit(static_cast<unsigned>(mask));
-            int k = count++;
-            for (; k > 0 && entry[order[k - 1]] > entry[c]; k--)
-                order[k] = order[k - 1];
-            order[k] = c;
-        }
-        // Leaves at once, nearest first; nodes onto the stack, farthest first, so
-        // that the nearest comes off next.
-        for (int i = 0; i < count; i++) {
-            const int c = order[i];
-            if (n.isNode(c) || entry[c] > bestT)
-                continue;
-            const std::uint32_t first = n.m_First[c], end = first + n.m_Count[c];
-            if constexpr (kAnyHit) {
-                if (blockedIn(first, end, r, tmin, tmax))
-                    return true;
-            } else {
-                nearestIn(first, end, r, tmin, tmax, bestT, best);
-            }
-        }
-        for (int i = count - 1; i >= 0; i--)
-            if (n.isNode(order[i]))
-                stack[top++] = {n.m_First[order[i]], entry[order[i]]};
-        // Next: the nearest postponed node not beyond the best hit ("<=" keeps ties,
-        // which go to the lowest triangle index).
-        while (top > 0 && stack[top - 1].m_Entry > bestT)
-            top--;
-        if (top == 0)
-            return false;
-        node = stack[--top].m_Node;
-    }
+    const std::vector<BvhKernel> kernels = availableKernels();
+    if (std::find(kernels.begin(), kernels.end(), kernel) == kernels.end())
+        throw std::invalid_argument(std::string("BvhMesh: this processor has no ") + kernelName(kernel) + " kernel");
+    m_Kernel = kernel;
 }
 
 bool BvhMesh::nearestHit(const Ray &r, Real tmin, Real tmax, MeshHit &hit) const
 {
-    Real bestT = tmax;
-    std::uint32_t best = kNoTriangle; // in leaf order
-    nearestIn(m_FirstThin, static_cast<std::uint32_t>(m_Corners.size()), r, tmin, tmax, bestT, best);
-    traverse<false>(r, tmin, tmax, bestT, best);
-    if (best == kNoTriangle)
-        return false;
-    hit.m_Triangle = m_TriangleIndex[best];
-    hit.m_ParamT = bestT;
-    return true;
+    switch (m_Kernel) {
+    case BvhKernel::Avx2:
+        return bvhAvx2NearestHit(*this, r, tmin, tmax, hit);
+#ifdef RAYLAB_BVH_SSE2
+    case BvhKernel::Sse2:
+        return nearestHitWith<Sse2Kernel>(*this, r, tmin, tmax, hit);
+#endif
+    default:
+        return nearestHitWith<ScalarKernel>(*this, r, tmin, tmax, hit);
+    }
 }
 
 bool BvhMesh::shadowHit(const Ray &r, Real tmin, Real tmax) const
 {
-    if (blockedIn(m_FirstThin, static_cast<std::uint32_t>(m_Corners.size()), r, tmin, tmax))
-        return true;
-    Real bestT = tmax;
-    std::uint32_t unused = kNoTriangle;
-    return traverse<true>(r, tmin, tmax, bestT, unused);
+    switch (m_Kernel) {
+    case BvhKernel::Avx2:
+        return bvhAvx2ShadowHit(*this, r, tmin, tmax);
+#ifdef RAYLAB_BVH_SSE2
+    case BvhKernel::Sse2:
+        return shadowHitWith<Sse2Kernel>(*this, r, tmin, tmax);
+#endif
+    default:
+        return shadowHitWith<ScalarKernel>(*this, r, tmin, tmax);
+    }
 }

@@ -2,17 +2,23 @@
 // every triangle (TriangleMesh's brute force), in about log(n) steps instead of n.
 //
 // Build: top-down, each node split where the surface area heuristic (SAH) says,
-// with the candidate planes taken from a few bins per axis (BvhBuild.cpp).
-// The binary tree is then collapsed into one with eight children per node.
-// Traversal: the child boxes tested four at a time, the nearest child entered first,
-// the others on a stack, and a child skipped once the nearest hit so far lies in
-// front of it (Bvh.cpp).
+// with the candidate planes taken from a few bins per axis, and leaves of up to four
+// triangles (BvhBuild.cpp). The binary tree is then collapsed into one with eight
+// children per node.
+// Traversal (BvhTraverse.h): the child boxes tested four at a time, a leaf's four
+// triangles in one pass; for the nearest hit the nearest child entered first, the
+// others on a stack, a child skipped once the nearest hit so far lies in front of it;
+// for shadow rays the children in the order the build left them, no sorting.
+// The tests run as plain C++ on any processor (BvhKernel::Scalar), with SSE2 on every
+// x86-64 processor, and with AVX2 where the processor has it (chosen when the program
+// runs, so one program runs everywhere).
 //
-// Exactness: triangles are tested with intersectTriangle's own test (intersectTriangleEdges),
+// Exactness: each triangle (and each SIMD lane) runs intersectTriangle's own test
+// (intersectTriangleEdges), operation for operation on the same precomputed edges,
 // node boxes are widened a little so that rounding never loses a triangle, and ties
 // (a ray through a shared edge or vertex) go to the lowest triangle index, as they
 // do in a front-to-back loop that only accepts strictly nearer hits. So hit() finds
-// the same triangle at the same t as brute force.
+// the same triangle at the same t as brute force, whichever kernel runs.
 //
 // Thin triangles (TriangleBounds.h), whose hits the test may report outside any
 // box, are tested on every ray, outside the tree; triangles that can never be hit
@@ -41,8 +47,8 @@ struct alignas(64) BvhNode
     float m_Lo[3][kWidth];
     float m_Hi[3][kWidth];
     // Child c is a node (m_Count[c] == kNode) with index m_First[c], or a leaf of
-    // triangles m_First[c] .. m_First[c] + m_Count[c] - 1 in leaf order (an unused
-    // slot: m_Count[c] == 0).
+    // triangles m_First[c] .. m_First[c] + m_Count[c] - 1 in leaf order, all in leaf
+    // block m_First[c] / 4 (an unused slot: m_Count[c] == 0).
     std::uint32_t m_First[kWidth];
     std::uint8_t m_Count[kWidth];
     // Fills the node to 256 bytes itself (MSVC warns when alignas has to pad).
@@ -52,62 +58,78 @@ struct alignas(64) BvhNode
 };
 static_assert(sizeof(BvhNode) % 64 == 0 && BvhNode::kWidth % 4 == 0, "BvhNode: whole cache lines, children in fours");
 
+// Up to four triangles of a leaf, ready for the test: each one's corner v0 and edges
+// e1 = v1 - v0, e2 = v2 - v0 (the subtractions intersectTriangle makes), stored axis by
+// axis (all four v0.x, then all four v0.y, ...) so that one SIMD pass tests all four.
+// An unused lane holds NaN, which no ray hits.
+struct alignas(32) BvhLeafBlock
+{
+    static constexpr int kLanes = 4;
+
+    Real m_V0[3][kLanes];
+    Real m_E1[3][kLanes];
+    Real m_E2[3][kLanes];
+};
+
+// The ways of running the tests: plain C++ (any processor), SSE2 (every x86-64
+// processor: two doubles per instruction), AVX2 (four).
+enum class BvhKernel {
+    Scalar,
+    Sse2,
+    Avx2,
+};
+
 class BvhMesh final : public AcceleratedMesh
 {
 public:
     // No path from the root to a leaf has more nodes than this (the build sees to it).
     static constexpr int kMaxDepth = 128;
-    // Leaves hold at most this many triangles.
-    static constexpr unsigned kMaxLeafSize = 4;
+    // Leaves hold at most this many triangles: one block.
+    static constexpr unsigned kMaxLeafSize = BvhLeafBlock::kLanes;
+    // Marks an unused lane of a block in the leaf-order-to-triangle map.
+    static constexpr std::uint32_t kNoTriangle = 0xFFFFFFFFu;
 
-    // Builds the hierarchy. The triangles are kept as they are for shading.
+    // Builds the hierarchy. The triangles are kept as they are for shading. The
+    // tests run on the fastest kernel this processor has.
     explicit BvhMesh(std::vector<Triangle> triangles);
 
     bool nearestHit(const Ray &r, Real tmin, Real tmax, MeshHit &hit) const override;
     bool shadowHit(const Ray &r, Real tmin, Real tmax) const override;
 
+    // The kernels this processor can run, Scalar first, the fastest last.
+    static std::vector<BvhKernel> availableKernels();
+    static const char *kernelName(BvhKernel kernel);
+    // Runs the tests on the given kernel from now on (one of availableKernels()):
+    // the answers stay the same, only the speed changes.
+    void useKernel(BvhKernel kernel);
+    BvhKernel kernel() const { return m_Kernel; }
+
     const BvhNode &node(std::size_t i) const { return m_Nodes[i]; }
     std::size_t numNodes() const { return m_Nodes.size(); }
+    const BvhLeafBlock &block(std::size_t b) const { return m_Blocks[b]; }
     // Triangles in the leaves, and thin ones tested on every ray (see above).
-    std::size_t numTreeTriangles() const { return m_FirstThin; }
-    std::size_t numThinTriangles() const { return m_Corners.size() - m_FirstThin; }
-    // Which of triangles() sits at position k of the leaf order.
-    std::size_t leafTriangle(std::size_t k) const { return m_TriangleIndex[k]; }
+    std::size_t numTreeTriangles() const { return m_NumTreeTriangles; }
+    std::size_t numThinTriangles() const { return m_NumThinTriangles; }
+    // The thin triangles' blocks: m_FirstThinBlock .. the last block.
+    std::size_t firstThinBlock() const { return m_FirstThinBlock; }
+    std::size_t numBlocks() const { return m_Blocks.size(); }
+    // Which of triangles() sits at position k of the leaf order (lane k % 4 of block
+    // k / 4); kNoTriangle for an unused lane.
+    std::uint32_t leafTriangle(std::size_t k) const { return m_TriangleIndex[k]; }
 
-    // Memory of the acceleration structure itself (nodes, per-triangle vertex numbers,
-    // the vertices, the leaf-order-to-triangle map), not counting the Triangle objects.
+    // Memory of the acceleration structure itself (nodes, leaf blocks, the
+    // leaf-order-to-triangle map), not counting the Triangle objects.
     std::size_t memoryBytes() const;
 
 private:
-    // What the traversal needs of one triangle, in leaf order: its corners v0, v1, v2
-    // as indices into m_Vertices. Each distinct vertex is stored once, in the order
-    // the leaves first use it: a third of the memory of three corners per triangle,
-    // so more of the tree stays in the processor's caches.
-    struct TriangleCorners
-    {
-        std::uint32_t m_V[3];
-    };
-
     friend class BvhBuilder;
-
-    // Triangle k of the leaf order against r: its t in (tmin, tmax), or NaN.
-    Real hitT(std::uint32_t k, const Ray &r, Real tmin, Real tmax) const;
-    // Triangles first .. end-1 of the leaf order: the nearest hit before bestT (kept in
-    // bestT, best), and whether any of them blocks the ray.
-    void nearestIn(std::uint32_t first, std::uint32_t end, const Ray &r, Real tmin, Real tmax, Real &bestT,
-                   std::uint32_t &best) const;
-    bool blockedIn(std::uint32_t first, std::uint32_t end, const Ray &r, Real tmin, Real tmax) const;
-    // The walk through the tree shared by nearestHit (kAnyHit false: keeps the nearest
-    // hit with tmin < t < tmax in bestT, best) and shadowHit (kAnyHit true: returns
-    // true at the first blocker).
-    template <bool kAnyHit>
-    bool traverse(const Ray &r, Real tmin, Real tmax, Real &bestT, std::uint32_t &best) const;
 
     // m_Nodes[0] is the root (empty when no triangle is in the tree).
     CacheAlignedVector<BvhNode> m_Nodes;
-    // Leaf order, then the thin triangles from m_FirstThin on (tested on every ray).
-    CacheAlignedVector<TriangleCorners> m_Corners;
-    std::uint32_t m_FirstThin = 0;
-    CacheAlignedVector<vec3> m_Vertices;
+    // The leaves' blocks, then the thin triangles' from m_FirstThinBlock on.
+    CacheAlignedVector<BvhLeafBlock> m_Blocks;
+    std::uint32_t m_FirstThinBlock = 0;
+    std::size_t m_NumTreeTriangles = 0, m_NumThinTriangles = 0;
     CacheAlignedVector<std::uint32_t> m_TriangleIndex; // leaf order -> index in m_Triangles
+    BvhKernel m_Kernel = BvhKernel::Scalar;
 };

@@ -3,17 +3,19 @@
 // Each node's triangles are sorted by their box centres into kBins bins (fewer for
 // small nodes) along each axis; the planes between bins are the candidate splits, and the surface area
 // heuristic picks the plane (or a leaf) with the lowest expected cost:
-//     split: kTraversalCost + kTriangleCost * (area(L) * count(L) + area(R) * count(R)) / area(node)
-//     leaf:  kTriangleCost * count
-// The probability that a ray through a box also passes through a sub-box is about the
-// ratio of their surface areas, hence the weights.
+//     split: kTraversalCost + kBlockCost * (area(L) * blocks(L) + area(R) * blocks(R)) / area(node)
+//     leaf:  kBlockCost * blocks
+// where blocks(n) = ceil(n / 4): the traversal tests a leaf's four triangles in one
+// pass, so four cost what one does. The probability that a ray through a box also
+// passes through a sub-box is about the ratio of their surface areas, hence the weights.
 //
 // The binary tree is then collapsed into the wide one the traversal walks: a node
 // takes its two children, and while it has fewer than BvhNode::kWidth, the child
-// with the largest box is replaced by that child's own two children.
+// with the largest box is replaced by that child's own two children. A node's
+// children are stored largest box first (the order in which shadow rays visit them:
+// the larger a box, the likelier it blocks the ray).
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <limits>
 #include <stdexcept>
 
@@ -24,10 +26,15 @@
 
 namespace {
 
-constexpr int kBins = 16;
+constexpr int kBins = 32;
 constexpr unsigned kMaxLeafSize = BvhMesh::kMaxLeafSize; // a node with more is always split
 constexpr float kTraversalCost = 1.0f;                   // cost of visiting a node, in units of ...
-constexpr float kTriangleCost = 1.0f;                    // ... one ray-triangle test
+constexpr float kBlockCost = 1.0f;                       // ... testing one block of four triangles
+
+constexpr unsigned kLanes = BvhLeafBlock::kLanes;
+
+// Blocks of four needed for n triangles.
+float blocksFor(std::uint32_t n) { return static_cast<float>((n + kLanes - 1) / kLanes); }
 
 constexpr float kInf = std::numeric_limits<float>::infinity();
 
@@ -158,7 +165,7 @@ public:
             m_Mesh.m_Nodes.reserve(m_Nodes.size() / 2 + 1);
             collapse(0);
         }
-        writeLeafOrder();
+        writeBlocks();
     }
 
 private:
@@ -236,6 +243,10 @@ private:
             kids[n++] = first + 1;
         }
 
+        // Largest box first (see the top of this file).
+        std::sort(kids, kids + n,
+                  [this](std::uint32_t x, std::uint32_t y) { return m_Nodes[x].halfArea() > m_Nodes[y].halfArea(); });
+
         const auto index = static_cast<std::uint32_t>(m_Mesh.m_Nodes.size());
         BvhNode node;
         for (int c = 0; c < BvhNode::kWidth; c++) {
@@ -243,10 +254,14 @@ private:
                 node.m_Lo[a][c] = c < n ? m_Nodes[kids[c]].m_Bounds[a] : kInf;
                 node.m_Hi[a][c] = c < n ? m_Nodes[kids[c]].m_Bounds[3 + a] : -kInf;
             }
-            node.m_First[c] = c < n && m_Nodes[kids[c]].isLeaf() ? m_Nodes[kids[c]].m_First : 0;
-            node.m_Count[c] = c >= n                      ? 0
-                              : m_Nodes[kids[c]].isLeaf() ? static_cast<std::uint8_t>(m_Nodes[kids[c]].m_Count)
-                                                          : BvhNode::kNode;
+            node.m_First[c] = 0;
+            node.m_Count[c] = c < n ? BvhNode::kNode : 0;
+            if (c < n && m_Nodes[kids[c]].isLeaf()) {
+                // A leaf: a block of its own, at the next position of the leaf order.
+                node.m_First[c] = static_cast<std::uint32_t>(m_Leaves.size() * kLanes);
+                node.m_Count[c] = static_cast<std::uint8_t>(m_Nodes[kids[c]].m_Count);
+                m_Leaves.push_back(kids[c]);
+            }
         }
         m_Mesh.m_Nodes.push_back(node);
         for (int c = 0; c < n; c++)
@@ -281,7 +296,7 @@ private:
             return;
         }
         const Split split = task.m_Depth < kMaxSahDepth ? bestSplit(task) : Split{};
-        const float leafCost = kTriangleCost * static_cast<float>(count);
+        const float leafCost = kBlockCost * blocksFor(count);
         if (count <= kMaxLeafSize && (split.m_Axis < 0 || leafCost <= split.m_Cost)) {
             makeLeaf(task);
             return;
@@ -359,9 +374,9 @@ private:
                 leftN += binCount[a][b - 1];
                 if (leftN == 0 || rightCount[b] == 0)
                     continue;
-                const float cost = kTraversalCost + kTriangleCost * invArea *
-                                                        (leftAcc.halfArea() * static_cast<float>(leftN) +
-                                                         rightArea[b] * static_cast<float>(rightCount[b]));
+                const float cost = kTraversalCost + kBlockCost * invArea *
+                                                        (leftAcc.halfArea() * blocksFor(leftN) +
+                                                         rightArea[b] * blocksFor(rightCount[b]));
                 if (cost < best.m_Cost) {
                     best.m_Cost = cost;
                     best.m_Axis = a;
@@ -434,50 +449,53 @@ private:
         return box;
     }
 
-    // The leaves refer to the final order of m_Boxes: store the test data in that
-    // order, followed by the thin triangles. A vertex is stored once for the
-    // triangles near each other in leaf order that share it (the same bits), found
-    // again through a small table of the vertices stored last (direct-mapped by a
-    // hash, kRecentVertices slots): it stays in the processor's fastest cache, while
-    // a table of every vertex of a large mesh would not. A vertex met again only
-    // after it has dropped out of the table is stored a second time.
-    void writeLeafOrder()
+    // The leaves' blocks in the order collapse() numbered them, then the thin
+    // triangles' blocks.
+    void writeBlocks()
     {
-        m_Mesh.m_FirstThin = static_cast<std::uint32_t>(m_Index.size());
-        m_Index.insert(m_Index.end(), m_Thin.begin(), m_Thin.end());
-        m_Mesh.m_Corners.resize(m_Index.size());
-        m_Mesh.m_TriangleIndex.assign(m_Index.begin(), m_Index.end());
-        CacheAlignedVector<vec3> &vertices = m_Mesh.m_Vertices;
-        vertices.clear();
-        vertices.reserve(m_Index.size());
-        constexpr std::size_t kRecentVertices = 4096;
-        std::vector<std::uint32_t> recent(kRecentVertices, 0); // vertex number + 1; 0: empty
-        for (std::size_t k = 0; k < m_Index.size(); k++) {
-            // The triangles are read in leaf order, out of their own: ask for the
-            // one a few steps ahead, so that it is on its way from memory.
-            constexpr std::size_t kAhead = 8;
-            if (k + kAhead < m_Index.size())
-                prefetchForRead(m_Mesh.m_Triangles[m_Index[k + kAhead]].m_Vertices);
-            const Triangle &t = m_Mesh.m_Triangles[m_Index[k]];
-            for (int c = 0; c < 3; c++) {
-                const vec3 &v = t.m_Vertices[c];
-                std::uint32_t &slot = recent[hashOf(v) % kRecentVertices];
-                if (slot == 0 || std::memcmp(&vertices[slot - 1], &v, sizeof(vec3)) != 0) {
-                    vertices.push_back(v);
-                    slot = static_cast<std::uint32_t>(vertices.size());
-                }
-                m_Mesh.m_Corners[k].m_V[c] = slot - 1;
-            }
+        const auto numThin = static_cast<std::uint32_t>(m_Thin.size());
+        const std::size_t numBlocks = m_Leaves.size() + (numThin + kLanes - 1) / kLanes;
+        m_Mesh.m_FirstThinBlock = static_cast<std::uint32_t>(m_Leaves.size());
+        m_Mesh.m_NumTreeTriangles = m_Index.size();
+        m_Mesh.m_NumThinTriangles = numThin;
+        m_Mesh.m_Blocks.resize(numBlocks);
+        m_Mesh.m_TriangleIndex.assign(numBlocks * kLanes, BvhMesh::kNoTriangle);
+        for (std::size_t b = 0; b < m_Leaves.size(); b++) {
+            // The triangles are read out of their own order: ask for those of a leaf
+            // a few steps ahead, so that they are on their way from memory.
+            constexpr std::size_t kAhead = 4;
+            if (b + kAhead < m_Leaves.size())
+                for (std::uint32_t i = 0; i < m_Nodes[m_Leaves[b + kAhead]].m_Count; i++)
+                    prefetchForRead(&m_Mesh.m_Triangles[m_Index[m_Nodes[m_Leaves[b + kAhead]].m_First + i]]);
+            const BinaryNode &leaf = m_Nodes[m_Leaves[b]];
+            writeBlock(b, &m_Index[leaf.m_First], leaf.m_Count);
         }
+        for (std::uint32_t k = 0; k < numThin; k += kLanes)
+            writeBlock(m_Leaves.size() + k / kLanes, &m_Thin[k], std::min(kLanes, numThin - k));
     }
 
-    static std::size_t hashOf(const vec3 &v)
+    // Block b: the triangles triangles[0 .. count-1] (indices into m_Triangles), the
+    // unused lanes NaN.
+    void writeBlock(std::size_t b, const std::uint32_t *triangles, std::uint32_t count)
     {
-        std::uint64_t bits[3];
-        std::memcpy(bits, &v, sizeof(bits));
-        std::uint64_t h = bits[0] * 0x9E3779B97F4A7C15u ^ bits[1] * 0xC2B2AE3D27D4EB4Fu ^ bits[2] * 0x165667B19E3779F9u;
-        h ^= h >> 31;
-        return static_cast<std::size_t>(h * 0xD6E8FEB86659FD93u >> 16);
+        constexpr Real kNaN = std::numeric_limits<Real>::quiet_NaN();
+        BvhLeafBlock &block = m_Mesh.m_Blocks[b];
+        for (std::uint32_t lane = 0; lane < kLanes; lane++) {
+            vec3 v0(kNaN), e1(kNaN), e2(kNaN);
+            if (lane < count) {
+                const Triangle &t = m_Mesh.m_Triangles[triangles[lane]];
+                // The subtractions intersectTriangle makes.
+                v0 = t.m_Vertices[0];
+                e1 = t.m_Vertices[1] - v0;
+                e2 = t.m_Vertices[2] - v0;
+                m_Mesh.m_TriangleIndex[b * kLanes + lane] = triangles[lane];
+            }
+            for (int a = 0; a < 3; a++) {
+                block.m_V0[a][lane] = v0[a];
+                block.m_E1[a][lane] = e1[a];
+                block.m_E2[a][lane] = e2[a];
+            }
+        }
     }
 
     BvhMesh &m_Mesh;
@@ -486,12 +504,17 @@ private:
     CacheAlignedVector<Box> m_Boxes;           // its widened box
     CacheAlignedVector<std::uint32_t> m_Index; // its index in m_Mesh.m_Triangles
     std::vector<std::uint32_t> m_Thin;         // the thin triangles' indices
+    std::vector<std::uint32_t> m_Leaves;       // the binary tree's leaves, in block order
 };
 
-BvhMesh::BvhMesh(std::vector<Triangle> triangles) : AcceleratedMesh(std::move(triangles)) { BvhBuilder(*this).build(); }
+BvhMesh::BvhMesh(std::vector<Triangle> triangles) : AcceleratedMesh(std::move(triangles))
+{
+    BvhBuilder(*this).build();
+    m_Kernel = availableKernels().back();
+}
 
 std::size_t BvhMesh::memoryBytes() const
 {
-    return m_Nodes.size() * sizeof(BvhNode) + m_Corners.size() * sizeof(TriangleCorners) +
-           m_Vertices.size() * sizeof(vec3) + m_TriangleIndex.size() * sizeof(std::uint32_t);
+    return m_Nodes.size() * sizeof(BvhNode) + m_Blocks.size() * sizeof(BvhLeafBlock) +
+           m_TriangleIndex.size() * sizeof(std::uint32_t);
 }
