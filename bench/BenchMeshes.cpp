@@ -79,6 +79,7 @@ std::vector<BenchMesh> loadBenchMeshes(const std::string &dir)
         {"bunny", "stanford-bunny.obj"},
         {"dragon", "dragon_vrip_res3.ply"},
         {"buddha", "happy_vrip_res3.ply"},
+        {"armadillo", "armadillo_remeshed.obj"},
     };
     std::vector<BenchMesh> meshes;
     for (const auto &s : scanned) {

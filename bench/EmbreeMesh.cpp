@@ -50,10 +50,12 @@ struct EmbreeMesh::Impl
 
 bool EmbreeMesh::available() { return true; }
 
-EmbreeMesh::EmbreeMesh(const MeshData &mesh) : m_Impl(std::make_unique<Impl>())
+EmbreeMesh::EmbreeMesh(const MeshData &mesh, const EmbreeMode &mode) : m_Impl(std::make_unique<Impl>())
 {
     Impl &e = *m_Impl;
-    e.m_Device = rtcNewDevice("threads=1"); // one thread, like our build and traversal
+    // One thread, like our build and traversal.
+    const std::string config = "threads=1" + (mode.m_Isa.empty() ? std::string() : ",isa=" + mode.m_Isa);
+    e.m_Device = rtcNewDevice(config.c_str());
     if (!e.m_Device)
         throw std::runtime_error("embree: rtcNewDevice failed");
     rtcSetDeviceMemoryMonitorFunction(e.m_Device, countBytes, &e.m_Allocated);
@@ -67,6 +69,8 @@ EmbreeMesh::EmbreeMesh(const MeshData &mesh) : m_Impl(std::make_unique<Impl>())
 
     const long long before = e.m_Allocated.load();
     e.m_Scene = rtcNewScene(e.m_Device);
+    if (mode.m_Robust)
+        rtcSetSceneFlags(e.m_Scene, RTC_SCENE_FLAG_ROBUST);
     RTCGeometry geom = rtcNewGeometry(e.m_Device, RTC_GEOMETRY_TYPE_TRIANGLE);
     rtcSetSharedGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, e.m_Vertices.data(), 0,
                                3 * sizeof(float), mesh.m_Positions.size());
@@ -115,13 +119,57 @@ bool EmbreeMesh::occluded(const BenchRay &ray) const
     return r.tfar < 0; // Embree sets tfar to -inf when something blocks the ray
 }
 
+struct EmbreeRaySet
+{
+    bool m_AnyHit = false;
+    std::vector<RTCRayHit> m_Rays;
+};
+
+std::shared_ptr<const EmbreeRaySet> EmbreeMesh::convert(const RaySet &set) const
+{
+    auto out = std::make_shared<EmbreeRaySet>();
+    out->m_AnyHit = set.m_AnyHit;
+    out->m_Rays.resize(set.m_Rays.size());
+    for (size_t i = 0; i < set.m_Rays.size(); i++) {
+        toEmbree(set.m_Rays[i], out->m_Rays[i].ray);
+        out->m_Rays[i].hit.geomID = RTC_INVALID_GEOMETRY_ID;
+        out->m_Rays[i].hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+    }
+    return out;
+}
+
+size_t EmbreeMesh::trace(const EmbreeRaySet &rays) const
+{
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    size_t hits = 0;
+    for (const RTCRayHit &prepared : rays.m_Rays) {
+        // Embree writes its answer into the ray: a copy each time.
+        if (rays.m_AnyHit) {
+            RTCRay r = prepared.ray;
+            rtcOccluded1(m_Impl->m_Scene, &context, &r);
+            hits += r.tfar < 0;
+        } else {
+            RTCRayHit rh = prepared;
+            rtcIntersect1(m_Impl->m_Scene, &context, &rh);
+            hits += rh.hit.geomID != RTC_INVALID_GEOMETRY_ID;
+        }
+    }
+    return hits;
+}
+
 #else // no Embree: a stand-in that says so
 
 struct EmbreeMesh::Impl
 {};
 
 bool EmbreeMesh::available() { return false; }
-EmbreeMesh::EmbreeMesh(const MeshData &) {}
+struct EmbreeRaySet
+{};
+
+EmbreeMesh::EmbreeMesh(const MeshData &, const EmbreeMode &) {}
+std::shared_ptr<const EmbreeRaySet> EmbreeMesh::convert(const RaySet &) const { return nullptr; }
+size_t EmbreeMesh::trace(const EmbreeRaySet &) const { return 0; }
 EmbreeMesh::~EmbreeMesh() = default;
 bool EmbreeMesh::nearestHit(const BenchRay &, EmbreeHit &) const { return false; }
 bool EmbreeMesh::occluded(const BenchRay &) const { return false; }

@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <memory>
+#include <string>
 
 #include "RaySets.h"
 
@@ -15,19 +16,37 @@ struct EmbreeHit
     float m_U = 0, m_V = 0; // barycentric weights of vertices 1 and 2
 };
 
+// How Embree is set up: its default (the fastest instruction set it finds, the
+// default build quality), or limited to an instruction set ("avx2", "sse4.2"), or in
+// robust mode (no ray lost between neighbouring triangles, like the framework's BVH).
+struct EmbreeMode
+{
+    std::string m_Isa;     // empty: Embree's own choice
+    bool m_Robust = false; // RTC_SCENE_FLAG_ROBUST
+};
+
+// A ray set converted once to Embree's ray format, so that the timing measures the
+// traversal alone.
+struct EmbreeRaySet;
+
 class EmbreeMesh
 {
 public:
     static bool available();
 
     // Builds Embree's BVH over mesh (vertices rounded to float; triangle i stays i).
-    explicit EmbreeMesh(const MeshData &mesh);
+    explicit EmbreeMesh(const MeshData &mesh, const EmbreeMode &mode = {});
     ~EmbreeMesh();
     EmbreeMesh(const EmbreeMesh &) = delete;
     EmbreeMesh &operator=(const EmbreeMesh &) = delete;
 
     bool nearestHit(const BenchRay &ray, EmbreeHit &hit) const;
     bool occluded(const BenchRay &ray) const;
+
+    std::shared_ptr<const EmbreeRaySet> convert(const RaySet &set) const;
+    // Traces every ray of a converted set (rtcOccluded1 for any-hit sets, else
+    // rtcIntersect1); returns how many hit something.
+    size_t trace(const EmbreeRaySet &rays) const;
 
     double buildMs() const { return m_BuildMs; }
     size_t memoryBytes() const { return m_Bytes; } // what Embree allocated for the BVH

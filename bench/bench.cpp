@@ -8,6 +8,12 @@
 // times a render on one and on two threads, and the mesh readers against
 // tinyobjloader. Besides the tables it prints one "bench: key=value ..." line per
 // measurement, for scripts. --quick uses fewer and smaller rays (a smoke test).
+//
+// The BVH runs on each of its kernels (impl=bvh: the fastest this processor has;
+// bvh-sse2, bvh-scalar), Embree in its default mode (impl=embree, the bar: vs_embree
+// is taken against it), in robust mode and limited to AVX2 and to SSE4.2. They take
+// turns within each of 11 trials, so that all meet the same moments of a shared
+// machine; the tables give the median and the range over the trials.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -56,20 +62,24 @@ double millisecondsOf(const std::function<void()> &work)
     return 1e3 * (processSeconds() - start);
 }
 
-// The best processor time of one call of pass(), over a few trials of at least
-// minSeconds each (the best, because on a shared machine noise only adds time).
+// Processor seconds of one call of pass(), the calls repeated for at least minSeconds.
+double secondsPerPass(const std::function<void()> &pass, double minSeconds)
+{
+    int passes = 0;
+    const double start = threadSeconds();
+    do {
+        pass();
+        passes++;
+    } while (threadSeconds() - start < minSeconds);
+    return (threadSeconds() - start) / passes;
+}
+
+// The best of a few trials (the best, because on a shared machine noise only adds time).
 double bestSecondsPerPass(const std::function<void()> &pass, double minSeconds, int trials)
 {
     double best = INFINITY;
-    for (int trial = 0; trial < trials; trial++) {
-        int passes = 0;
-        const double start = threadSeconds();
-        do {
-            pass();
-            passes++;
-        } while (threadSeconds() - start < minSeconds);
-        best = std::min(best, (threadSeconds() - start) / passes);
-    }
+    for (int trial = 0; trial < trials; trial++)
+        best = std::min(best, secondsPerPass(pass, minSeconds));
     return best;
 }
 
@@ -90,9 +100,10 @@ struct Settings
     int m_Width = 512, m_Height = 512; // primary rays: one per pixel
     size_t m_Incoherent = 512 * 512;
     size_t m_BruteForceRays = 2000; // brute force only gets the first this many rays
-    double m_MinSeconds = 0.1;      // per timing trial
-    int m_Trials = 5;
-    int m_RenderTrials = 15; // each of one and two threads
+    double m_MinSeconds = 0.1;      // per implementation and timing trial
+    int m_Trials = 11;              // the traversals take turns within each
+    int m_GridTrials = 3;           // the grid (slow) and the loaders: the best of these
+    int m_RenderTrials = 15;        // each of one and two threads
 };
 
 // What both sides of a comparison said about one ray.
@@ -234,39 +245,62 @@ Agreement compareGridWithBvh(const RaySet &set, const GridMesh &grid, const BvhM
     return agreement;
 }
 
+// Every kernel of the BVH must give exactly what the default one gives: the same
+// triangle at the same t (bit for bit), the same shadow answers.
+Agreement compareKernels(const RaySet &set, BvhMesh &bvh, BvhKernel kernel)
+{
+    const BvhKernel usual = bvh.kernel();
+    Agreement agreement;
+    for (const BenchRay &ray : set.m_Rays) {
+        agreement.m_Rays++;
+        MeshHit a, b;
+        bvh.useKernel(usual);
+        const bool ha = set.m_AnyHit ? bvh.shadowHit(ray.m_Ray, ray.m_TMin, ray.m_TMax)
+                                     : bvh.nearestHit(ray.m_Ray, ray.m_TMin, ray.m_TMax, a);
+        bvh.useKernel(kernel);
+        const bool hb = set.m_AnyHit ? bvh.shadowHit(ray.m_Ray, ray.m_TMin, ray.m_TMax)
+                                     : bvh.nearestHit(ray.m_Ray, ray.m_TMin, ray.m_TMax, b);
+        if (ha != hb || a.m_Triangle != b.m_Triangle || std::memcmp(&a.m_ParamT, &b.m_ParamT, sizeof(Real)) != 0)
+            agreement.m_Disagree++;
+    }
+    bvh.useKernel(usual);
+    return agreement;
+}
+
 // ---- timing ----------------------------------------------------------------------
 
 volatile size_t g_Sink; // keeps the compiler from dropping the work
 
-// The BVH or the grid.
+// The BVH or the grid: one pass over the rays.
 template <class Structure>
-double structureMrays(const RaySet &set, const Structure &structure, const Settings &s)
+void tracePass(const RaySet &set, const Structure &structure)
 {
-    const double secs = bestSecondsPerPass(
-        [&] {
-            size_t hits = 0;
-            MeshHit hit;
-            for (const BenchRay &r : set.m_Rays)
-                hits += set.m_AnyHit ? structure.shadowHit(r.m_Ray, r.m_TMin, r.m_TMax)
-                                     : structure.nearestHit(r.m_Ray, r.m_TMin, r.m_TMax, hit);
-            g_Sink = hits;
-        },
-        s.m_MinSeconds, s.m_Trials);
+    size_t hits = 0;
+    MeshHit hit;
+    for (const BenchRay &r : set.m_Rays)
+        hits += set.m_AnyHit ? structure.shadowHit(r.m_Ray, r.m_TMin, r.m_TMax)
+                             : structure.nearestHit(r.m_Ray, r.m_TMin, r.m_TMax, hit);
+    g_Sink = hits;
+}
+
+// The grid: the best of a few trials (it is too slow to take turns with the others).
+double gridMrays(const RaySet &set, const GridMesh &grid, const Settings &s)
+{
+    const double secs = bestSecondsPerPass([&] { tracePass(set, grid); }, s.m_MinSeconds, s.m_GridTrials);
     return set.m_Rays.size() / secs / 1e6;
 }
 
-double embreeMrays(const RaySet &set, const EmbreeMesh &embree, const Settings &s)
+// The implementations take turns within each of s.m_Trials trials, so that all of
+// them meet the same moments of a shared machine; returns each one's Mrays/s, one
+// per trial.
+std::vector<std::vector<double>> takeTurns(const std::vector<std::function<void()>> &passes, size_t rays,
+                                           const Settings &s)
 {
-    const double secs = bestSecondsPerPass(
-        [&] {
-            size_t hits = 0;
-            EmbreeHit hit;
-            for (const BenchRay &r : set.m_Rays)
-                hits += set.m_AnyHit ? embree.occluded(r) : embree.nearestHit(r, hit);
-            g_Sink = hits;
-        },
-        s.m_MinSeconds, s.m_Trials);
-    return set.m_Rays.size() / secs / 1e6;
+    std::vector<std::vector<double>> mrays(passes.size());
+    for (int trial = 0; trial < s.m_Trials; trial++)
+        for (size_t i = 0; i < passes.size(); i++)
+            mrays[i].push_back(rays / secondsPerPass(passes[i], s.m_MinSeconds) / 1e6);
+    return mrays;
 }
 
 double bruteMrays(const RaySet &set, size_t count, const TriangleMesh &brute)
@@ -296,8 +330,11 @@ struct Row
 
     std::string m_Mesh, m_Rays, m_Impl;
     size_t m_NumRays = 0;
-    double m_Mrays = 0;
+    double m_Mrays = 0;      // the median of the trials where they took turns
     double m_VsEmbree = NAN; // NAN: no Embree
+    // Over the trials (where they took turns): the range of Mrays/s, and of the ratio
+    // to Embree's default in the same trial (its median is m_VsEmbree).
+    double m_MraysLo = NAN, m_MraysHi = NAN, m_VsEmbreeLo = NAN, m_VsEmbreeHi = NAN;
     double m_BuildMs = NAN;
     double m_BytesPerTriangle = NAN;
     Agreement m_Agreement;
@@ -315,8 +352,8 @@ std::string fixed(double x, int decimals)
 
 void printTableHeader()
 {
-    std::printf("\n%-8s %-10s %-6s %8s %9s %9s %9s %8s %-6s %s\n", "mesh", "rays", "impl", "rays#", "Mrays/s",
-                "vs_embree", "build_ms", "B/tri", "agree", "note");
+    std::printf("\n%-9s %-10s %-13s %8s %9s %-15s %9s %-11s %9s %8s %-6s %s\n", "mesh", "rays", "impl", "rays#",
+                "Mrays/s", "(range)", "vs_embree", "(range)", "build_ms", "B/tri", "agree", "note");
 }
 
 // Mrays/s with three significant digits at least (brute force is far below 1).
@@ -324,17 +361,28 @@ std::string mrays(double x) { return fixed(x, x >= 1 ? 3 : x >= 0.01 ? 4 : 6); }
 
 void printRow(const Row &r)
 {
-    std::printf("%-8s %-10s %-6s %8zu %9s %9s %9s %8s %-6s %s\n", r.m_Mesh.c_str(), r.m_Rays.c_str(), r.m_Impl.c_str(),
-                r.m_NumRays, mrays(r.m_Mrays).c_str(), fixed(r.m_VsEmbree, 4).c_str(), fixed(r.m_BuildMs, 1).c_str(),
+    const std::string mraysRange = std::isnan(r.m_MraysLo) ? "" : mrays(r.m_MraysLo) + ".." + mrays(r.m_MraysHi);
+    const std::string ratioRange =
+        std::isnan(r.m_VsEmbreeLo) ? "" : fixed(r.m_VsEmbreeLo, 2) + ".." + fixed(r.m_VsEmbreeHi, 2);
+    std::printf("%-9s %-10s %-13s %8zu %9s %-15s %9s %-11s %9s %8s %-6s %s\n", r.m_Mesh.c_str(), r.m_Rays.c_str(),
+                r.m_Impl.c_str(), r.m_NumRays, mrays(r.m_Mrays).c_str(), mraysRange.c_str(),
+                fixed(r.m_VsEmbree, 4).c_str(), ratioRange.c_str(), fixed(r.m_BuildMs, 1).c_str(),
                 fixed(r.m_BytesPerTriangle, 1).c_str(), r.m_Agreement.ok() ? "yes" : "NO", r.m_Note.c_str());
 }
 
 void printScriptLine(const Row &r)
 {
-    std::printf("bench: mesh=%s rays=%s impl=%s mrays=%s vs_embree=%s build_ms=%s agree=%d\n", r.m_Mesh.c_str(),
+    // The fields after agree= are the trials' ranges (where they took turns) and the
+    // memory per triangle.
+    std::printf("bench: mesh=%s rays=%s impl=%s mrays=%s vs_embree=%s build_ms=%s agree=%d", r.m_Mesh.c_str(),
                 r.m_Rays.c_str(), r.m_Impl.c_str(), mrays(r.m_Mrays).c_str(),
                 fixed(r.m_VsEmbree, r.m_VsEmbree < 0.01 ? 6 : 2).c_str(), fixed(r.m_BuildMs, 1).c_str(),
                 r.m_Agreement.ok() ? 1 : 0);
+    if (!std::isnan(r.m_VsEmbreeLo))
+        std::printf(" vs_embree_range=%s..%s", fixed(r.m_VsEmbreeLo, 2).c_str(), fixed(r.m_VsEmbreeHi, 2).c_str());
+    if (!std::isnan(r.m_MraysLo))
+        std::printf(" mrays_range=%s..%s", mrays(r.m_MraysLo).c_str(), mrays(r.m_MraysHi).c_str());
+    std::printf(" bytes_per_tri=%s\n", fixed(r.m_BytesPerTriangle, 1).c_str());
 }
 
 std::string agreementNote(const Agreement &a, const char *against)
@@ -349,93 +397,175 @@ std::string agreementNote(const Agreement &a, const char *against)
 
 // ---- the tracing benchmark ---------------------------------------------------------
 
+// The median of the values.
+double median(std::vector<double> v)
+{
+    std::sort(v.begin(), v.end());
+    const size_t n = v.size();
+    return n == 0 ? NAN : n % 2 ? v[n / 2] : (v[n / 2 - 1] + v[n / 2]) / 2;
+}
+
+// A row's Mrays/s from its trials, and its ratio to Embree's default trial by trial.
+void setTimes(Row &row, const std::vector<double> &mrays, const std::vector<double> *embree)
+{
+    row.m_Mrays = median(mrays);
+    row.m_MraysLo = *std::min_element(mrays.begin(), mrays.end());
+    row.m_MraysHi = *std::max_element(mrays.begin(), mrays.end());
+    if (!embree)
+        return;
+    std::vector<double> ratios;
+    for (size_t i = 0; i < mrays.size(); i++)
+        ratios.push_back(mrays[i] / (*embree)[i]);
+    row.m_VsEmbree = median(ratios);
+    row.m_VsEmbreeLo = *std::min_element(ratios.begin(), ratios.end());
+    row.m_VsEmbreeHi = *std::max_element(ratios.begin(), ratios.end());
+}
+
+// The Embree set-ups timed beside the BVH: the default first (the bar every ratio is
+// taken against), then robust mode (the like-for-like comparison: the BVH loses no
+// ray either) and Embree limited to AVX2 and to SSE4.2 (beside our AVX2 and SSE2).
+const struct
+{
+    const char *m_Impl;
+    EmbreeMode m_Mode;
+} kEmbreeModes[] = {
+    {"embree", {}},
+    {"embree-robust", {"", true}},
+    {"embree-avx2", {"avx2", false}},
+    {"embree-sse42", {"sse4.2", false}},
+};
+
+// Everything built over one mesh, with its build times (process milliseconds, the
+// best of three builds).
+struct Built
+{
+    std::unique_ptr<BvhMesh> m_Bvh;
+    double m_BvhMs = INFINITY;
+    std::vector<std::unique_ptr<EmbreeMesh>> m_Embree; // one per kEmbreeModes, or none
+    double m_EmbreeMs = INFINITY;                      // Embree's default
+    std::unique_ptr<GridMesh> m_Grid;
+    double m_GridMs = INFINITY;
+    std::unique_ptr<TriangleMesh> m_Brute;
+};
+
+Built buildAll(const BenchMesh &mesh)
+{
+    Built b;
+    for (int i = 0; i < 3; i++) {
+        std::vector<Triangle> triangles = mesh.m_Triangles; // the scene builder moves them in too
+        b.m_Bvh.reset();
+        b.m_BvhMs =
+            std::min(b.m_BvhMs, millisecondsOf([&] { b.m_Bvh = std::make_unique<BvhMesh>(std::move(triangles)); }));
+    }
+    if (EmbreeMesh::available()) {
+        for (int i = 0; i < 3; i++) {
+            const EmbreeMesh embree(mesh.m_Data);
+            b.m_EmbreeMs = std::min(b.m_EmbreeMs, embree.buildMs());
+        }
+        for (const auto &mode : kEmbreeModes)
+            b.m_Embree.push_back(std::make_unique<EmbreeMesh>(mesh.m_Data, mode.m_Mode));
+    }
+    for (int i = 0; i < 3; i++) {
+        std::vector<Triangle> triangles = mesh.m_Triangles;
+        b.m_Grid.reset();
+        b.m_GridMs =
+            std::min(b.m_GridMs, millisecondsOf([&] { b.m_Grid = std::make_unique<GridMesh>(std::move(triangles)); }));
+    }
+    if (mesh.m_Small)
+        b.m_Brute = std::make_unique<TriangleMesh>(mesh.m_Triangles);
+    return b;
+}
+
+// The BVH on each of its kernels (the default, the fastest, first: impl=bvh) and
+// Embree in each mode, taking turns on the same rays.
+std::vector<Row> traversalRows(const BenchMesh &mesh, const RaySet &set, Built &b, const Settings &s)
+{
+    std::vector<BvhKernel> kernels = BvhMesh::availableKernels();
+    std::reverse(kernels.begin(), kernels.end());
+    std::vector<std::function<void()>> passes;
+    for (BvhKernel k : kernels)
+        passes.push_back([&set, &b, k] {
+            b.m_Bvh->useKernel(k);
+            tracePass(set, *b.m_Bvh);
+        });
+    std::vector<std::shared_ptr<const EmbreeRaySet>> embreeRays;
+    for (const auto &e : b.m_Embree) {
+        embreeRays.push_back(e->convert(set)); // outside the timing
+        passes.push_back([&e, rays = embreeRays.back()] { g_Sink = e->trace(*rays); });
+    }
+    const std::vector<std::vector<double>> mrays = takeTurns(passes, set.m_Rays.size(), s);
+    b.m_Bvh->useKernel(kernels.front());
+
+    const double nTris = double(mesh.m_Triangles.size());
+    const std::vector<double> *bar = b.m_Embree.empty() ? nullptr : &mrays[kernels.size()];
+    std::vector<Row> rows;
+    for (size_t i = 0; i < kernels.size(); i++) {
+        Row r(mesh.m_Name, set.m_Name,
+              i == 0 ? std::string("bvh") : std::string("bvh-") + BvhMesh::kernelName(kernels[i]));
+        r.m_NumRays = set.m_Rays.size();
+        setTimes(r, mrays[i], bar);
+        r.m_BuildMs = b.m_BvhMs;
+        r.m_BytesPerTriangle = double(b.m_Bvh->memoryBytes()) / nTris;
+        r.m_Agreement = i == 0 ? (bar ? compareWithEmbree(set, *b.m_Bvh, *b.m_Embree[0]) : Agreement{})
+                               : compareKernels(set, *b.m_Bvh, kernels[i]);
+        r.m_Note = i == 0 ? (bar ? agreementNote(r.m_Agreement, "embree") : "embree: not installed")
+                          : "same bits as bvh: " + agreementNote(r.m_Agreement, "bvh");
+        rows.push_back(r);
+    }
+    for (size_t i = 0; i < b.m_Embree.size(); i++) {
+        Row e(mesh.m_Name, set.m_Name, kEmbreeModes[i].m_Impl);
+        e.m_NumRays = set.m_Rays.size();
+        setTimes(e, mrays[kernels.size() + i], bar);
+        e.m_BuildMs = i == 0 ? b.m_EmbreeMs : NAN;
+        e.m_BytesPerTriangle = double(b.m_Embree[i]->memoryBytes()) / nTris;
+        e.m_Agreement = compareWithEmbree(set, *b.m_Bvh, *b.m_Embree[i]);
+        e.m_Note = i == 0 ? "build x" + fixed(b.m_BvhMs / b.m_EmbreeMs, 2) + " (bvh/embree)"
+                          : agreementNote(e.m_Agreement, "bvh");
+        rows.push_back(e);
+    }
+    return rows;
+}
+
 std::vector<Row> benchMesh(const BenchMesh &mesh, const Settings &s)
 {
     const size_t nTris = mesh.m_Triangles.size();
     std::printf("mesh %s: %zu triangles: building ...\n", mesh.m_Name.c_str(), nTris);
     std::fflush(stdout);
-
-    std::unique_ptr<BvhMesh> bvh;
-    double bvhBuildMs = INFINITY;
-    for (int i = 0; i < 3; i++) {                           // the best of three builds
-        std::vector<Triangle> triangles = mesh.m_Triangles; // the scene builder moves them in too
-        bvh.reset();
-        bvhBuildMs =
-            std::min(bvhBuildMs, millisecondsOf([&] { bvh = std::make_unique<BvhMesh>(std::move(triangles)); }));
-    }
-    std::unique_ptr<EmbreeMesh> embree;
-    double embreeBuildMs = NAN;
-    if (EmbreeMesh::available()) {
-        embreeBuildMs = INFINITY;
-        for (int i = 0; i < 3; i++) {
-            embree.reset();
-            embree = std::make_unique<EmbreeMesh>(mesh.m_Data);
-            embreeBuildMs = std::min(embreeBuildMs, embree->buildMs());
-        }
-    }
-    std::unique_ptr<GridMesh> grid;
-    double gridBuildMs = INFINITY;
-    for (int i = 0; i < 3; i++) {
-        std::vector<Triangle> triangles = mesh.m_Triangles;
-        grid.reset();
-        gridBuildMs =
-            std::min(gridBuildMs, millisecondsOf([&] { grid = std::make_unique<GridMesh>(std::move(triangles)); }));
-    }
-    std::unique_ptr<TriangleMesh> brute;
-    if (mesh.m_Small)
-        brute = std::make_unique<TriangleMesh>(mesh.m_Triangles);
+    Built b = buildAll(mesh);
 
     const RaySet primary = primaryRays(s.m_Width, s.m_Height);
-    const RaySet sets[] = {primary, shadowRays(primary, *bvh, vec3(2, 3, 4)),
+    const RaySet sets[] = {primary, shadowRays(primary, *b.m_Bvh, vec3(2, 3, 4)),
                            incoherentRays(mesh.m_Data, s.m_Incoherent, 12345)};
 
     std::vector<Row> rows;
     for (const RaySet &set : sets) {
         const size_t firstRow = rows.size();
-        Row b(mesh.m_Name, set.m_Name, "bvh");
-        b.m_NumRays = set.m_Rays.size();
-        b.m_Mrays = structureMrays(set, *bvh, s);
-        b.m_BuildMs = bvhBuildMs;
-        b.m_BytesPerTriangle = double(bvh->memoryBytes()) / nTris;
-        if (embree) {
-            Row e(mesh.m_Name, set.m_Name, "embree");
-            e.m_NumRays = set.m_Rays.size();
-            e.m_Mrays = embreeMrays(set, *embree, s);
-            e.m_VsEmbree = 1;
-            e.m_BuildMs = embreeBuildMs;
-            e.m_BytesPerTriangle = double(embree->memoryBytes()) / nTris;
-            b.m_VsEmbree = b.m_Mrays / e.m_Mrays;
-            b.m_Agreement = e.m_Agreement = compareWithEmbree(set, *bvh, *embree);
-            b.m_Note = agreementNote(b.m_Agreement, "embree");
-            e.m_Note = "build x" + fixed(bvhBuildMs / embreeBuildMs, 2) + " (bvh/embree)";
-            rows.push_back(b);
-            rows.push_back(e);
-        } else {
-            b.m_Note = "embree: not installed";
-            rows.push_back(b);
-        }
-        if (brute) {
+        for (Row &r : traversalRows(mesh, set, b, s))
+            rows.push_back(std::move(r));
+        const Row &bvh = rows[firstRow];
+        const double embreeMrays =
+            b.m_Embree.empty() ? NAN : rows[firstRow + BvhMesh::availableKernels().size()].m_Mrays;
+        if (b.m_Brute) {
             const size_t count = std::min(s.m_BruteForceRays, set.m_Rays.size());
             Row f(mesh.m_Name, set.m_Name, "brute");
             f.m_NumRays = count;
-            f.m_Mrays = bruteMrays(set, count, *brute);
-            if (embree)
-                f.m_VsEmbree = f.m_Mrays / rows[rows.size() - 1].m_Mrays;
+            f.m_Mrays = bruteMrays(set, count, *b.m_Brute);
+            f.m_VsEmbree = f.m_Mrays / embreeMrays;
             f.m_BuildMs = 0;
             f.m_BytesPerTriangle = 0;
-            f.m_Agreement = compareWithBruteForce(set, count, *bvh, *brute);
-            f.m_Note = "bvh is x" + fixed(b.m_Mrays / f.m_Mrays, 0) + " faster; " + agreementNote(f.m_Agreement, "bvh");
+            f.m_Agreement = compareWithBruteForce(set, count, *b.m_Bvh, *b.m_Brute);
+            f.m_Note =
+                "bvh is x" + fixed(bvh.m_Mrays / f.m_Mrays, 0) + " faster; " + agreementNote(f.m_Agreement, "bvh");
             rows.push_back(f);
         }
         Row g(mesh.m_Name, set.m_Name, "grid");
         g.m_NumRays = set.m_Rays.size();
-        g.m_Mrays = structureMrays(set, *grid, s);
-        g.m_BuildMs = gridBuildMs;
-        g.m_BytesPerTriangle = double(grid->memoryBytes()) / nTris;
-        if (embree)
-            g.m_VsEmbree = g.m_Mrays / rows[firstRow + 1].m_Mrays;
-        g.m_Agreement = compareGridWithBvh(set, *grid, *bvh);
-        g.m_Note = "bvh is x" + fixed(b.m_Mrays / g.m_Mrays, 1) + " faster; " + agreementNote(g.m_Agreement, "bvh");
+        g.m_Mrays = gridMrays(set, *b.m_Grid, s);
+        g.m_BuildMs = b.m_GridMs;
+        g.m_BytesPerTriangle = double(b.m_Grid->memoryBytes()) / double(nTris);
+        g.m_VsEmbree = g.m_Mrays / embreeMrays;
+        g.m_Agreement = compareGridWithBvh(set, *b.m_Grid, *b.m_Bvh);
+        g.m_Note = "bvh is x" + fixed(bvh.m_Mrays / g.m_Mrays, 1) + " faster; " + agreementNote(g.m_Agreement, "bvh");
         rows.push_back(g);
         for (size_t i = firstRow; i < rows.size(); i++)
             printRow(rows[i]);
@@ -587,7 +717,7 @@ int main(int argc, char **argv)
     std::set<std::string> parts; // --part NAME (repeatable): only those parts
     for (int i = 1; i < argc; i++) {
         if (std::strcmp(argv[i], "--quick") == 0) {
-            s = Settings{128, 128, 128 * 128, 200, 0.02, 2, 2};
+            s = Settings{128, 128, 128 * 128, 200, 0.02, 3, 1, 2};
         } else if (std::strcmp(argv[i], "--mesh") == 0 && i + 1 < argc) {
             only = argv[++i];
         } else if (std::strcmp(argv[i], "--part") == 0 && i + 1 < argc) {
@@ -627,7 +757,7 @@ int main(int argc, char **argv)
             std::filesystem::exists(bunny) ? bunny : std::string(RAYLAB_SOURCE_DIR) + "/models/bunny.obj", s);
     }
     if (wanted("loaders"))
-        benchLoaders(shared, s.m_Trials);
+        benchLoaders(shared, s.m_GridTrials);
     std::printf("\nload average at the end: %s\n", loadAverage().c_str());
 
     bool allAgree = true;
