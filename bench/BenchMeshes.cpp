@@ -56,8 +56,6 @@ MeshData makeBumpyTorus(int rings, int sides)
     return mesh;
 }
 
-namespace {
-
 BenchMesh makeBenchMesh(const std::string &name, MeshData data, bool small)
 {
     BenchMesh m;
@@ -67,8 +65,6 @@ BenchMesh makeBenchMesh(const std::string &name, MeshData data, bool small)
     m.m_Small = small;
     return m;
 }
-
-} // namespace
 
 std::vector<BenchMesh> loadBenchMeshes(const std::string &dir)
 {

@@ -23,6 +23,9 @@ void normalizeMesh(MeshData &mesh);
 // A torus whose tube is displaced by a few sine waves: 2 * rings * sides triangles.
 MeshData makeBumpyTorus(int rings, int sides);
 
+// A bench mesh of the (already fitted) mesh data, with its flat triangles.
+BenchMesh makeBenchMesh(const std::string &name, MeshData data, bool small);
+
 // The shared scanned meshes found in dir (bunny, dragon, buddha, armadillo) followed by the
 // generated one. Missing files are reported on stdout and skipped.
 std::vector<BenchMesh> loadBenchMeshes(const std::string &dir);

@@ -40,3 +40,15 @@ if(TARGET tinyobjloader::tinyobjloader)
 else()
   message(STATUS "raylab_bench: tinyobjloader not found (libtinyobjloader-dev): reader comparison skipped")
 endif()
+
+# The bench's rays on the bunny through every kernel of the BVH and brute force: the
+# same bits (a lab test: it needs the shared models folder, and skips without it).
+if(TARGET GTest::gtest_main)
+  add_executable(bench_rays_test ${dir}/bench_rays_test.cpp ${dir}/BenchMeshes.cpp ${dir}/RaySets.cpp
+                 $<TARGET_OBJECTS:${impl}>)
+  target_link_libraries(bench_rays_test PRIVATE raylab_framework GTest::gtest_main)
+  target_compile_options(bench_rays_test PRIVATE ${RAYLAB_WARNINGS})
+  target_compile_definitions(bench_rays_test PRIVATE RAYLAB_SHARED_MODELS_DIR="${CMAKE_SOURCE_DIR}/../shared/models")
+  add_test(NAME lab.bench_rays_same_bits_on_every_kernel COMMAND bench_rays_test)
+  set_tests_properties(lab.bench_rays_same_bits_on_every_kernel PROPERTIES COST 15)
+endif()
