@@ -42,6 +42,13 @@ file(GLOB RAYLAB_FRAMEWORK_SOURCES CONFIGURE_DEPENDS
 list(FILTER RAYLAB_FRAMEWORK_SOURCES EXCLUDE REGEX "/app/|StbImplementation")
 add_library(raylab_framework STATIC ${RAYLAB_FRAMEWORK_SOURCES})
 target_include_directories(raylab_framework PUBLIC ${CMAKE_SOURCE_DIR}/student/framework)
+if(MINGW)
+  # The BVH's AVX2 code: GCC for Windows cannot align the stack to the 32 bytes that
+  # AVX registers spilled there want (GCC bug 54412); the assembler writes those moves
+  # as unaligned ones instead, which work at any address.
+  set_source_files_properties(${CMAKE_SOURCE_DIR}/student/framework/accel/BvhAvx2.cpp
+                              PROPERTIES COMPILE_OPTIONS -Wa,-muse-unaligned-vector-move)
+endif()
 target_compile_options(raylab_framework PRIVATE ${RAYLAB_WARNINGS})
 target_compile_definitions(raylab_framework PUBLIC
   RAYLAB_MODELS_DIR="${CMAKE_SOURCE_DIR}/models")

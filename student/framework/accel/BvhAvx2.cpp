@@ -12,7 +12,9 @@
 #include "accel/Bits.h"
 #include "geometry/TriangleIntersection.h"
 
-#if defined(__x86_64__) || defined(_M_X64)
+// x86-64 with SSE2 (always there, unless a build leaves it out to run as an arm64
+// Mac would: then only the plain C++ kernel).
+#if (defined(__x86_64__) && defined(__SSE2__)) || defined(_M_X64)
 #define RAYLAB_BVH_AVX2 1
 #include <immintrin.h>
 #if defined(_MSC_VER) && !defined(__clang__)
