@@ -125,6 +125,10 @@ endif()
 
 enable_testing()
 include(GoogleTest)
+if(TARGET bench_rays_test)
+  add_test(NAME lab.bench_rays_same_bits_on_every_kernel COMMAND bench_rays_test)
+  set_tests_properties(lab.bench_rays_same_bits_on_every_kernel PROPERTIES COST 15)
+endif()
 if("solution" IN_LIST RAYLAB_IMPLEMENTATIONS)
   # The reference solution passes every public test.
   gtest_discover_tests(public_tests_solution TEST_PREFIX "solution." DISCOVERY_TIMEOUT 60)

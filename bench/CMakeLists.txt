@@ -49,6 +49,6 @@ if(TARGET GTest::gtest_main)
   target_link_libraries(bench_rays_test PRIVATE raylab_framework GTest::gtest_main)
   target_compile_options(bench_rays_test PRIVATE ${RAYLAB_WARNINGS})
   target_compile_definitions(bench_rays_test PRIVATE RAYLAB_SHARED_MODELS_DIR="${CMAKE_SOURCE_DIR}/../shared/models")
-  add_test(NAME lab.bench_rays_same_bits_on_every_kernel COMMAND bench_rays_test)
-  set_tests_properties(lab.bench_rays_same_bits_on_every_kernel PROPERTIES COST 15)
+  # Registered as lab.bench_rays_same_bits_on_every_kernel by the top CMakeLists.txt
+  # (after enable_testing()).
 endif()
