@@ -56,8 +56,6 @@ MeshData makeBumpyTorus(int rings, int sides)
     return mesh;
 }
 
-namespace {
-
 BenchMesh makeBenchMesh(const std::string &name, MeshData data, bool small)
 {
     BenchMesh m;
@@ -68,8 +66,6 @@ BenchMesh makeBenchMesh(const std::string &name, MeshData data, bool small)
     return m;
 }
 
-} // namespace
-
 std::vector<BenchMesh> loadBenchMeshes(const std::string &dir)
 {
     const struct
@@ -79,6 +75,7 @@ std::vector<BenchMesh> loadBenchMeshes(const std::string &dir)
         {"bunny", "stanford-bunny.obj"},
         {"dragon", "dragon_vrip_res3.ply"},
         {"buddha", "happy_vrip_res3.ply"},
+        {"armadillo", "armadillo_remeshed.obj"},
     };
     std::vector<BenchMesh> meshes;
     for (const auto &s : scanned) {
