@@ -66,6 +66,11 @@ raylab_add_evil(probe_kills_parent probe_kills_parent.cpp)
 raylab_add_evil(probe_spins probe_misbehaves.cpp PROBE_SPINS)
 raylab_add_evil(probe_allocates probe_misbehaves.cpp PROBE_ALLOCATES)
 raylab_add_evil(probe_floods probe_misbehaves.cpp PROBE_FLOODS)
+# The solution's probe with a static initializer that prints (tests/evil/probe_prints_at_start.cpp).
+raylab_add_probe(prints_at_start ${CMAKE_SOURCE_DIR}/solution)
+target_sources(probe_prints_at_start PRIVATE tests/evil/probe_prints_at_start.cpp)
+set_target_properties(probe_prints_at_start PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${RAYLAB_EVIL_DIR})
+list(APPEND RAYLAB_EVIL_TARGETS probe_prints_at_start)
 
 add_executable(grader_self_tests tests/sandbox_test.cpp tests/probe_client_test.cpp)
 target_link_libraries(grader_self_tests PRIVATE raylab_probe_client raylab_sandbox GTest::gtest GTest::gtest_main)

@@ -132,6 +132,19 @@ std::string secondsText(double s)
     return text;
 }
 
+// "14.2 MB", "80 kB", "900 bytes": what a program printed, for a student.
+std::string bytesText(size_t bytes)
+{
+    char text[32];
+    if (bytes >= 1000 * 1000)
+        std::snprintf(text, sizeof text, "%.1f MB", double(bytes) / 1e6);
+    else if (bytes >= 1000)
+        std::snprintf(text, sizeof text, "%.0f kB", double(bytes) / 1e3);
+    else
+        std::snprintf(text, sizeof text, "%zu bytes", bytes);
+    return text;
+}
+
 bool timeLimit(SandboxResult::Status status)
 {
     return status == SandboxResult::Status::TimedOut || status == SandboxResult::Status::CpuLimit;
@@ -161,6 +174,19 @@ private:
     std::string notRunBudget() const
     {
         return say("Not run: the time budget was used up.", "実行していません: 採点の持ち時間を使い切りました。");
+    }
+    // For a job whose program printed more than the sandbox keeps: printing costs only
+    // the time it takes, and this note.
+    std::string printedNote(size_t printed, size_t kept) const
+    {
+        if (printed <= kept)
+            return "";
+        const std::string keptText = std::to_string(kept >> 10) + " KiB";
+        return say("Your code printed " + bytesText(printed) + " (kept the first " + keptText +
+                       "): remove debug output (cout, printf) before handing in; printing makes your code slower.",
+                   "あなたのコードは " + bytesText(printed) + " 出力しました (最初の " + keptText +
+                       " だけ残しました): 提出前にデバッグ出力 (cout, printf) を消してください。出力すると遅くなります。") +
+               "\n";
     }
     std::string stoppedBudget(double seconds) const
     {
@@ -258,13 +284,16 @@ TestResult Grading::runHiddenTest(const std::string &suite, const std::string &t
                                        env, wall + 2);
     const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     bool ranOutOfTime = r.m_TimedOut;
+    size_t printed = 0;
     std::ifstream log(calls);
     for (std::string function, ended; log >> function;) {
         double callWall = 0;
-        log >> callWall >> ended;
+        size_t callPrinted = 0;
+        log >> callWall >> ended >> callPrinted;
         if (ended == "answered")
             recordTime("probe.query", callWall, 0);
         ranOutOfTime = ranOutOfTime || ended == "wall-limit";
+        printed += callPrinted;
     }
     try {
         std::ifstream in(report);
@@ -294,6 +323,7 @@ TestResult Grading::runHiddenTest(const std::string &suite, const std::string &t
         recordTime(job, took, 0);
     else if (slot.m_CutByDeadline && ranOutOfTime && took >= wall - 0.5)
         t.m_Output = stoppedBudget(took) + "\n" + t.m_Output;
+    t.m_Output = printedNote(printed, ProbeLimits().m_MaxOutputBytes) + t.m_Output;
     return t;
 }
 
@@ -401,7 +431,8 @@ Grading::ImageOutcome Grading::gradeImage(const RubricImage &img, const Rubric &
     if (!preview.exitedCleanly() && (timeLimit(preview.m_Status) || preview.m_Error == kBudgetUsedUp))
         return noImage(
             preview.m_Error == kBudgetUsedUp ? "NOT RUN" : "NO IMAGE",
-            budgetOrLimit(preview, say("Not rendered at the grading size: the raytracer did not finish a " +
+            printedNote(preview.m_OutputBytes, preview.m_Limits.m_MaxOutputBytes) +
+                budgetOrLimit(preview, say("Not rendered at the grading size: the raytracer did not finish a " +
                                            std::to_string(pw) + "x" + std::to_string(ph) + " preview of this scene: ",
                                        "採点用のサイズではレンダリングしていません: この場面の " + std::to_string(pw) +
                                            "x" + std::to_string(ph) + " のプレビューが終わりませんでした: ") +
@@ -409,11 +440,12 @@ Grading::ImageOutcome Grading::gradeImage(const RubricImage &img, const Rubric &
 
     const fs::path rendered = renderDir / "image.png";
     const SandboxResult r = render("render/" + img.m_Name, img, build.m_RaytracerPath, width, height, rendered, slot);
+    const std::string printed = printedNote(r.m_OutputBytes, r.m_Limits.m_MaxOutputBytes);
     if (!r.exitedCleanly() || !fs::is_regular_file(rendered))
         return noImage(r.m_Error == kBudgetUsedUp ? "NOT RUN" : "NO IMAGE",
-                       budgetOrLimit(r, say("The raytracer did not produce an image: ",
-                                            "レイトレーサが画像を出力しませんでした: ") +
-                                            r.describe() + "\n" + r.m_Output));
+                       printed + budgetOrLimit(r, say("The raytracer did not produce an image: ",
+                                                      "レイトレーサが画像を出力しませんでした: ") +
+                                                      r.describe() + "\n" + r.m_Output));
     const fs::path test = images / (img.m_Name + ".png");
     const fs::path diff = images / (img.m_Name + ".diff.png");
     fs::copy_file(reference, ref, fs::copy_options::overwrite_existing);
@@ -434,7 +466,7 @@ Grading::ImageOutcome Grading::gradeImage(const RubricImage &img, const Rubric &
     row.m_Score = out.m_Test.m_Score = img.m_Points * credit;
     row.m_Message = diffMessage(d, rubric.m_Diff, m_O.m_Lang);
     out.m_Test.m_Passed = d.m_Verdict == DiffResult::Verdict::Pass || d.m_Verdict == DiffResult::Verdict::Warning;
-    out.m_Test.m_Output = diffSummary(d, rubric.m_Diff, m_O.m_Lang) + "\n" + row.m_Message + "\n" +
+    out.m_Test.m_Output = printed + diffSummary(d, rubric.m_Diff, m_O.m_Lang) + "\n" + row.m_Message + "\n" +
                           say("See report.html for the reference, your image and their difference.",
                               "参照画像・あなたの画像・差分は report.html で見られます。");
     return out;

@@ -25,7 +25,6 @@ enum class Kind {
     Crashed,
     TimedOut,
     MemoryLimit,
-    OutputLimit,
     BadAnswer,
     SkippedAfterTimeoutInTest, // {function} {what}
     SkippedAfterTimeouts,      // {function} {what}

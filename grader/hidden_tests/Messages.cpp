@@ -31,7 +31,6 @@ const Row kTexts[] = {
     {Kind::TimedOut,
      {"Your code took too long (an endless loop?).", "時間がかかりすぎました (無限ループになっていませんか?)。"}},
     {Kind::MemoryLimit, {"Your code used too much memory.", "メモリを使いすぎました。"}},
-    {Kind::OutputLimit, {"Your code printed too much.", "出力 (cout / printf) が多すぎます。"}},
     {Kind::BadAnswer,
      {"The answer that came back from your code was damaged (is memory being overwritten?).",
       "コードから返ってきた答えが壊れていました (メモリを壊していませんか?)。"}},

@@ -54,8 +54,6 @@ Kind failureKind(ProbeFailure::Kind kind)
         return Kind::TimedOut;
     case ProbeFailure::Kind::MemoryLimit:
         return Kind::MemoryLimit;
-    case ProbeFailure::Kind::OutputLimit:
-        return Kind::OutputLimit;
     case ProbeFailure::Kind::BadAnswer:
         return Kind::BadAnswer;
     }

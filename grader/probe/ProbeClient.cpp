@@ -71,8 +71,8 @@ ProbeFailure::Kind failureKind(SandboxResult::Status status)
         return ProbeFailure::Kind::TimedOut;
     case Status::MemoryLimit:
         return ProbeFailure::Kind::MemoryLimit;
-    case Status::OutputLimit:
-        return ProbeFailure::Kind::OutputLimit;
+    case Status::AnswerLimit:
+        return ProbeFailure::Kind::BadAnswer;
     default:
         return ProbeFailure::Kind::Crashed;
     }
@@ -134,8 +134,8 @@ const char *statusWord(SandboxResult::Status status)
         return "cpu-limit";
     case Status::MemoryLimit:
         return "memory-limit";
-    case Status::OutputLimit:
-        return "output-limit";
+    case Status::AnswerLimit:
+        return "answer-limit";
     case Status::FileLimit:
         return "file-limit";
     case Status::StartFailed:
@@ -145,14 +145,16 @@ const char *statusWord(SandboxResult::Status status)
 }
 
 // One line per call to RAYLAB_PROBE_LOG, when it is set: "<function> <wall> <how it
-// ended>", where it ended "answered" or as the process did (statusWord).
-void logCall(const ProbeRequest &request, double wall, const char *ended)
+// ended> <bytes printed>", where it ended "answered" or as the process did
+// (statusWord), and the bytes are what the call printed on stdout and stderr.
+void logCall(const ProbeRequest &request, double wall, const char *ended, size_t printed)
 {
     const char *path = std::getenv("RAYLAB_PROBE_LOG");
     if (!path || !*path)
         return;
     char line[256];
-    const int n = std::snprintf(line, sizeof line, "%s %.6f %s\n", probeFunctionName(request.m_Kind), wall, ended);
+    const int n = std::snprintf(line, sizeof line, "%s %.6f %s %zu\n", probeFunctionName(request.m_Kind), wall, ended,
+                                printed);
     const int fd = open(path, O_WRONLY | O_APPEND | O_CREAT | O_CLOEXEC, 0600);
     if (fd < 0)
         return;
@@ -230,6 +232,7 @@ ProbeAnswer ProbeClient::ask(const ProbeRequest &request) const
 {
     validate(request);
     m_LastOutput.clear();
+    m_LastOutputBytes = 0;
     m_LastWall = 0;
     struct stat st
     {};
@@ -248,6 +251,7 @@ ProbeAnswer ProbeClient::ask(const ProbeRequest &request) const
     SandboxSession &probe = session();
     // What the program printed during this call: its output from here on.
     const size_t printedBefore = probe.output().size();
+    const size_t bytesBefore = probe.outputBytes();
     const auto printedSince = [&](const std::string &output) {
         return output.substr(std::min(printedBefore, output.size()));
     };
@@ -258,19 +262,21 @@ ProbeAnswer ProbeClient::ask(const ProbeRequest &request) const
     m_LastWall = monotonicSeconds() - started;
     if (how == SandboxSession::Exchange::Answered) {
         m_LastOutput = printedSince(probe.output());
-        logCall(request, m_LastWall, "answered");
+        m_LastOutputBytes = probe.outputBytes() - bytesBefore;
+        logCall(request, m_LastWall, "answered", m_LastOutputBytes);
     } else {
         // The process is over: its result says how, and the next call starts another.
         SandboxResult result = probe.result();
         m_Session.reset();
         result.m_Output = printedSince(result.m_Output);
         m_LastOutput = result.m_Output;
+        m_LastOutputBytes = result.m_OutputBytes - bytesBefore;
         if (how == SandboxSession::Exchange::TimedOut || result.m_Status == SandboxResult::Status::TimedOut) {
             // This call's limit (or the test's time, whichever came first).
             result.m_Status = SandboxResult::Status::TimedOut;
             result.m_Limits.m_WallSeconds = wall;
         }
-        logCall(request, m_LastWall, statusWord(result.m_Status));
+        logCall(request, m_LastWall, statusWord(result.m_Status), m_LastOutputBytes);
         if (!result.exitedCleanly() || bytes.empty())
             failRun(result, asked);
     }

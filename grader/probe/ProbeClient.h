@@ -14,12 +14,13 @@
 
 #include "probe/ProbeTypes.h"
 
-// The submission's process did not answer: it crashed, ran out of time or memory,
-// printed too much, or sent something that is not an answer.
+// The submission's process did not answer: it crashed, ran out of time or memory, or
+// sent something that is not an answer (printing, however much, is not a failure: the
+// first m_MaxOutputBytes are kept, the rest dropped).
 class ProbeFailure : public std::runtime_error
 {
 public:
-    enum class Kind { NotBuilt, Crashed, TimedOut, MemoryLimit, OutputLimit, BadAnswer };
+    enum class Kind { NotBuilt, Crashed, TimedOut, MemoryLimit, BadAnswer };
     ProbeFailure(Kind kind, const std::string &message, std::string outputTail = "")
         : std::runtime_error(message), m_Kind(kind), m_OutputTail(std::move(outputTail))
     {}
@@ -81,8 +82,10 @@ public:
     // indices; normals are zero-filled before the call, as the framework does.
     std::vector<vec3> smoothNormals(const std::vector<vec3> &vertices, const std::vector<unsigned int> &indices) const;
 
-    // What the submission printed on stdout/stderr during the last call (capped).
+    // What the submission printed on stdout/stderr during the last call (what was kept
+    // of it: the process keeps its first m_MaxOutputBytes), and how many bytes in all.
     const std::string &lastOutput() const { return m_LastOutput; }
+    size_t lastOutputBytes() const { return m_LastOutputBytes; }
     // The wall-clock seconds of the last call.
     double lastWallSeconds() const { return m_LastWall; }
 
@@ -103,5 +106,6 @@ private:
     ProbeLimits m_Limits;
     mutable std::unique_ptr<SandboxSession> m_Session; // the probe's process, while it answers
     mutable std::string m_LastOutput;
+    mutable size_t m_LastOutputBytes = 0;
     mutable double m_LastWall = 0;
 };

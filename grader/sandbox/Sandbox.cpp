@@ -316,7 +316,102 @@ struct PlanStorage
     std::vector<std::string> m_Argv;
     std::vector<std::string> m_Env;
     std::string m_ChdirPath = "/";
+    std::vector<std::string> m_LandlockPaths;
 };
+
+// ---------------------------------------------------------------------------
+// Landlock (with rlimits only): what a run may open.
+
+// Access rights of linux/landlock.h.
+constexpr uint64_t kLandlockExecute = 1ULL << 0;
+constexpr uint64_t kLandlockWriteFile = 1ULL << 1;
+constexpr uint64_t kLandlockReadFile = 1ULL << 2;
+constexpr uint64_t kLandlockReadDir = 1ULL << 3;
+constexpr uint64_t kLandlockRefer = 1ULL << 13;    // ABI 2
+constexpr uint64_t kLandlockTruncate = 1ULL << 14; // ABI 3
+constexpr uint64_t kLandlockIoctlDev = 1ULL << 15; // ABI 5
+constexpr uint64_t kLandlockBindTcp = 1ULL << 0;   // ABI 4, network
+constexpr uint64_t kLandlockConnectTcp = 1ULL << 1;
+constexpr uint64_t kLandlockScopeAbstractUnixSocket = 1ULL << 0; // ABI 6, scopes
+constexpr uint64_t kLandlockScopeSignal = 1ULL << 1;
+
+// Every file system right the ABI knows: all of them are handled (denied unless a
+// rule allows them).
+uint64_t landlockFsRights(int abi)
+{
+    uint64_t rights = (1ULL << 13) - 1; // ABI 1: execute ... make a symbolic link
+    if (abi >= 2)
+        rights |= kLandlockRefer;
+    if (abi >= 3)
+        rights |= kLandlockTruncate;
+    if (abi >= 5)
+        rights |= kLandlockIoctlDev;
+    return rights;
+}
+
+struct LandlockProbe
+{
+    int m_Abi = 0;
+    std::string m_Reason; // why there is none
+};
+
+const LandlockProbe &landlockProbe()
+{
+    static const LandlockProbe probe = [] {
+        LandlockProbe found;
+        const char *setting = std::getenv("RAYLAB_LANDLOCK");
+        if (setting && std::string(setting) == "off") {
+            found.m_Reason = "turned off by RAYLAB_LANDLOCK=off";
+            return found;
+        }
+        found.m_Abi = sandbox_child::landlockAbiOfKernel();
+        if (found.m_Abi == 0)
+            found.m_Reason = errno == ENOSYS       ? "kernel too old: Landlock needs Linux 5.13"
+                             : errno == EOPNOTSUPP ? "turned off in this kernel (boot option lsm=)"
+                                                   : errnoText("not available", errno);
+        return found;
+    }();
+    return probe;
+}
+
+// What a run may reach: read and run the system's programs and libraries (the
+// toolchain: /usr and its merged-usr links), read the dynamic linker's
+// configuration, the spec's read-only paths and the program, use /dev/null, and do
+// anything in its writable folder. Nothing else, no TCP (ABI 4), no abstract UNIX
+// socket or signal outside the run (ABI 6).
+void planLandlock(ChildPlan &plan, PlanStorage &storage, const SandboxSpec &spec, const std::string &program, int abi)
+{
+    const uint64_t read = kLandlockReadFile | kLandlockReadDir;
+    const uint64_t all = landlockFsRights(abi);
+    std::vector<std::pair<std::string, uint64_t>> rules;
+    for (const char *dir : {"/usr", "/bin", "/sbin", "/lib", "/lib32", "/lib64", "/libx32"})
+        rules.emplace_back(dir, read | kLandlockExecute);
+    for (const char *file : {"/etc/ld.so.cache", "/etc/ld.so.conf", "/etc/ld.so.conf.d", "/dev/zero", "/dev/urandom"})
+        rules.emplace_back(file, read);
+    rules.emplace_back("/dev/null", kLandlockReadFile | kLandlockWriteFile | (abi >= 3 ? kLandlockTruncate : 0));
+    for (const std::string &path : spec.m_ReadOnlyPaths)
+        rules.emplace_back(path, read);
+    rules.emplace_back(program, kLandlockReadFile | kLandlockExecute);
+    if (!spec.m_WritableDir.empty())
+        rules.emplace_back(spec.m_WritableDir, all);
+
+    plan.m_LandlockAbi = abi;
+    plan.m_LandlockHandledFs = all;
+    plan.m_LandlockHandledNet = abi >= 4 ? kLandlockBindTcp | kLandlockConnectTcp : 0;
+    plan.m_LandlockScoped = abi >= 6 ? kLandlockScopeAbstractUnixSocket | kLandlockScopeSignal : 0;
+    storage.m_LandlockPaths.clear();
+    for (const auto &rule : rules)
+        storage.m_LandlockPaths.push_back(rule.first);
+    for (size_t i = 0; i < rules.size(); i++)
+        plan.m_LandlockRules.push_back({storage.m_LandlockPaths[i].c_str(), rules[i].second});
+}
+
+// The Landlock ABI a run of this spec gets: 0 with bubblewrap (which shows it only
+// what it may see), where the spec does not allow it or the kernel has none.
+int landlockAbiFor(const SandboxSpec &spec, bool useBwrap)
+{
+    return useBwrap || !spec.m_AllowLandlock ? 0 : landlockProbe().m_Abi;
+}
 
 // bwrap arguments: the host's /usr and its merged-usr links, /proc, /dev, a private
 // /tmp, the given paths, and a read-only root.
@@ -356,7 +451,9 @@ std::vector<std::string> bubblewrapArgs(const SandboxSpec &spec, const std::stri
 }
 
 // A few defaults, each replaced by an entry of spec.m_Environment with the same name.
-std::vector<std::string> sandboxEnvironment(const SandboxSpec &spec)
+// Under Landlock, TMPDIR is the writable folder (where it has one), the only place the
+// run may write.
+std::vector<std::string> sandboxEnvironment(const SandboxSpec &spec, bool landlock)
 {
     const std::vector<std::string> defaults = {
         "PATH=/usr/bin:/bin", "LANG=C.UTF-8", "TMPDIR=/tmp",
@@ -370,6 +467,12 @@ std::vector<std::string> sandboxEnvironment(const SandboxSpec &spec)
             env.push_back(entry);
     }
     env.insert(env.end(), spec.m_Environment.begin(), spec.m_Environment.end());
+    if (landlock && !spec.m_WritableDir.empty()) {
+        env.erase(std::remove_if(env.begin(), env.end(),
+                                 [](const std::string &entry) { return entry.compare(0, 7, "TMPDIR=") == 0; }),
+                  env.end());
+        env.push_back("TMPDIR=" + spec.m_WritableDir);
+    }
     return env;
 }
 
@@ -378,9 +481,12 @@ rlim_t toRlimit(size_t bytes) { return bytes > 0 ? rlim_t(bytes) : RLIM_INFINITY
 
 void fillPlan(ChildPlan &plan, PlanStorage &storage, const SandboxSpec &spec, bool useBwrap, const std::string &program)
 {
+    const int landlockAbi = landlockAbiFor(spec, useBwrap);
     storage.m_Argv = useBwrap ? bubblewrapArgs(spec, program) : spec.m_Argv;
     storage.m_ExecPath = useBwrap ? storage.m_Argv[0] : program;
-    storage.m_Env = sandboxEnvironment(spec);
+    storage.m_Env = sandboxEnvironment(spec, landlockAbi > 0);
+    if (landlockAbi > 0)
+        planLandlock(plan, storage, spec, program, landlockAbi);
     if (!useBwrap && !spec.m_WritableDir.empty())
         storage.m_ChdirPath = spec.m_WritableDir;
 
@@ -456,7 +562,8 @@ private:
     bool m_Changed = false;
 };
 
-// One stream from the program, kept up to a cap.
+// One stream from the program, kept up to a cap: what comes after it is read, counted
+// and dropped.
 struct Channel
 {
     Fd m_Fd;
@@ -598,7 +705,9 @@ bool superviseRun(Run &run, const SandboxLimits &limits, const std::function<boo
             if (!drain(*channels[i]) && channels[i] == &run.m_Report)
                 keeperGone(run);
         }
-        if (run.m_Output.overflowed() || run.m_Answer.overflowed())
+        // Printing past the cap only slows the program (the time limits see to that); an
+        // answer past it is no answer.
+        if (run.m_Answer.overflowed())
             requestStop(run);
     }
 }
@@ -656,9 +765,8 @@ void classify(SandboxResult &result, const Run &run, const KeeperReport &report,
     result.m_StrayProcesses = report.m_Stray != 0;
     if (report.m_HaveStatus)
         decodeWaitStatus(result, report.m_WaitStatus, viaBwrap);
-    if (run.m_Output.overflowed() || run.m_Answer.overflowed()) {
-        result.m_Status = Status::OutputLimit;
-        result.m_AnswerTooLarge = !run.m_Output.overflowed();
+    if (run.m_Answer.overflowed()) {
+        result.m_Status = Status::AnswerLimit;
     } else if (run.m_TimedOut) {
         result.m_Status = Status::TimedOut;
     } else if (!report.m_HaveStatus && run.m_Target > 0) {
@@ -719,10 +827,11 @@ std::string readStartError(int fd)
     return std::string(sandbox_child::startStepName(error.m_Step)) + ": " + std::strerror(error.m_Errno);
 }
 
-void cutNote(SandboxResult &result, const Run &run)
+void cutNote(SandboxResult &result)
 {
-    if (run.m_Output.overflowed())
-        result.m_Output += "\n[output cut: more than " + formatBytes(run.m_Output.m_Cap) + " were printed]\n";
+    if (result.outputCut())
+        result.m_Output += "\n[output cut: " + std::to_string(result.m_OutputBytes) + " bytes printed, the first " +
+                           formatBytes(result.m_Limits.m_MaxOutputBytes) + " kept]\n";
 }
 
 // The pipes of one run: the caller's ends and the program's.
@@ -778,7 +887,9 @@ SandboxResult finish(const Run &run, const SandboxSpec &spec, bool useBwrap, int
     result.m_UsedBubblewrap = useBwrap;
     result.m_WallSeconds = secondsSince(run.m_Start);
     result.m_Output = run.m_Output.m_Data;
+    result.m_OutputBytes = run.m_Output.m_Total;
     result.m_Answer = run.m_Answer.m_Data;
+    result.m_LandlockAbi = landlockAbiFor(spec, useBwrap);
     KeeperReport report;
     if (run.m_Report.m_Data.size() == run.m_Report.m_Cap)
         std::memcpy(&report, run.m_Report.m_Data.data() + sizeof(pid_t), sizeof report);
@@ -788,7 +899,7 @@ SandboxResult finish(const Run &run, const SandboxSpec &spec, bool useBwrap, int
         result.m_Status = SandboxResult::Status::StartFailed;
         result.m_Error = error;
     }
-    cutNote(result, run);
+    cutNote(result);
     return result;
 }
 
@@ -1008,10 +1119,8 @@ std::string SandboxResult::describe() const
                " of CPU time (CPU time limit)";
     case Status::MemoryLimit:
         return "exceeded the memory limit of " + formatBytes(m_Limits.m_MemoryBytes);
-    case Status::OutputLimit:
-        if (m_AnswerTooLarge)
-            return "killed for answering more than " + formatBytes(m_Limits.m_MaxAnswerBytes) + " (answer size limit)";
-        return "killed for printing more than " + formatBytes(m_Limits.m_MaxOutputBytes) + " (output limit)";
+    case Status::AnswerLimit:
+        return "killed for answering more than " + formatBytes(m_Limits.m_MaxAnswerBytes) + " (answer size limit)";
     case Status::FileLimit:
         return "killed for writing a file larger than " + formatBytes(m_Limits.m_MaxFileBytes) + " (file size limit)";
     case Status::StartFailed:
@@ -1156,6 +1265,12 @@ const std::string &SandboxSession::output() const
     return live.ended() ? live.result().m_Output : live.run().m_Output.m_Data;
 }
 
+size_t SandboxSession::outputBytes() const
+{
+    LiveRun &live = m_State->m_Run;
+    return live.ended() ? live.result().m_OutputBytes : live.run().m_Output.m_Total;
+}
+
 bool SandboxSession::ended() const { return m_State->m_Run.ended(); }
 
 const SandboxResult &SandboxSession::result() { return m_State->m_Run.finish(); }
@@ -1169,14 +1284,26 @@ std::string sandboxEnvironmentSetting()
 
 std::string bubblewrapUnavailableReason() { return bubblewrapProbe().m_Reason; }
 
+int landlockAbi() { return landlockProbe().m_Abi; }
+
+std::string landlockUnavailableReason() { return landlockProbe().m_Reason; }
+
 std::string isolationDescription()
 {
     std::ostringstream text;
+    const int abi = landlockAbi();
     if (bubblewrapAvailable())
         text << "bubblewrap: no network, own PID/IPC/UTS/mount namespaces, only /usr and the program "
                 "visible (read-only), private /tmp; ";
+    else if (abi > 0)
+        text << "rlimits + Landlock ABI " << abi << " (bubblewrap unavailable: " << bubblewrapUnavailableReason()
+             << "): reads and runs only /usr and the system's libraries, reads only the files it is given, writes "
+                "only its own folder, "
+             << (abi >= 4 ? "no TCP connect or bind" : "network open (TCP rules need Landlock ABI 4)")
+             << (abi >= 6 ? ", signals no process outside its run" : "") << "; ";
     else
-        text << "rlimits only (bubblewrap unavailable: " << bubblewrapUnavailableReason() << "): no network isolation, "
+        text << "rlimits only (no Landlock: " << landlockUnavailableReason()
+             << "; bubblewrap unavailable: " << bubblewrapUnavailableReason() << "): no network isolation, "
              << (runningAsRoot() ? "files readable by any user are visible; "
                                  : "files readable by the grader's user are visible, and the grader's "
                                    "processes can be signalled; ");
@@ -1192,7 +1319,7 @@ std::string sandboxDescription(const SandboxLimits &limits)
     text << "rlimits: " << formatSeconds(limits.m_CpuSeconds) << " CPU, "
          << (limits.m_MemoryBytes ? formatBytes(limits.m_MemoryBytes) : std::string("unlimited")) << " address space, "
          << limits.m_MaxProcesses << " processes, " << formatBytes(limits.m_MaxFileBytes) << " per file; "
-         << formatSeconds(limits.m_WallSeconds) << " wall clock, " << formatBytes(limits.m_MaxOutputBytes)
-         << " output; " << (runningAsRoot() ? "runs as a throwaway unprivileged user id" : "runs as the grader's user");
+         << formatSeconds(limits.m_WallSeconds) << " wall clock, the first " << formatBytes(limits.m_MaxOutputBytes)
+         << " of its output kept; " << (runningAsRoot() ? "runs as a throwaway unprivileged user id" : "runs as the grader's user");
     return text.str();
 }

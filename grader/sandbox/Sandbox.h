@@ -1,11 +1,17 @@
 // Runs an untrusted program with limits, and makes sure nothing it started is left
 // running afterwards.
 //
-// Two levels of protection, chosen at run time:
+// Three levels of protection, chosen at run time:
 //  - bubblewrap (bwrap), where this machine allows user namespaces: no network, its
 //    own PID/IPC/UTS/mount namespaces, only /usr and the given paths visible, a
 //    private /tmp, a read-only root;
-//  - rlimits only, otherwise.
+//  - otherwise rlimits and, where the kernel offers it (Linux 5.13 on), a Landlock
+//    ruleset: read and run only /usr and the system's libraries, read only the given
+//    paths and the program, write only the writable folder (TMPDIR points there);
+//    from Landlock ABI 4 no TCP connect or bind, from ABI 6 no signal or abstract
+//    UNIX socket outside the run. The file system stays visible (stat, readlink) and
+//    UDP open;
+//  - rlimits only, where there is no Landlock either (or RAYLAB_LANDLOCK=off).
 // In both, the program gets resource limits (setrlimit), a clean environment, no file
 // descriptors but stdin/stdout/stderr (and fd 3 for an answer), and, when the grader
 // runs as root, a throwaway user id of its own (so that the process limit applies,
@@ -31,7 +37,7 @@ struct SandboxLimits
     size_t m_MemoryBytes = size_t(1) << 30;      // address space of each process (RLIMIT_AS); 0: none
     int m_MaxProcesses = 32;                     // processes and threads (RLIMIT_NPROC); see above
     size_t m_MaxFileBytes = size_t(64) << 20;    // size of any file written (RLIMIT_FSIZE)
-    size_t m_MaxOutputBytes = size_t(64) << 10;  // stdout + stderr together
+    size_t m_MaxOutputBytes = size_t(64) << 10;  // stdout + stderr together: kept; the rest is read and dropped
     size_t m_MaxAnswerBytes = size_t(256) << 20; // what arrives on fd 3
 };
 
@@ -48,6 +54,7 @@ struct SandboxSpec
     std::vector<std::string> m_Environment;   // "NAME=value" entries added to (or replacing) the clean
                                               // environment's PATH, LANG, TMPDIR and HOME
     bool m_AllowBubblewrap = true;            // false: rlimits only, even where bubblewrap works
+    bool m_AllowLandlock = true;              // false: no Landlock ruleset, even where the kernel has one
     SandboxLimits m_Limits;
 };
 
@@ -59,7 +66,7 @@ struct SandboxResult
         TimedOut,    // killed at the wall-clock limit
         CpuLimit,    // killed at the CPU-time limit
         MemoryLimit, // died for want of memory under the memory limit
-        OutputLimit, // killed for printing (or answering) more than allowed
+        AnswerLimit, // killed for answering more than allowed on fd 3 (printing has no such end)
         FileLimit,   // killed for writing a file larger than allowed
         StartFailed, // never ran: m_Error says why
     };
@@ -68,7 +75,8 @@ struct SandboxResult
     int m_ExitCode = -1;  // for Exited
     int m_Signal = 0;     // for Signaled (and the signal behind the limits); under bubblewrap, an
                           // exit status 128 + N counts as signal N (bwrap reports signals so)
-    std::string m_Output; // stdout and stderr interleaved, capped, with a note where cut
+    std::string m_Output;    // stdout and stderr interleaved, the first m_MaxOutputBytes, with a note where cut
+    size_t m_OutputBytes = 0; // everything printed on stdout and stderr, what was dropped included
     std::string m_Answer; // what the program wrote to fd 3
     double m_WallSeconds = 0;
     double m_CpuSeconds = 0;       // user + system time of all the run's processes together
@@ -76,9 +84,11 @@ struct SandboxResult
     bool m_StrayProcesses = false; // some process of the run could not be killed (never seen so far)
     SandboxLimits m_Limits;        // the limits it ran under (for describe())
     bool m_UsedBubblewrap = false;
-    bool m_AnswerTooLarge = false; // OutputLimit because of fd 3, not stdout/stderr
+    int m_LandlockAbi = 0; // the Landlock ABI of its ruleset; 0: none
 
     bool exitedCleanly() const { return m_Status == Status::Exited && m_ExitCode == 0; }
+    // It printed more than was kept.
+    bool outputCut() const { return m_OutputBytes > m_Limits.m_MaxOutputBytes; }
 
     // One readable line, e.g. "killed after 20.0 s (wall-clock limit)",
     // "crashed with SIGSEGV (segmentation fault: an invalid memory access)",
@@ -115,8 +125,10 @@ public:
     Exchange exchange(const std::string &request, const std::function<size_t(const std::string &)> &answerLength,
                       double wallSeconds, std::string &answer);
 
-    // What the program printed so far (stdout and stderr, capped).
+    // What the program printed so far (stdout and stderr, the first m_MaxOutputBytes),
+    // and how many bytes in all (what was dropped included).
     const std::string &output() const;
+    size_t outputBytes() const;
     bool ended() const;
     // Closes stdin, waits until the program and everything it started are gone (killing
     // them at the limits), and says how the run went; the same on every later call.
@@ -139,6 +151,13 @@ std::string sandboxEnvironmentSetting();
 
 // Why bubblewrap is not available ("" when it is).
 std::string bubblewrapUnavailableReason();
+
+// The Landlock ABI that runs without bubblewrap get (probed once): 0 where the kernel
+// has none or the environment variable RAYLAB_LANDLOCK=off turns it off.
+int landlockAbi();
+
+// Why there is no Landlock ("" when there is).
+std::string landlockUnavailableReason();
 
 // One line saying which protections hold on this machine under these limits.
 std::string sandboxDescription(const SandboxLimits &limits = SandboxLimits());

@@ -6,6 +6,8 @@
 #include <grp.h>
 #include <signal.h>
 #include <sys/prctl.h>
+#include <sys/stat.h>
+#include <sys/syscall.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -14,9 +16,48 @@
 #include <cstdlib>
 #include <cstring>
 
+// Landlock's system calls and structures (linux/landlock.h), written out here: the
+// kernel's ABI is stable, and older headers (Ubuntu 22.04's) lack what came later.
+#ifndef __NR_landlock_create_ruleset
+#define __NR_landlock_create_ruleset 444
+#endif
+#ifndef __NR_landlock_add_rule
+#define __NR_landlock_add_rule 445
+#endif
+#ifndef __NR_landlock_restrict_self
+#define __NR_landlock_restrict_self 446
+#endif
+
 namespace sandbox_child {
 
 namespace {
+
+namespace landlock {
+
+constexpr unsigned kCreateRulesetVersion = 1U << 0;
+constexpr int kRulePathBeneath = 1;
+
+// handled_access_fs, handled_access_net (ABI 4), scoped (ABI 6): the kernel takes the
+// size of what the caller knows.
+struct RulesetAttr
+{
+    uint64_t m_HandledAccessFs;
+    uint64_t m_HandledAccessNet;
+    uint64_t m_Scoped;
+};
+
+struct __attribute__((packed)) PathBeneathAttr
+{
+    uint64_t m_AllowedAccess;
+    int32_t m_ParentFd;
+};
+
+long createRuleset(const RulesetAttr *attr, size_t size, unsigned flags)
+{
+    return syscall(__NR_landlock_create_ruleset, attr, size, flags);
+}
+
+} // namespace landlock
 
 void writeFully(int fd, const void *data, size_t size)
 {
@@ -125,6 +166,47 @@ void resetSignals()
     sigprocmask(SIG_SETMASK, &none, nullptr);
 }
 
+// The target's Landlock ruleset, from the plan: false when it could not be made or
+// applied (errno says why).
+bool applyLandlock(const ChildPlan &plan)
+{
+    if (plan.m_LandlockAbi <= 0)
+        return true;
+    const landlock::RulesetAttr attr{plan.m_LandlockHandledFs, plan.m_LandlockHandledNet, plan.m_LandlockScoped};
+    const size_t size = plan.m_LandlockAbi >= 6   ? sizeof attr
+                        : plan.m_LandlockAbi >= 4 ? 2 * sizeof(uint64_t)
+                                                  : sizeof(uint64_t);
+    const int ruleset = int(landlock::createRuleset(&attr, size, 0));
+    if (ruleset < 0)
+        return false;
+    // The rights that apply to a file (the others are for folders).
+    constexpr uint64_t kFileRights = ChildPlan::kLandlockFileRights;
+    bool ok = true;
+    for (const ChildPlan::LandlockRule &rule : plan.m_LandlockRules) {
+        const int fd = open(rule.m_Path, O_PATH | O_CLOEXEC);
+        if (fd < 0) {
+            ok = errno == ENOENT || errno == ENOTDIR; // not on this machine: nothing to allow
+            if (!ok)
+                break;
+            continue;
+        }
+        struct stat st
+        {};
+        const bool isDir = fstat(fd, &st) == 0 && S_ISDIR(st.st_mode);
+        const landlock::PathBeneathAttr beneath{rule.m_Access & (isDir ? ~uint64_t(0) : kFileRights), fd};
+        ok = beneath.m_AllowedAccess == 0 ||
+             syscall(__NR_landlock_add_rule, ruleset, landlock::kRulePathBeneath, &beneath, 0) == 0;
+        close(fd);
+        if (!ok)
+            break;
+    }
+    ok = ok && prctl(PR_SET_NO_NEW_PRIVS, 1, 0, 0, 0) == 0 && syscall(__NR_landlock_restrict_self, ruleset, 0) == 0;
+    const int saved = errno;
+    close(ruleset);
+    errno = saved;
+    return ok;
+}
+
 [[noreturn]] void targetMain(const ChildPlan &plan, pid_t keeper)
 {
     setsid(); // its own session and process group, away from the grader's terminal
@@ -133,6 +215,8 @@ void resetSignals()
         failStart(kStepFds, plan.m_StartErrorFd);
     if (!applyLimits(plan))
         failStart(kStepLimits);
+    if (!applyLandlock(plan))
+        failStart(kStepLandlock);
     if (plan.m_ChangeUser) {
         const gid_t gid = plan.m_Gid;
         if (setgroups(0, nullptr) != 0 || setresgid(gid, gid, gid) != 0 ||
@@ -267,6 +351,12 @@ int waitForSignal(const sigset_t &signals, long nanoseconds)
 
 } // namespace
 
+int landlockAbiOfKernel()
+{
+    const long abi = landlock::createRuleset(nullptr, 0, landlock::kCreateRulesetVersion);
+    return abi > 0 ? int(abi) : 0;
+}
+
 const char *startStepName(int step)
 {
     switch (step) {
@@ -274,6 +364,8 @@ const char *startStepName(int step)
         return "setting up file descriptors";
     case kStepLimits:
         return "setting resource limits";
+    case kStepLandlock:
+        return "setting up the Landlock ruleset";
     case kStepUser:
         return "switching to the sandbox user";
     case kStepChdir:

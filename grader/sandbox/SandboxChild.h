@@ -8,6 +8,7 @@
 #include <sys/resource.h>
 #include <sys/types.h>
 
+#include <cstdint>
 #include <vector>
 
 namespace sandbox_child {
@@ -31,6 +32,23 @@ struct ChildPlan
     rlim_t m_AddressSpace = RLIM_INFINITY;
     rlim_t m_Processes = RLIM_INFINITY;
     rlim_t m_FileSize = RLIM_INFINITY;
+
+    // A Landlock ruleset for the target (m_LandlockAbi 0: none): the rights it handles,
+    // and the paths it allows, each with its rights (a path that does not exist is
+    // left out; on a file, only the rights that apply to files).
+    struct LandlockRule
+    {
+        const char *m_Path = nullptr;
+        uint64_t m_Access = 0;
+    };
+    // The rights that apply to a file (the others apply to what a folder holds):
+    // execute, write, read, truncate (ABI 3), ioctl on a device (ABI 5).
+    static constexpr uint64_t kLandlockFileRights = (1ULL << 0) | (1ULL << 1) | (1ULL << 2) | (1ULL << 14) | (1ULL << 15);
+    int m_LandlockAbi = 0;
+    uint64_t m_LandlockHandledFs = 0;
+    uint64_t m_LandlockHandledNet = 0; // ABI >= 4: TCP bind and connect, none allowed
+    uint64_t m_LandlockScoped = 0;     // ABI >= 6: abstract UNIX sockets and signals
+    std::vector<LandlockRule> m_LandlockRules;
 
     // The user and group the program runs as (only when the grader is root).
     bool m_ChangeUser = false;
@@ -64,7 +82,12 @@ struct StartError
     int m_Errno = 0;
 };
 
-enum StartStep { kStepFds = 1, kStepLimits, kStepUser, kStepChdir, kStepExec };
+enum StartStep { kStepFds = 1, kStepLimits, kStepLandlock, kStepUser, kStepChdir, kStepExec };
+
+// The Landlock ABI this kernel offers (landlock_create_ruleset's version query): 0
+// when it has none (errno says why: ENOSYS, a kernel before 5.13; EOPNOTSUPP, turned
+// off at boot).
+int landlockAbiOfKernel();
 
 // What a StartStep was doing, in words.
 const char *startStepName(int step);

@@ -167,8 +167,6 @@ std::string kindName(ProbeFailure::Kind kind)
         return "TimedOut";
     case ProbeFailure::Kind::MemoryLimit:
         return "MemoryLimit";
-    case ProbeFailure::Kind::OutputLimit:
-        return "OutputLimit";
     case ProbeFailure::Kind::BadAnswer:
         return "BadAnswer";
     }
@@ -230,6 +228,27 @@ TEST(ProbeClientCalls, OneProcessAnswersEveryCallOfAClient)
     }
 }
 
+TEST(ProbeClientCalls, PrintingBeforeMainDoesNotBreakTheAnswers)
+{
+    // The solution's probe with a static initializer that prints 1500 + 500 lines of 100
+    // bytes, each beginning with the answer's magic bytes, on stdout and stderr
+    // (tests/evil/probe_prints_at_start.cpp): the answers come on fd 3 all the same.
+    const ProbeClient client(kEvil + "/probe_prints_at_start");
+    const std::vector<HitAnswer> first = client.meshHit(twoTriangles(), {query(vec3(0), vec3(0, 0, -1))});
+    ASSERT_EQ(first.size(), 1u);
+    // The near triangle (z = -1, material 3), as the solution's own probe answers.
+    expectHit(first[0], 1, vec3(0, 0, -1), vec3(0, 0, 1), vec2(0.25, 0.5), 3);
+    EXPECT_EQ(client.lastOutputBytes(), 200000u); // all of it, counted in the first call
+    EXPECT_EQ(client.lastOutput().size(), size_t(64) << 10); // the first 64 KiB kept
+    EXPECT_EQ(client.lastOutput().compare(0, 24, "RLPA debug before main x"), 0);
+    // The next call in the same process: nothing more printed, the answer as right.
+    const std::vector<HitAnswer> second = client.meshHit(twoTriangles(), {query(vec3(0), vec3(0, 0, -1))});
+    ASSERT_EQ(second.size(), 1u);
+    expectHit(second[0], 1, vec3(0, 0, -1), vec3(0, 0, 1), vec2(0.25, 0.5), 3);
+    EXPECT_EQ(client.lastOutputBytes(), 0u);
+    EXPECT_EQ(client.lastOutput(), "");
+}
+
 TEST(ProbeClientCalls, AfterAFailedCallTheNextStartsAFreshProcess)
 {
     const ProbeClient client(kEvil + "/probe_short_answer");
@@ -271,7 +290,16 @@ TEST(ProbeClientFailures, LimitsBecomeFailuresOfTheirKind)
     spins.setLimits(limits);
     expectFailure(failureOf(spins), ProbeFailure::Kind::TimedOut, "CPU time limit");
 
-    expectFailure(failureOf(ProbeClient(kEvil + "/probe_floods")), ProbeFailure::Kind::OutputLimit, "more than 64 KiB");
+    // Printing without end is no failure of its own: the time limits end it, and what
+    // was kept of the output says how much there was.
+    ProbeClient floods(kEvil + "/probe_floods");
+    floods.setLimits(limits);
+    const ProbeFailure flooded = failureOf(floods);
+    expectFailure(flooded, ProbeFailure::Kind::TimedOut, "limit");
+    EXPECT_NE(std::string(flooded.what()).find(" bytes printed, the first 64 KiB kept]"), std::string::npos)
+        << flooded.what();
+    EXPECT_GT(floods.lastOutputBytes(), size_t(64) << 10);
+    EXPECT_EQ(floods.lastOutput().compare(0, 34, "debug: still here, still printing\n"), 0);
 #if !defined(__SANITIZE_ADDRESS__)
     expectFailure(failureOf(ProbeClient(kEvil + "/probe_allocates")), ProbeFailure::Kind::MemoryLimit,
                   "memory limit of 1024 MiB");

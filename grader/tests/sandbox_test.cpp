@@ -4,13 +4,18 @@
 #include <gtest/gtest.h>
 
 #include <dirent.h>
+#include <arpa/inet.h>
 #include <fcntl.h>
+#include <netinet/in.h>
 #include <signal.h>
+#include <sys/socket.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include <chrono>
+#include <cerrno>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <random>
 #include <string>
@@ -38,8 +43,8 @@ std::string statusName(Status status)
         return "CpuLimit";
     case Status::MemoryLimit:
         return "MemoryLimit";
-    case Status::OutputLimit:
-        return "OutputLimit";
+    case Status::AnswerLimit:
+        return "AnswerLimit";
     case Status::FileLimit:
         return "FileLimit";
     case Status::StartFailed:
@@ -200,17 +205,42 @@ TEST_P(SandboxTest, StopsAProgramAtTheMemoryLimit)
     EXPECT_TRUE(small.exitedCleanly()) << explain(small);
 }
 
-TEST_P(SandboxTest, StopsAProgramAtTheOutputLimit)
+TEST_P(SandboxTest, KeepsTheFirstPartOfWhatAProgramPrintsAndLetsItFinish)
 {
     SandboxLimits limits;
     limits.m_MaxOutputBytes = 64 << 10;
+    // flood prints lines of 1023 'x' and a newline: 10240 of them are 10 MiB.
     const SandboxResult result = run({"flood", std::to_string(10 << 20)}, limits);
-    EXPECT_EQ(result.m_Status, Status::OutputLimit) << explain(result);
-    EXPECT_LT(result.m_Output.size(), (64u << 10) + 200);
-    EXPECT_EQ(result.m_Output.compare(0, 10, std::string(10, 'x')), 0);
-    EXPECT_NE(result.m_Output.find("[output cut: more than 64 KiB were printed]"), std::string::npos);
-    EXPECT_EQ(result.describe(), "killed for printing more than 64 KiB (output limit)");
-    EXPECT_LT(result.m_WallSeconds, 15);
+    ASSERT_TRUE(result.exitedCleanly()) << explain(result);
+    EXPECT_EQ(result.m_OutputBytes, size_t(10) << 20);
+    EXPECT_TRUE(result.outputCut());
+    // The first 64 KiB: 64 whole lines.
+    std::string line(1023, 'x');
+    line += '\n';
+    std::string kept;
+    for (int i = 0; i < 64; i++)
+        kept += line;
+    EXPECT_EQ(result.m_Output.substr(0, 64 << 10), kept);
+    EXPECT_EQ(result.m_Output.substr(64 << 10), "\n[output cut: 10485760 bytes printed, the first 64 KiB kept]\n");
+    EXPECT_EQ(result.describe(), "exited normally");
+
+    const SandboxResult small = run({"flood", "2048"}, limits);
+    EXPECT_EQ(small.m_OutputBytes, 2048u);
+    EXPECT_FALSE(small.outputCut());
+    EXPECT_EQ(small.m_Output, line + line);
+}
+
+TEST_P(SandboxTest, StopsAProgramAtTheAnswerLimit)
+{
+    SandboxSpec spec;
+    spec.m_Argv = {kMisbehave, "echo-answer"};
+    spec.m_Stdin = std::string(1 << 20, 'a');
+    spec.m_AnswerPipe = true;
+    spec.m_Limits.m_MaxAnswerBytes = 64 << 10;
+    const SandboxResult result = run(spec);
+    EXPECT_EQ(result.m_Status, Status::AnswerLimit) << explain(result);
+    EXPECT_EQ(result.describe(), "killed for answering more than 64 KiB (answer size limit)");
+    EXPECT_EQ(result.m_Answer, std::string(64 << 10, 'a'));
 }
 
 TEST_P(SandboxTest, StopsAProgramAtTheWallClockLimit)
@@ -446,6 +476,127 @@ TEST_P(SandboxTest, WithBubblewrapSeesNeitherNetworkNorOtherFiles)
     EXPECT_EQ(run({"read", "/etc/passwd"}).m_Output, "not readable: No such file or directory\n");
 }
 
+// A world-readable copy of grader data elsewhere on the machine, as a second clone of
+// the lab would leave it: a folder (0755) under /var/tmp with a reference image (0644).
+class CopyElsewhere
+{
+public:
+    CopyElsewhere()
+    {
+        char pattern[] = "/var/tmp/raylab-second-clone-XXXXXX";
+        m_Dir = mkdtemp(pattern);
+        chmod(m_Dir.c_str(), 0755);
+        mkdir((m_Dir + "/references").c_str(), 0755);
+        m_File = m_Dir + "/references/bunny.png";
+        std::ofstream(m_File) << "PNG of the reference\n";
+        chmod(m_File.c_str(), 0644);
+    }
+    CopyElsewhere(const CopyElsewhere &) = delete;
+    CopyElsewhere &operator=(const CopyElsewhere &) = delete;
+    ~CopyElsewhere()
+    {
+        unlink(m_File.c_str());
+        rmdir((m_Dir + "/references").c_str());
+        rmdir(m_Dir.c_str());
+    }
+    const std::string &file() const { return m_File; }
+
+private:
+    std::string m_Dir, m_File;
+};
+
+TEST_P(SandboxTest, CannotReadACopyOfGraderDataElsewhere)
+{
+    const CopyElsewhere copy;
+    const SandboxResult result = run({"read", copy.file()});
+    ASSERT_TRUE(result.exitedCleanly()) << explain(result);
+    EXPECT_EQ(result.m_LandlockAbi, withBubblewrap() ? 0 : landlockAbi());
+    if (withBubblewrap())
+        EXPECT_EQ(result.m_Output, "not readable: No such file or directory\n"); // not mounted
+    else if (landlockAbi() > 0)
+        EXPECT_EQ(result.m_Output, "not readable: Permission denied\n"); // Landlock's EACCES
+    else
+        EXPECT_EQ(result.m_Output, "readable: PNG of the reference\n") << "rlimits only: the known hole";
+
+    // Without Landlock the same run reads it: what the rule above closes.
+    if (!withBubblewrap()) {
+        SandboxSpec spec;
+        spec.m_Argv = {kMisbehave, "read", copy.file()};
+        spec.m_AllowLandlock = false;
+        const SandboxResult open = run(spec);
+        EXPECT_EQ(open.m_LandlockAbi, 0);
+        EXPECT_EQ(open.m_Output, "readable: PNG of the reference\n");
+    }
+}
+
+// A TCP listener on 127.0.0.1 (an ephemeral port), closed at the end.
+class LocalListener
+{
+public:
+    LocalListener()
+    {
+        m_Fd = socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
+        sockaddr_in address{};
+        address.sin_family = AF_INET;
+        inet_pton(AF_INET, "127.0.0.1", &address.sin_addr);
+        socklen_t size = sizeof address;
+        if (m_Fd < 0 || bind(m_Fd, reinterpret_cast<sockaddr *>(&address), sizeof address) != 0 ||
+            listen(m_Fd, 8) != 0 || getsockname(m_Fd, reinterpret_cast<sockaddr *>(&address), &size) != 0)
+            ADD_FAILURE() << "cannot listen on 127.0.0.1: " << std::strerror(errno);
+        m_Port = ntohs(address.sin_port);
+    }
+    LocalListener(const LocalListener &) = delete;
+    LocalListener &operator=(const LocalListener &) = delete;
+    ~LocalListener() { close(m_Fd); }
+    int port() const { return m_Port; }
+
+private:
+    int m_Fd = -1;
+    int m_Port = 0;
+};
+
+TEST_P(SandboxTest, CannotConnectToATcpPortOnThisMachine)
+{
+    const LocalListener listener;
+    const std::string port = std::to_string(listener.port());
+    const SandboxResult result = run({"tcp", port});
+    ASSERT_TRUE(result.exitedCleanly()) << explain(result);
+    if (withBubblewrap())
+        EXPECT_EQ(result.m_Output.compare(0, 19, "tcp: not connected:"), 0) << result.m_Output; // own network
+    else if (landlockAbi() >= 4)
+        EXPECT_EQ(result.m_Output, "tcp: not connected: Permission denied\n"); // Landlock's EACCES
+    else
+        EXPECT_EQ(result.m_Output, "tcp: connected\n") << "rlimits only: the known hole";
+
+    if (!withBubblewrap()) {
+        SandboxSpec spec;
+        spec.m_Argv = {kMisbehave, "tcp", port};
+        spec.m_AllowLandlock = false;
+        EXPECT_EQ(run(spec).m_Output, "tcp: connected\n"); // the listener is there
+    }
+}
+
+TEST_P(SandboxTest, UnderLandlockWritesOnlyInItsFolderWithTmpdirThere)
+{
+    if (withBubblewrap() || landlockAbi() == 0)
+        GTEST_SKIP() << "Landlock rules only the runs without bubblewrap";
+    TempDir dir;
+    SandboxSpec spec;
+    spec.m_Argv = {kMisbehave, "env"};
+    spec.m_WritableDir = dir.path();
+    spec.m_Environment = {"TMPDIR=/tmp"}; // replaced: /tmp is not writable under Landlock
+    EXPECT_NE(run(spec).m_Output.find("TMPDIR=" + dir.path() + "\n"), std::string::npos);
+    spec.m_Argv = {kMisbehave, "write-file", "inside.txt", "100"};
+    EXPECT_TRUE(run(spec).exitedCleanly());
+    struct stat st
+    {};
+    EXPECT_EQ(stat((dir.path() + "/inside.txt").c_str(), &st), 0);
+    spec.m_Argv = {kMisbehave, "write-file", "../outside.txt", "100"};
+    const SandboxResult outside = run(spec);
+    EXPECT_FALSE(outside.exitedCleanly()) << explain(outside);
+    EXPECT_NE(stat("/tmp/outside.txt", &st), 0);
+}
+
 TEST_P(SandboxTest, TheGraderSurvivesManyRunsInParallel)
 {
     if (geteuid() != 0)
@@ -567,8 +718,10 @@ TEST(SandboxDescription, SaysWhichProtectionsHold)
     const std::string text = sandboxDescription();
     if (bubblewrapAvailable())
         EXPECT_EQ(text.compare(0, 12, "bubblewrap: "), 0) << text;
+    else if (landlockAbi() > 0)
+        EXPECT_EQ(text.compare(0, 25, "rlimits + Landlock ABI " + std::to_string(landlockAbi()) + " "), 0) << text;
     else
-        EXPECT_EQ(text.compare(0, 13, "rlimits only "), 0) << text;
+        EXPECT_EQ(text.compare(0, 28, "rlimits only (no Landlock: "), 0) << text;
     EXPECT_NE(text.find("1024 MiB address space"), std::string::npos) << text;
     std::printf("%s\n", text.c_str());
 }

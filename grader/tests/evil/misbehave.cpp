@@ -38,7 +38,8 @@ int usage()
                          "  write-file NAME BYTES         write a file in the working directory\n"
                          "  segv | exit CODE              crash / exit with CODE\n"
                          "  env | fds | whoami            print the environment / open fds / uid\n"
-                         "  read PATH | net               try to read PATH / to reach the network\n");
+                         "  read PATH | net               try to read PATH / to reach the network\n"
+                         "  tcp PORT                      try to connect to 127.0.0.1:PORT over TCP\n");
     return 2;
 }
 
@@ -187,6 +188,20 @@ int tryNetwork()
     return 0;
 }
 
+int tryTcp(int port)
+{
+    const int sock = socket(AF_INET, SOCK_STREAM, 0);
+    sockaddr_in address{};
+    address.sin_family = AF_INET;
+    address.sin_port = htons(uint16_t(port));
+    inet_pton(AF_INET, "127.0.0.1", &address.sin_addr);
+    if (sock >= 0 && connect(sock, reinterpret_cast<sockaddr *>(&address), sizeof address) == 0)
+        std::printf("tcp: connected\n");
+    else
+        std::printf("tcp: not connected: %s\n", std::strerror(errno));
+    return 0;
+}
+
 int echo(int fd)
 {
     const std::string input((std::istreambuf_iterator<char>(std::cin)), std::istreambuf_iterator<char>());
@@ -253,6 +268,8 @@ int main(int argc, char **argv)
     }
     if (mode == "read")
         return tryRead(arg);
+    if (mode == "tcp")
+        return tryTcp(std::atoi(arg));
     if (mode == "net")
         return tryNetwork();
     return usage();
