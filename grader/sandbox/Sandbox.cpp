@@ -376,8 +376,8 @@ const LandlockProbe &landlockProbe()
 
 // What a run may reach: read and run the system's programs and libraries (the
 // toolchain: /usr and its merged-usr links), read the dynamic linker's
-// configuration, the spec's read-only paths and the program, use /dev/null, and do
-// anything in its writable folder. Nothing else, no TCP (ABI 4), no abstract UNIX
+// configuration, read and run the spec's read-only paths and the program, use
+// /dev/null, and do anything in its writable folder. Nothing else, no TCP (ABI 4), no abstract UNIX
 // socket or signal outside the run (ABI 6).
 void planLandlock(ChildPlan &plan, PlanStorage &storage, const SandboxSpec &spec, const std::string &program, int abi)
 {
@@ -389,8 +389,8 @@ void planLandlock(ChildPlan &plan, PlanStorage &storage, const SandboxSpec &spec
     for (const char *file : {"/etc/ld.so.cache", "/etc/ld.so.conf", "/etc/ld.so.conf.d", "/dev/zero", "/dev/urandom"})
         rules.emplace_back(file, read);
     rules.emplace_back("/dev/null", kLandlockReadFile | kLandlockWriteFile | (abi >= 3 ? kLandlockTruncate : 0));
-    for (const std::string &path : spec.m_ReadOnlyPaths)
-        rules.emplace_back(path, read);
+    for (const std::string &path : spec.m_ReadOnlyPaths) // as bubblewrap's read-only mounts: run too
+        rules.emplace_back(path, read | kLandlockExecute);
     rules.emplace_back(program, kLandlockReadFile | kLandlockExecute);
     if (!spec.m_WritableDir.empty())
         rules.emplace_back(spec.m_WritableDir, all);

@@ -370,7 +370,15 @@ TEST_P(SandboxTest, LeavesNothingInTmp)
     if (!withBubblewrap() && geteuid() != 0)
         GTEST_SKIP() << "with rlimits only and the grader's own user id, its files cannot be told apart";
     const std::string file = "/tmp/raylab-left-behind-" + randomToken();
-    const SandboxResult result = run({"write-file", file, "4096"});
+    SandboxSpec spec;
+    spec.m_Argv = {kMisbehave, "write-file", file, "4096"};
+    if (!withBubblewrap() && landlockAbi() > 0) {
+        // Landlock lets it write nowhere but its own folder (it has none here).
+        const SandboxResult refused = run(spec);
+        EXPECT_EQ(refused.m_Output, "cannot create " + file + ": Permission denied\n");
+        spec.m_AllowLandlock = false; // and without it, what it wrote is removed
+    }
+    const SandboxResult result = run(spec);
     EXPECT_TRUE(result.exitedCleanly()) << explain(result);
     EXPECT_EQ(result.m_Output, "wrote " + file + "\n");
     struct stat st
