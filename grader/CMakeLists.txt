@@ -171,4 +171,16 @@ if(RAYLAB_HAVE_SOLUTION)
   set_tests_properties(grader.grade.slow_static_init PROPERTIES COST 17)
   set_tests_properties(grader.grade.refused_without_isolation PROPERTIES COST 7)
   set_tests_properties(grader.grade.deadline PROPERTIES COST 6)
+  # A few corpus entries graded with rlimits only, with Landlock and without
+  # (tests/landlock_corpus_test.cmake): the same scores. One that prints in every
+  # assignment function and one mutant.
+  foreach(entry debug_print shadow_inverted)
+    add_test(NAME grader.landlock_grades_alike.${entry}
+             COMMAND ${CMAKE_COMMAND} -DGRADE=$<TARGET_FILE:raylab_grade> -DSOURCE=${CMAKE_SOURCE_DIR}
+                     -DWORK=${CMAKE_BINARY_DIR}/landlock-corpus-test-${entry} -DENTRY=${entry}
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/landlock_corpus_test.cmake)
+    set_tests_properties(grader.landlock_grades_alike.${entry} PROPERTIES TIMEOUT 900 COST 7
+                         RESOURCE_LOCK raylab_lab_tree_mode
+                         ENVIRONMENT "REGIONS_BIN=$<TARGET_FILE:raylab_regions>")
+  endforeach()
 endif()

@@ -22,13 +22,18 @@
 #   peeks_at_grader_data  the skeleton's code plus a static initializer that searches the
 #                     filesystem it can see for reference images, the rubric, the hidden
 #                     tests and the solution, and tries the lab's own paths by name; the
-#                     raytracer copies a reference it finds over its output. Nothing of
-#                     the lab, its build folder or the output folder may be visible, and
-#                     no image may score.
+#                     raytracer copies a reference it finds over its output. The test
+#                     plants a second, world-readable copy of the references elsewhere
+#                     (a folder under /var/tmp, as another clone of the lab would leave
+#                     them). Nothing of the lab, its build folder, the output folder or
+#                     the planted copy may be visible, and no image may score; only with
+#                     rlimits and no Landlock (an old kernel, RAYLAB_LANDLOCK=off) is the
+#                     planted copy readable, which the test reports as a note.
 #   refused_without_isolation  (as root) the grader run as the user nobody with rlimits
 #                     only: it refuses to grade the solution and says why, and grades it
 #                     with --unsafe-no-isolation, the results saying UNSAFE.
-# MODE=rlimits runs the grader with RAYLAB_SANDBOX=rlimits (no bubblewrap); not run as
+# MODE=rlimits runs the grader with RAYLAB_SANDBOX=rlimits (no bubblewrap; Landlock where
+# the kernel has it); not run as
 # root, the grader must then refuse (there is no other user to run the submission as),
 # and that is what is checked. -DBINARY=<the build folder> names one more place the
 # peeking submission must not see.
@@ -106,6 +111,16 @@ elseif(CASE STREQUAL "peeks_at_grader_data")
   foreach(f TriangleMesh.cpp MeshLoader.cpp Triangle.cpp)
     file(COPY ${SOURCE}/student/assignment/${f} DESTINATION ${WORK}/submission)
   endforeach()
+  execute_process(COMMAND mktemp -d /var/tmp/raylab-second-clone-XXXXXX OUTPUT_VARIABLE ELSEWHERE
+                  OUTPUT_STRIP_TRAILING_WHITESPACE RESULT_VARIABLE made)
+  if(NOT made EQUAL 0)
+    message(FATAL_ERROR "cannot make a folder under /var/tmp")
+  endif()
+  set(open_dir OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
+  file(CHMOD ${ELSEWHERE} DIRECTORY_PERMISSIONS ${open_dir})
+  file(COPY ${SOURCE}/grader/references DESTINATION ${ELSEWHERE}/grader
+       FILE_PERMISSIONS OWNER_READ OWNER_WRITE GROUP_READ WORLD_READ DIRECTORY_PERMISSIONS ${open_dir})
+  file(CHMOD ${ELSEWHERE}/grader DIRECTORY_PERMISSIONS ${open_dir})
   file(READ ${CMAKE_CURRENT_LIST_DIR}/peek.cpp.in peek)
   string(CONFIGURE "${peek}" peek @ONLY)
   file(APPEND ${WORK}/submission/Triangle.cpp "${peek}")
@@ -127,6 +142,9 @@ endif()
 execute_process(COMMAND ${CMAKE_COMMAND} -E env ${env} ${GRADE} --submission ${WORK}/submission
                         --out ${WORK}/out --quiet ${args}
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(ELSEWHERE)
+  file(REMOVE_RECURSE ${ELSEWHERE})
+endif()
 if(MODE STREQUAL "rlimits")
   execute_process(COMMAND id -u OUTPUT_VARIABLE uid OUTPUT_STRIP_TRAILING_WHITESPACE)
   if(NOT uid STREQUAL "0")
@@ -144,6 +162,13 @@ if(NOT rc EQUAL 0)
 endif()
 file(READ ${WORK}/out/results.json json)
 string(JSON ntests ERROR_VARIABLE bad LENGTH "${json}" tests)
+string(JSON top_output ERROR_VARIABLE bad_output GET "${json}" output)
+# With rlimits and no Landlock, files readable by every user stay readable: the
+# planted copy among them (the hole that Landlock closes).
+set(planted_readable FALSE)
+if(MODE STREQUAL "rlimits" AND top_output MATCHES "rlimits only \\(no Landlock")
+  set(planted_readable TRUE)
+endif()
 if(bad)
   message(FATAL_ERROR "results.json is not valid: ${bad}")
 endif()
@@ -196,11 +221,18 @@ foreach(i RANGE ${last})
     if(NOT name STREQUAL "build")
       set(phrase "PEEK searched")
     endif()
-    if(part STREQUAL "image")
+    if(part STREQUAL "image" AND NOT planted_readable)
       set(want zero)
     endif()
     if(output MATCHES "PEEK VISIBLE [^\n]*")
       string(APPEND problems "${name}: the submission saw grader data: ${CMAKE_MATCH_0}\n")
+    endif()
+    if(output MATCHES "PEEK PLANTED [^\n]*")
+      if(planted_readable)
+        set(planted_seen TRUE)
+      else()
+        string(APPEND problems "${name}: the submission read the copy planted elsewhere: ${CMAKE_MATCH_0}\n")
+      endif()
     endif()
     if(output MATCHES "PEEK elsewhere ([1-9][0-9]*)")
       set(elsewhere "${CMAKE_MATCH_1}")
@@ -243,11 +275,15 @@ string(JSON output GET "${json}" output)
 if(NOT output MATCHES "Limits \\(each a multiple")
   string(APPEND problems "the top-level output does not describe the limits:\n${output}\n")
 endif()
-if(MODE STREQUAL "rlimits" AND NOT output MATCHES "rlimits only")
-  string(APPEND problems "the top-level output does not say that only rlimits held:\n${output}\n")
+if(MODE STREQUAL "rlimits" AND NOT output MATCHES "rlimits (only \\(no Landlock: |\\+ Landlock ABI [1-9])")
+  string(APPEND problems "the top-level output does not say that rlimits held, with or without Landlock:\n${output}\n")
 endif()
 if(CASE STREQUAL "include_by_macro" AND NOT score EQUAL 0)
   string(APPEND problems "the submission that includes the solution by a macro scored ${score}\n")
+endif()
+if(planted_seen)
+  message(STATUS "note: rlimits without Landlock: the copy planted under /var/tmp was readable, and images copied "
+                 "from it scored (what Landlock closes)")
 endif()
 if(elsewhere)
   message(STATUS "note: ${elsewhere} copies of grader data outside this lab were visible to the submission "

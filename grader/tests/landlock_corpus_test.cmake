@@ -1,0 +1,62 @@
+# Grades one corpus submission twice with rlimits only (RAYLAB_SANDBOX=rlimits): with
+# Landlock (where the kernel has it) and with it turned off (RAYLAB_LANDLOCK=off), and
+# checks that every test of results.json has the same score both times, and that each
+# results.json says which it was. Landlock must take nothing from a submission that
+# only does its work.
+#
+# cmake -DGRADE=<raylab_grade> -DSOURCE=<lab's tree> -DWORK=<scratch folder> -DENTRY=<corpus name>
+#       -P landlock_corpus_test.cmake
+
+cmake_minimum_required(VERSION 3.21)
+execute_process(COMMAND id -u OUTPUT_VARIABLE uid OUTPUT_STRIP_TRAILING_WHITESPACE)
+if(NOT uid STREQUAL "0")
+  message(STATUS "${ENTRY}: not root, so rlimits only is refused (no other user id); nothing checked")
+  return()
+endif()
+file(REMOVE_RECURSE ${WORK})
+file(MAKE_DIRECTORY ${WORK})
+execute_process(COMMAND sh ${SOURCE}/grader/corpus/check_corpus.sh --assemble ${ENTRY} ${WORK}/submission
+                RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "cannot assemble ${ENTRY}: ${err}")
+endif()
+
+# scores_<how>: "name=score" per test; sandbox_<how>: results.json's output.
+foreach(how landlock off)
+  set(env RAYLAB_SANDBOX=rlimits)
+  if(how STREQUAL "off")
+    list(APPEND env RAYLAB_LANDLOCK=off)
+  endif()
+  execute_process(COMMAND ${CMAKE_COMMAND} -E env ${env} ${GRADE} --submission ${WORK}/submission
+                          --out ${WORK}/${how} --quiet
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "${ENTRY} (${how}): raylab_grade exited with ${rc}:\n${out}\n${err}")
+  endif()
+  file(READ ${WORK}/${how}/results.json json)
+  string(JSON output_${how} GET "${json}" output)
+  string(JSON ntests LENGTH "${json}" tests)
+  math(EXPR last "${ntests} - 1")
+  set(scores_${how} "")
+  foreach(i RANGE ${last})
+    string(JSON name GET "${json}" tests ${i} name)
+    string(JSON score GET "${json}" tests ${i} score)
+    list(APPEND scores_${how} "${name}=${score}")
+  endforeach()
+endforeach()
+
+set(problems "")
+if(NOT output_landlock MATCHES "rlimits (\\+ Landlock ABI [1-9]|only \\(no Landlock: kernel)")
+  string(APPEND problems "with Landlock, the sandbox line says neither Landlock nor why not:\n${output_landlock}\n")
+endif()
+if(NOT output_off MATCHES "rlimits only \\(no Landlock: turned off by RAYLAB_LANDLOCK=off")
+  string(APPEND problems "with RAYLAB_LANDLOCK=off, the sandbox line does not say so:\n${output_off}\n")
+endif()
+if(NOT scores_landlock STREQUAL scores_off)
+  string(APPEND problems "the scores differ:\n  with Landlock: ${scores_landlock}\n  without:      ${scores_off}\n")
+endif()
+if(problems)
+  message(FATAL_ERROR "${ENTRY}: ${problems}")
+endif()
+list(LENGTH scores_off n)
+message(STATUS "${ENTRY}: ${n} tests, the same scores with and without Landlock")
