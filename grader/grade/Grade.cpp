@@ -185,7 +185,8 @@ private:
         return say("Your code printed " + bytesText(printed) + " (kept the first " + keptText +
                        "): remove debug output (cout, printf) before handing in; printing makes your code slower.",
                    "あなたのコードは " + bytesText(printed) + " 出力しました (最初の " + keptText +
-                       " だけ残しました): 提出前にデバッグ出力 (cout, printf) を消してください。出力すると遅くなります。") +
+                       " だけ残しました): 提出前にデバッグ出力 (cout, printf) "
+                       "を消してください。出力すると遅くなります。") +
                "\n";
     }
     std::string stoppedBudget(double seconds) const
@@ -432,11 +433,12 @@ Grading::ImageOutcome Grading::gradeImage(const RubricImage &img, const Rubric &
         return noImage(
             preview.m_Error == kBudgetUsedUp ? "NOT RUN" : "NO IMAGE",
             printedNote(preview.m_OutputBytes, preview.m_Limits.m_MaxOutputBytes) +
-                budgetOrLimit(preview, say("Not rendered at the grading size: the raytracer did not finish a " +
-                                           std::to_string(pw) + "x" + std::to_string(ph) + " preview of this scene: ",
-                                       "採点用のサイズではレンダリングしていません: この場面の " + std::to_string(pw) +
-                                           "x" + std::to_string(ph) + " のプレビューが終わりませんでした: ") +
-                                       preview.describe() + "\n" + preview.m_Output));
+                budgetOrLimit(preview,
+                              say("Not rendered at the grading size: the raytracer did not finish a " +
+                                      std::to_string(pw) + "x" + std::to_string(ph) + " preview of this scene: ",
+                                  "採点用のサイズではレンダリングしていません: この場面の " + std::to_string(pw) + "x" +
+                                      std::to_string(ph) + " のプレビューが終わりませんでした: ") +
+                                  preview.describe() + "\n" + preview.m_Output));
 
     const fs::path rendered = renderDir / "image.png";
     const SandboxResult r = render("render/" + img.m_Name, img, build.m_RaytracerPath, width, height, rendered, slot);

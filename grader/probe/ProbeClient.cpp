@@ -153,8 +153,8 @@ void logCall(const ProbeRequest &request, double wall, const char *ended, size_t
     if (!path || !*path)
         return;
     char line[256];
-    const int n = std::snprintf(line, sizeof line, "%s %.6f %s %zu\n", probeFunctionName(request.m_Kind), wall, ended,
-                                printed);
+    const int n =
+        std::snprintf(line, sizeof line, "%s %.6f %s %zu\n", probeFunctionName(request.m_Kind), wall, ended, printed);
     const int fd = open(path, O_WRONLY | O_APPEND | O_CREAT | O_CLOEXEC, 0600);
     if (fd < 0)
         return;

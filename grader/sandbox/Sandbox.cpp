@@ -1320,6 +1320,7 @@ std::string sandboxDescription(const SandboxLimits &limits)
          << (limits.m_MemoryBytes ? formatBytes(limits.m_MemoryBytes) : std::string("unlimited")) << " address space, "
          << limits.m_MaxProcesses << " processes, " << formatBytes(limits.m_MaxFileBytes) << " per file; "
          << formatSeconds(limits.m_WallSeconds) << " wall clock, the first " << formatBytes(limits.m_MaxOutputBytes)
-         << " of its output kept; " << (runningAsRoot() ? "runs as a throwaway unprivileged user id" : "runs as the grader's user");
+         << " of its output kept; "
+         << (runningAsRoot() ? "runs as a throwaway unprivileged user id" : "runs as the grader's user");
     return text.str();
 }

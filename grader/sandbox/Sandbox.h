@@ -72,12 +72,12 @@ struct SandboxResult
     };
 
     Status m_Status = Status::StartFailed;
-    int m_ExitCode = -1;  // for Exited
-    int m_Signal = 0;     // for Signaled (and the signal behind the limits); under bubblewrap, an
-                          // exit status 128 + N counts as signal N (bwrap reports signals so)
-    std::string m_Output;    // stdout and stderr interleaved, the first m_MaxOutputBytes, with a note where cut
+    int m_ExitCode = -1;      // for Exited
+    int m_Signal = 0;         // for Signaled (and the signal behind the limits); under bubblewrap, an
+                              // exit status 128 + N counts as signal N (bwrap reports signals so)
+    std::string m_Output;     // stdout and stderr interleaved, the first m_MaxOutputBytes, with a note where cut
     size_t m_OutputBytes = 0; // everything printed on stdout and stderr, what was dropped included
-    std::string m_Answer; // what the program wrote to fd 3
+    std::string m_Answer;     // what the program wrote to fd 3
     double m_WallSeconds = 0;
     double m_CpuSeconds = 0;       // user + system time of all the run's processes together
     std::string m_Error;           // for StartFailed: what went wrong

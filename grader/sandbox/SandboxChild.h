@@ -43,7 +43,8 @@ struct ChildPlan
     };
     // The rights that apply to a file (the others apply to what a folder holds):
     // execute, write, read, truncate (ABI 3), ioctl on a device (ABI 5).
-    static constexpr uint64_t kLandlockFileRights = (1ULL << 0) | (1ULL << 1) | (1ULL << 2) | (1ULL << 14) | (1ULL << 15);
+    static constexpr uint64_t kLandlockFileRights =
+        (1ULL << 0) | (1ULL << 1) | (1ULL << 2) | (1ULL << 14) | (1ULL << 15);
     int m_LandlockAbi = 0;
     uint64_t m_LandlockHandledFs = 0;
     uint64_t m_LandlockHandledNet = 0; // ABI >= 4: TCP bind and connect, none allowed

@@ -238,7 +238,7 @@ TEST(ProbeClientCalls, PrintingBeforeMainDoesNotBreakTheAnswers)
     ASSERT_EQ(first.size(), 1u);
     // The near triangle (z = -1, material 3), as the solution's own probe answers.
     expectHit(first[0], 1, vec3(0, 0, -1), vec3(0, 0, 1), vec2(0.25, 0.5), 3);
-    EXPECT_EQ(client.lastOutputBytes(), 200000u); // all of it, counted in the first call
+    EXPECT_EQ(client.lastOutputBytes(), 200000u);            // all of it, counted in the first call
     EXPECT_EQ(client.lastOutput().size(), size_t(64) << 10); // the first 64 KiB kept
     EXPECT_EQ(client.lastOutput().compare(0, 24, "RLPA debug before main x"), 0);
     // The next call in the same process: nothing more printed, the answer as right.
