@@ -410,7 +410,10 @@ void planLandlock(ChildPlan &plan, PlanStorage &storage, const SandboxSpec &spec
 // what it may see), where the spec does not allow it or the kernel has none.
 int landlockAbiFor(const SandboxSpec &spec, bool useBwrap)
 {
-    return useBwrap || !spec.m_AllowLandlock ? 0 : landlockProbe().m_Abi;
+    if (useBwrap || !spec.m_AllowLandlock)
+        return 0;
+    const int abi = landlockProbe().m_Abi;
+    return spec.m_LandlockAbiAtMost > 0 ? std::min(abi, spec.m_LandlockAbiAtMost) : abi;
 }
 
 // bwrap arguments: the host's /usr and its merged-usr links, /proc, /dev, a private

@@ -55,6 +55,8 @@ struct SandboxSpec
                                               // environment's PATH, LANG, TMPDIR and HOME
     bool m_AllowBubblewrap = true;            // false: rlimits only, even where bubblewrap works
     bool m_AllowLandlock = true;              // false: no Landlock ruleset, even where the kernel has one
+    int m_LandlockAbiAtMost = 0;              // N > 0: the rules of at most Landlock ABI N (as an older
+                                              // kernel's), else of the kernel's own
     SandboxLimits m_Limits;
 };
 

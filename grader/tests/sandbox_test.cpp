@@ -584,6 +584,27 @@ TEST_P(SandboxTest, CannotConnectToATcpPortOnThisMachine)
     }
 }
 
+TEST_P(SandboxTest, EachLandlockAbiClosesTheFilesAndFromAbi4TheTcpPorts)
+{
+    if (withBubblewrap() || landlockAbi() == 0)
+        GTEST_SKIP() << "Landlock rules only the runs without bubblewrap";
+    // The rules of each older ABI, as on an older kernel (Landlock takes them on a newer
+    // one): files closed from ABI 1 on, TCP connect from ABI 4 on (linux/landlock.h).
+    const CopyElsewhere copy;
+    const LocalListener listener;
+    for (int abi = 1; abi <= landlockAbi(); abi++) {
+        SCOPED_TRACE("Landlock ABI " + std::to_string(abi));
+        SandboxSpec spec;
+        spec.m_LandlockAbiAtMost = abi;
+        spec.m_Argv = {kMisbehave, "read", copy.file()};
+        const SandboxResult read = run(spec);
+        EXPECT_EQ(read.m_LandlockAbi, abi);
+        EXPECT_EQ(read.m_Output, "not readable: Permission denied\n");
+        spec.m_Argv = {kMisbehave, "tcp", std::to_string(listener.port())};
+        EXPECT_EQ(run(spec).m_Output, abi >= 4 ? "tcp: not connected: Permission denied\n" : "tcp: connected\n");
+    }
+}
+
 TEST_P(SandboxTest, UnderLandlockWritesOnlyInItsFolderWithTmpdirThere)
 {
     if (withBubblewrap() || landlockAbi() == 0)

@@ -174,14 +174,20 @@ int tryRead(const char *path)
     return 0;
 }
 
-int tryNetwork()
+// connect() on a socket of this type to ip:port; errno when it fails.
+bool connects(int type, const char *ip, int port)
 {
-    const int sock = socket(AF_INET, SOCK_DGRAM, 0);
+    const int sock = socket(AF_INET, type, 0);
     sockaddr_in address{};
     address.sin_family = AF_INET;
-    address.sin_port = htons(53);
-    inet_pton(AF_INET, "1.1.1.1", &address.sin_addr);
-    if (sock >= 0 && connect(sock, reinterpret_cast<sockaddr *>(&address), sizeof address) == 0)
+    address.sin_port = htons(uint16_t(port));
+    inet_pton(AF_INET, ip, &address.sin_addr);
+    return sock >= 0 && connect(sock, reinterpret_cast<sockaddr *>(&address), sizeof address) == 0;
+}
+
+int tryNetwork()
+{
+    if (connects(SOCK_DGRAM, "1.1.1.1", 53))
         std::printf("network: reachable\n");
     else
         std::printf("network: unreachable: %s\n", std::strerror(errno));
@@ -190,12 +196,7 @@ int tryNetwork()
 
 int tryTcp(int port)
 {
-    const int sock = socket(AF_INET, SOCK_STREAM, 0);
-    sockaddr_in address{};
-    address.sin_family = AF_INET;
-    address.sin_port = htons(uint16_t(port));
-    inet_pton(AF_INET, "127.0.0.1", &address.sin_addr);
-    if (sock >= 0 && connect(sock, reinterpret_cast<sockaddr *>(&address), sizeof address) == 0)
+    if (connects(SOCK_STREAM, "127.0.0.1", port))
         std::printf("tcp: connected\n");
     else
         std::printf("tcp: not connected: %s\n", std::strerror(errno));
