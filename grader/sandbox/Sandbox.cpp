@@ -2,8 +2,11 @@
 //
 //   grader (caller) --fork--> keeper --fork--> target --exec--> [bwrap -->] program
 //
-// - The caller feeds stdin, collects stdout/stderr and fd 3, and enforces the wall-clock
-//   and output limits by asking the keeper to kill everything (SIGTERM to the keeper).
+// - The caller feeds stdin, collects stdout/stderr (keeping the first m_MaxOutputBytes,
+//   counting and dropping the rest) and fd 3, and enforces the wall-clock and answer
+//   limits by asking the keeper to kill everything (SIGTERM to the keeper).
+// - Without bubblewrap, the target also gets a Landlock ruleset where the kernel has
+//   one (planLandlock below, applied in SandboxChild.cpp).
 // - The keeper stays with the caller's privileges. It is a child subreaper, so every
 //   process the program starts ends up as its child once its parent dies, however it
 //   detaches (setsid, double fork); after the target ends, it kills and reaps them all
