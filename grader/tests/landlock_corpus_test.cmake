@@ -2,7 +2,10 @@
 # Landlock (where the kernel has it) and with it turned off (RAYLAB_LANDLOCK=off), and
 # checks that every test of results.json has the same score both times, and that each
 # results.json says which it was. Landlock must take nothing from a submission that
-# only does its work.
+# only does its work. For debug_print (a print in every assignment function) also:
+# every image's feedback begins with the note on what it printed (a line per call of
+# TriangleMesh::hit, thousands of calls per render: 0.5 to 2 MB per scene, well over
+# the 64 KiB kept), and so does a hidden_mesh_hit test's (its random soup: 2000 rays).
 #
 # cmake -DGRADE=<raylab_grade> -DSOURCE=<lab's tree> -DWORK=<scratch folder> -DENTRY=<corpus name>
 #       -P landlock_corpus_test.cmake
@@ -41,11 +44,27 @@ foreach(how landlock off)
   foreach(i RANGE ${last})
     string(JSON name GET "${json}" tests ${i} name)
     string(JSON score GET "${json}" tests ${i} score)
+    string(JSON test_output GET "${json}" tests ${i} output)
     list(APPEND scores_${how} "${name}=${score}")
+    if(test_output MATCHES "^Your code printed [0-9.]+ (kB|MB) \\(kept the first 64 KiB\\): remove debug output")
+      list(APPEND noted_${how} "${name}")
+    endif()
   endforeach()
 endforeach()
 
 set(problems "")
+if(ENTRY STREQUAL "debug_print")
+  foreach(how landlock off)
+    foreach(scene mesh_test mesh_test_smooth phong_shadow texcoord_debug mirror large_mesh sizes)
+      if(NOT "image/${scene}" IN_LIST noted_${how})
+        string(APPEND problems "(${how}) image/${scene}: no note on what the code printed\n")
+      endif()
+    endforeach()
+    if(NOT noted_${how} MATCHES "hidden_mesh_hit/")
+      string(APPEND problems "(${how}) no hidden_mesh_hit test has a note on what the code printed\n")
+    endif()
+  endforeach()
+endif()
 if(NOT output_landlock MATCHES "rlimits (\\+ Landlock ABI [1-9]|only \\(no Landlock: kernel)")
   string(APPEND problems "with Landlock, the sandbox line says neither Landlock nor why not:\n${output_landlock}\n")
 endif()
