@@ -368,10 +368,19 @@ const LandlockProbe &landlockProbe()
             return found;
         }
         found.m_Abi = sandbox_child::landlockAbiOfKernel();
-        if (found.m_Abi == 0)
+        if (found.m_Abi == 0) {
             found.m_Reason = errno == ENOSYS       ? "kernel too old: Landlock needs Linux 5.13"
                              : errno == EOPNOTSUPP ? "turned off in this kernel (boot option lsm=)"
                                                    : errnoText("not available", errno);
+            return found;
+        }
+        // The kernel has it; a container may still refuse it (seccomp): tried once.
+        const int refusal = sandbox_child::landlockRefusal(landlockFsRights(found.m_Abi));
+        if (refusal != 0) {
+            found.m_Reason = "the kernel has Landlock ABI " + std::to_string(found.m_Abi) +
+                             ", but a ruleset was refused: " + std::strerror(refusal);
+            found.m_Abi = 0;
+        }
         return found;
     }();
     return probe;

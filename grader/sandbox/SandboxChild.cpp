@@ -357,6 +357,26 @@ int landlockAbiOfKernel()
     return abi > 0 ? int(abi) : 0;
 }
 
+int landlockRefusal(uint64_t handledFs)
+{
+    const pid_t child = fork();
+    if (child == 0) {
+        const landlock::RulesetAttr attr{handledFs, 0, 0};
+        const int ruleset = int(landlock::createRuleset(&attr, sizeof(uint64_t), 0));
+        const bool ok = ruleset >= 0 && prctl(PR_SET_NO_NEW_PRIVS, 1, 0, 0, 0) == 0 &&
+                        syscall(__NR_landlock_restrict_self, ruleset, 0) == 0;
+        _exit(ok ? 0 : errno > 0 && errno < 255 ? errno : 255);
+    }
+    if (child < 0)
+        return errno;
+    int status = 0;
+    while (waitpid(child, &status, 0) < 0) {
+        if (errno != EINTR)
+            return errno;
+    }
+    return WIFEXITED(status) ? WEXITSTATUS(status) : EINTR;
+}
+
 const char *startStepName(int step)
 {
     switch (step) {

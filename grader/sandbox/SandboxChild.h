@@ -1,5 +1,6 @@
 // The sandbox's own processes (see Sandbox.cpp): the keeper, which supervises one run
-// and never execs, and the target, which sets up the limits and becomes the program.
+// and never execs, and the target, which sets up the limits (and the Landlock ruleset,
+// where the plan has one) and becomes the program.
 // All of their code runs after a fork of a process that may have other threads, so it
 // is async-signal-safe: system calls and plain computation, no allocation, no locks;
 // everything they need is prepared in a ChildPlan before the fork.
@@ -89,6 +90,11 @@ enum StartStep { kStepFds = 1, kStepLimits, kStepLandlock, kStepUser, kStepChdir
 // when it has none (errno says why: ENOSYS, a kernel before 5.13; EOPNOTSUPP, turned
 // off at boot).
 int landlockAbiOfKernel();
+
+// 0 when a process may restrict itself with a ruleset that handles these rights (tried
+// in a child that then exits), else the errno that stopped it: a container's seccomp
+// filter may refuse landlock_restrict_self where the kernel has Landlock.
+int landlockRefusal(uint64_t handledFs);
 
 // What a StartStep was doing, in words.
 const char *startStepName(int step);
