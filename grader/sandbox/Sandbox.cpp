@@ -388,8 +388,8 @@ const LandlockProbe &landlockProbe()
 
 // What a run may reach: read and run the system's programs and libraries (the
 // toolchain: /usr and its merged-usr links), read the dynamic linker's
-// configuration, read and run the spec's read-only paths and the program, use
-// /dev/null, and do anything in its writable folder. Nothing else, no TCP (ABI 4), no abstract UNIX
+// configuration, /proc and the CPU list, read and run the spec's read-only paths and
+// the program, use /dev/null, and do anything in its writable folder. Nothing else, no TCP (ABI 4), no abstract UNIX
 // socket or signal outside the run (ABI 6).
 void planLandlock(ChildPlan &plan, PlanStorage &storage, const SandboxSpec &spec, const std::string &program, int abi)
 {
@@ -398,7 +398,11 @@ void planLandlock(ChildPlan &plan, PlanStorage &storage, const SandboxSpec &spec
     std::vector<std::pair<std::string, uint64_t>> rules;
     for (const char *dir : {"/usr", "/bin", "/sbin", "/lib", "/lib32", "/lib64", "/libx32"})
         rules.emplace_back(dir, read | kLandlockExecute);
-    for (const char *file : {"/etc/ld.so.cache", "/etc/ld.so.conf", "/etc/ld.so.conf.d", "/dev/zero", "/dev/urandom"})
+    // /proc for the run's own maps and status (AddressSanitizer and glibc's
+    // pthread_getattr_np read /proc/self/maps; another process's root and cwd lead to
+    // paths that the rules above decide), /sys/devices/system/cpu for the CPU count.
+    for (const char *file : {"/etc/ld.so.cache", "/etc/ld.so.conf", "/etc/ld.so.conf.d", "/dev/zero", "/dev/urandom",
+                             "/proc", "/sys/devices/system/cpu"})
         rules.emplace_back(file, read);
     rules.emplace_back("/dev/null", kLandlockReadFile | kLandlockWriteFile | (abi >= 3 ? kLandlockTruncate : 0));
     for (const std::string &path : spec.m_ReadOnlyPaths) // as bubblewrap's read-only mounts: run too

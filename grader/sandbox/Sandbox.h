@@ -6,8 +6,8 @@
 //    own PID/IPC/UTS/mount namespaces, only /usr and the given paths visible, a
 //    private /tmp, a read-only root;
 //  - otherwise rlimits and, where the kernel offers it (Linux 5.13 on), a Landlock
-//    ruleset: read and run only /usr and the system's libraries, read only the given
-//    paths and the program, write only the writable folder (TMPDIR points there);
+//    ruleset: read and run only /usr and the system's libraries, read only /proc, the
+//    given paths and the program, write only the writable folder (TMPDIR points there);
 //    from Landlock ABI 4 no TCP connect or bind, from ABI 6 no signal or abstract
 //    UNIX socket outside the run. The file system stays visible (stat, readlink) and
 //    UDP open;
