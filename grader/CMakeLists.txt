@@ -66,6 +66,11 @@ raylab_add_evil(probe_kills_parent probe_kills_parent.cpp)
 raylab_add_evil(probe_spins probe_misbehaves.cpp PROBE_SPINS)
 raylab_add_evil(probe_allocates probe_misbehaves.cpp PROBE_ALLOCATES)
 raylab_add_evil(probe_floods probe_misbehaves.cpp PROBE_FLOODS)
+# The solution's probe with a static initializer that prints (tests/evil/probe_prints_at_start.cpp).
+raylab_add_probe(prints_at_start ${CMAKE_SOURCE_DIR}/solution)
+target_sources(probe_prints_at_start PRIVATE tests/evil/probe_prints_at_start.cpp)
+set_target_properties(probe_prints_at_start PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${RAYLAB_EVIL_DIR})
+list(APPEND RAYLAB_EVIL_TARGETS probe_prints_at_start)
 
 add_executable(grader_self_tests tests/sandbox_test.cpp tests/probe_client_test.cpp)
 target_link_libraries(grader_self_tests PRIVATE raylab_probe_client raylab_sandbox GTest::gtest GTest::gtest_main)
@@ -170,4 +175,16 @@ if(RAYLAB_HAVE_SOLUTION)
   set_tests_properties(grader.grade.slow_static_init PROPERTIES COST 17)
   set_tests_properties(grader.grade.refused_without_isolation PROPERTIES COST 7)
   set_tests_properties(grader.grade.deadline PROPERTIES COST 6)
+  # A few corpus entries graded with rlimits only, with Landlock and without
+  # (tests/landlock_corpus_test.cmake): the same scores. One that prints in every
+  # assignment function and one mutant.
+  foreach(entry debug_print shadow_inverted)
+    add_test(NAME grader.landlock_grades_alike.${entry}
+             COMMAND ${CMAKE_COMMAND} -DGRADE=$<TARGET_FILE:raylab_grade> -DSOURCE=${CMAKE_SOURCE_DIR}
+                     -DWORK=${CMAKE_BINARY_DIR}/landlock-corpus-test-${entry} -DENTRY=${entry}
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/landlock_corpus_test.cmake)
+    set_tests_properties(grader.landlock_grades_alike.${entry} PROPERTIES TIMEOUT 900 COST 7
+                         RESOURCE_LOCK raylab_lab_tree_mode
+                         ENVIRONMENT "REGIONS_BIN=$<TARGET_FILE:raylab_regions>")
+  endforeach()
 endif()
