@@ -1,12 +1,16 @@
 // Follows rays through a scene and returns the colour each one sees.
 #pragma once
 
+#include "render/RayObserver.h"
 #include "scene/Scene.h"
 
 class RecursiveRayTracer
 {
 public:
-    explicit RecursiveRayTracer(const Scene &scene) : m_Scene(scene) {}
+    // observer, where given, is told every ray and every object's answer (the pixel trace).
+    explicit RecursiveRayTracer(const Scene &scene, RayObserver *observer = nullptr)
+        : m_Scene(scene), m_pObserver(observer)
+    {}
 
     // The colour seen along r, which is at recursion depth depth (0 for camera rays).
     // Finds the nearest hit over all objects and lets its material shade it.
@@ -22,5 +26,9 @@ public:
     static constexpr Real kEpsilon = 1e-6;
 
 private:
+    // The colour seen along r, whose nearest hits start past tmin.
+    vec3 shadeNearest(const Ray &r, Real tmin, int depth) const;
+
     const Scene &m_Scene;
+    RayObserver *m_pObserver;
 };

@@ -33,6 +33,11 @@ vec2 samplePosition(int i, int n)
     return vec2((i + 0.5) / n, y - static_cast<int>(y));
 }
 
+Ray sampleRay(const Scene &scene, int x, int y, const vec2 &s)
+{
+    return scene.m_Camera.ray((x + s.x) / scene.m_Image.m_Width, (y + s.y) / scene.m_Image.m_Height);
+}
+
 bool isFinite(const vec3 &c) { return std::isfinite(c.x) && std::isfinite(c.y) && std::isfinite(c.z); }
 
 // The pixel's colour, the average of its samples; false when a sample was not finite (a
@@ -43,8 +48,7 @@ bool renderPixel(const Scene &scene, const RecursiveRayTracer &tracer, int x, in
     vec3 sum(0);
     for (int i = 0; i < n; i++) {
         const vec2 s = samplePosition(i, n);
-        const Ray r = scene.m_Camera.ray((x + s.x) / scene.m_Image.m_Width, (y + s.y) / scene.m_Image.m_Height);
-        const vec3 c = tracer.traceRec(r, 0);
+        const vec3 c = tracer.traceRec(sampleRay(scene, x, y, s), 0);
         if (!isFinite(c)) {
             colour = kNotFiniteColour;
             return false;
@@ -56,6 +60,8 @@ bool renderPixel(const Scene &scene, const RecursiveRayTracer &tracer, int x, in
 }
 
 } // namespace
+
+Ray pixelCentreRay(const Scene &scene, int x, int y) { return sampleRay(scene, x, y, samplePosition(0, 1)); }
 
 Image render(const Scene &scene, const RenderOptions &options, RenderReport *report)
 {
@@ -77,8 +83,12 @@ Image render(const Scene &scene, const RenderOptions &options, RenderReport *rep
             const int x0 = (tile % tilesX) * kTileSize;
             const int y0 = (tile / tilesX) * kTileSize;
             for (int y = y0; y < std::min(y0 + kTileSize, height); y++)
-                for (int x = x0; x < std::min(x0 + kTileSize, width); x++)
-                    finite[size_t(y) * width + x] = renderPixel(scene, tracer, x, y, image.at(x, y));
+                for (int x = x0; x < std::min(x0 + kTileSize, width); x++) {
+                    if (options.m_Cropped && !options.m_Crop.contains(x, y))
+                        image.at(x, y) = vec3(0);
+                    else
+                        finite[size_t(y) * width + x] = renderPixel(scene, tracer, x, y, image.at(x, y));
+                }
             tilesDone.fetch_add(1);
         }
     };
