@@ -31,7 +31,8 @@ case "${1:-}" in
                else
                    # chromium and a Japanese font: the report's check in a real browser;
                    # python3-jsonschema: the grading packages' results checked against
-                   # their platforms' schemas (grader/schemas/); clang-format: the check
+                   # their platforms' schemas (grader/schemas/), raytracer --pixel --json
+                   # against docs/pixel-trace.schema.json; clang-format: the check
                    # that the C++ files are formatted (lab.format)
                    PACKAGES="cmake make g++ pkg-config libgtest-dev libglm-dev libstb-dev libfast-float-dev
                              nlohmann-json3-dev bubblewrap tar unzip chromium fonts-noto-cjk python3-jsonschema

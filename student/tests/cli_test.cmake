@@ -230,6 +230,59 @@ if(stray)
 endif()
 
 # ---------------------------------------------------------------------------
+# --pixel X,Y: the trace of one pixel on stdout, no image; --json: one JSON object.
+# good.cfg's sphere covers the middle of its 16x16 image.
+run(pixel good.cfg --pixel 8,8 -o pixel.png)
+expect_rc(pixel 0 "raytracer good.cfg --pixel 8,8")
+expect_contains(pixel out "pixel \\(8, 8\\)" "raytracer --pixel 8,8 names the pixel")
+expect_contains(pixel out "ray 0: camera ray" "raytracer --pixel 8,8 lists the camera ray")
+expect_contains(pixel out "object 0 \\(sphere\\): hit = true" "raytracer --pixel 8,8: the sphere's answer")
+expect_no_image("${WORK_DIR}" "pixel.png" "raytracer --pixel")
+run(pixel_json good.cfg --pixel 8,8 --json)
+expect_rc(pixel_json 0 "raytracer good.cfg --pixel 8,8 --json")
+expect_contains(pixel_json out "^{\"pixel\": \\[8, 8\\]" "raytracer --pixel --json: one JSON object")
+expect_contains(pixel_json out "\"findings\": \\[\\]}" "raytracer --pixel --json: no findings on a sphere")
+set(RUN_ENV RAYLAB_LANG=ja)
+run(pixel_ja good.cfg --pixel 0,15)
+set(RUN_ENV)
+expect_rc(pixel_ja 0 "RAYLAB_LANG=ja raytracer --pixel 0,15")
+expect_contains(pixel_ja out "画素 \\(0, 15\\)" "RAYLAB_LANG=ja raytracer --pixel: in Japanese")
+# Bad pixels: exit 2 and what was expected.
+foreach(bad "16,0" "0,16")
+  run(pixel_outside good.cfg --pixel ${bad})
+  expect_rc(pixel_outside 2 "raytracer --pixel ${bad} on a 16x16 image")
+  expect_contains(pixel_outside err "outside the 16x16 image \\(x from 0 to 15, y from 0 to 15\\)"
+                  "raytracer --pixel ${bad}")
+endforeach()
+foreach(bad "8" "8,8,8" "a,b" "-1,2" "8;8" "8,8," " 8,8")
+  run(pixel_bad good.cfg --pixel "${bad}")
+  expect_rc(pixel_bad 2 "raytracer --pixel '${bad}'")
+  expect_contains(pixel_bad err "--pixel expects X,Y" "raytracer --pixel '${bad}'")
+endforeach()
+run(json_alone good.cfg --json)
+expect_rc(json_alone 2 "raytracer --json without --pixel")
+expect_contains(json_alone err "--json goes with --pixel" "raytracer --json without --pixel")
+# --crop X0,Y0,X1,Y1: an image of the scene's size; outside the rectangle, nothing rendered.
+run(crop good.cfg --crop 4,4,11,11 -o crop.png -q)
+expect_rc(crop 0 "raytracer --crop 4,4,11,11")
+file(READ "${WORK_DIR}/crop.png" size LIMIT 8 OFFSET 16 HEX)
+if(NOT size STREQUAL "0000001000000010")
+  message(FATAL_ERROR "crop.png should be 16x16, IHDR says ${size}")
+endif()
+foreach(bad "4,4,16,11" "4,4,11,16")
+  run(crop_outside good.cfg --crop ${bad} -o crop_bad.png)
+  expect_rc(crop_outside 2 "raytracer --crop ${bad}")
+  expect_contains(crop_outside err "outside the 16x16 image" "raytracer --crop ${bad}")
+  expect_no_image("${WORK_DIR}" "crop_bad.png" "raytracer --crop ${bad}")
+endforeach()
+run(crop_reversed good.cfg --crop 11,4,4,11)
+expect_rc(crop_reversed 2 "raytracer --crop 11,4,4,11")
+expect_contains(crop_reversed err "X0 <= X1" "raytracer --crop 11,4,4,11")
+run(crop_short good.cfg --crop 1,2,3)
+expect_rc(crop_short 2 "raytracer --crop 1,2,3")
+expect_contains(crop_short err "--crop expects X0,Y0,X1,Y1" "raytracer --crop 1,2,3")
+
+# ---------------------------------------------------------------------------
 # The messages in the reader's language: RAYLAB_LANG=ja|en, else the locale (LC_ALL, then
 # LANG) starting with "ja". The typo scene's error and a bad option's, each in Japanese
 # (with the same position) or in plain ASCII English.

@@ -620,6 +620,45 @@ TEST(framework_Renderer, CentrePixelOfAPseudoNormalSphere)
     EXPECT_GT(img.at(22, 16).x, 0.5);
 }
 
+TEST(framework_Renderer, CropRendersOnlyItsRectangleTheRestBlack)
+{
+    // The busy scene has no black pixel of its own (its background is not black), so a
+    // black pixel outside the crop is one left unrendered; inside the crop (5, 3)..(20, 11),
+    // both corners included, every pixel is the full render's, bit for bit.
+    Scene scene;
+    buildBusyScene(scene);
+    RenderOptions options;
+    options.m_ShowProgress = false;
+    const Image full = render(scene, options);
+    options.m_Cropped = true;
+    options.m_Crop = {{5, 3}, {20, 11}};
+    const Image cropped = render(scene, options);
+    ASSERT_EQ(cropped.m_Width, full.m_Width);
+    ASSERT_EQ(cropped.m_Height, full.m_Height);
+    int inside = 0;
+    for (int y = 0; y < full.m_Height; y++)
+        for (int x = 0; x < full.m_Width; x++) {
+            ASSERT_NE(full.at(x, y), vec3(0)) << x << ", " << y;
+            const bool in = x >= 5 && x <= 20 && y >= 3 && y <= 11;
+            inside += in;
+            EXPECT_EQ(cropped.at(x, y), in ? full.at(x, y) : vec3(0)) << x << ", " << y;
+        }
+    EXPECT_EQ(inside, 16 * 9);
+}
+
+TEST(framework_Renderer, PixelCentreRayIsTheOneSampleRay)
+{
+    // With 1 sample per pixel the render follows the ray through the pixel's centre:
+    // pixel (16, 16) of 33 x 33 is image point (16.5/33, 16.5/33) = (0.5, 0.5), the ray
+    // from the camera towards its target.
+    Scene scene;
+    scene.m_Image.m_Width = scene.m_Image.m_Height = 33;
+    scene.m_Camera.setup(vec3(0, 0, 3), vec3(0), vec3(0, 1, 0), 60, 1);
+    const Ray r = pixelCentreRay(scene, 16, 16);
+    EXPECT_VEC3_NEAR(vec3(0, 0, 3), r.m_Origin, 1e-12);
+    EXPECT_VEC3_NEAR(vec3(0, 0, -1), glm::normalize(r.m_Direction), 1e-12);
+}
+
 // A material that returns a NaN, an infinity and one finite channel.
 class BrokenMaterial : public Material
 {
