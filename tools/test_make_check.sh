@@ -81,6 +81,15 @@ grep -q 'textured *NO IMAGE' "$log" || { show "$log"; fail "textured.cfg with a 
 grep -q 'textured.cfg:[0-9]*:[0-9]*: .*no_such_mesh.obj.*not found' "$log" ||
     { show "$log"; fail "the console lacks the raytracer's message about no_such_mesh.obj"; }
 grep -q 'no_such_mesh.obj.*not found' "$report" || fail "the report lacks the raytracer's message"
+# Each differing scene's worst pixel (the framed region's centre) traced with raytracer
+# --pixel: the skeleton's TriangleMesh::hit finds nothing, so the trace's finding is
+# missed_hit, shown under the images, and its likely cause on the console.
+grep -q '<h4>Pixel trace at ([0-9]*, [0-9]*), the centre of the framed region' "$report" ||
+    fail "the report shows no pixel trace"
+grep -q '<code>missed_hit</code> TriangleMesh::hit found no hit' "$report" ||
+    fail "the report's pixel trace lacks the skeleton's missed_hit"
+grep -q 'triangles are missed: see how TriangleMesh::hit asks every triangle' "$log" ||
+    { show "$log"; fail "the console does not name the likely cause the trace found"; }
 ! has_japanese "$log" || { show "$log"; fail "Japanese on the console under RAYLAB_LANG=en"; }
 ! has_japanese "$report" || fail "Japanese in the report under RAYLAB_LANG=en"
 echo "make check (skeleton): $summary"
@@ -119,4 +128,6 @@ grep -q 'textured *画像なし' "$log" || { show "$log"; fail "no 画像なし 
 report="$skeleton/out/check/report.html"
 grep -q '<h1>自己チェック</h1>' "$report" || fail "the report is not titled 自己チェック under RAYLAB_LANG=ja"
 grep -q '<span class="status fail">失敗</span>' "$report" || fail "no 失敗 in the report under RAYLAB_LANG=ja"
+grep -q '<b>考えられる原因</b>' "$report" && grep -q '<code>missed_hit</code> TriangleMesh::hit は交点なし' "$report" ||
+    fail "the report's pixel trace is not in Japanese under RAYLAB_LANG=ja"
 echo "make check (ja): $summary"

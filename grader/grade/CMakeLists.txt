@@ -22,8 +22,10 @@ set(RAYLAB_RAYTRACER_LINK "$<TARGET_FILE:raylab_app_main>;${libs_tail}")
 set(RAYLAB_HIDDEN_TESTS "$<TARGET_FILE:hidden_tests>")
 if(RAYLAB_HAVE_SOLUTION)
   set(RAYLAB_HAVE_SOLUTION_01 true)
+  set(RAYLAB_REFERENCE_RAYTRACER "$<TARGET_FILE:raytracer_solution>")
 else()
   set(RAYLAB_HAVE_SOLUTION_01 false)
+  set(RAYLAB_REFERENCE_RAYTRACER "")
 endif()
 configure_file(GraderConfig.h.in ${CMAKE_CURRENT_BINARY_DIR}/GraderConfig.h.in2 @ONLY)
 file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/GraderConfig.h
@@ -46,6 +48,10 @@ target_link_libraries(raylab_grade PRIVATE raylab_sandbox raylab_probe_client ra
 target_compile_options(raylab_grade PRIVATE ${RAYLAB_WARNINGS})
 # Everything a grading run links or runs is built with the grader.
 add_dependencies(raylab_grade raylab_probe_main raylab_app_main raylab_framework raylab_stb hidden_tests)
+if(RAYLAB_HAVE_SOLUTION)
+  # The pixel trace of a failed image, the reference solution's beside the submission's.
+  add_dependencies(raylab_grade raytracer_solution)
+endif()
 
 # The writers' own tests (not in a deployed grader, which has no solution and no tests).
 if(RAYLAB_HAVE_SOLUTION AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/results/results_test.cpp)

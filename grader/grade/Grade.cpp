@@ -26,6 +26,7 @@
 #include "Report.h"
 #include "Rubric.h"
 #include "Submission.h"
+#include "TraceReport.h"
 #include "TrustedRun.h"
 #include "probe/ProbeClient.h"
 #include "results/ResultWriters.h"
@@ -188,7 +189,11 @@ private:
     };
     ImageOutcome gradeImage(const RubricImage &img, const Rubric &rubric, const BuildResult &build);
     SandboxResult render(const std::string &job, const RubricImage &img, const std::string &raytracer, int width,
-                         int height, const fs::path &outputPng, Schedule::Slot &slot);
+                         int height, const fs::path &outputPng, Schedule::Slot &slot,
+                         const std::vector<std::string> &extra = {});
+    void traceWorstPixel(const RubricImage &img, const BuildResult &build, const fs::path &diff, ImageOutcome &out);
+    ReportTrace traceSubmission(const RubricImage &img, const BuildResult &build, int x, int y);
+    ReportTrace traceReference(const RubricImage &img, int x, int y);
 
     std::vector<std::string> plan(const Rubric &rubric,
                                   const std::vector<std::pair<std::string, std::string>> &hidden) const;
@@ -332,7 +337,8 @@ std::string Grading::probeStartFailure(const std::string &probe)
 }
 
 SandboxResult Grading::render(const std::string &job, const RubricImage &img, const std::string &raytracer, int width,
-                              int height, const fs::path &outputPng, Schedule::Slot &slot)
+                              int height, const fs::path &outputPng, Schedule::Slot &slot,
+                              const std::vector<std::string> &extra)
 {
     // The render sees a copy of the scene file, the models and its output folder;
     // nothing of the source tree (not the references).
@@ -345,8 +351,11 @@ SandboxResult Grading::render(const std::string &job, const RubricImage &img, co
     SandboxSpec spec;
     spec.m_Argv = {raytracer, scene.string(), "-o", outputPng.string(), "-q", "--threads", std::to_string(m_Threads)};
     spec.m_Argv.insert(spec.m_Argv.end(), {"--width", std::to_string(width), "--height", std::to_string(height)});
+    spec.m_Argv.insert(spec.m_Argv.end(), extra.begin(), extra.end());
     spec.m_ReadOnlyPaths = {raytracer, scene.string(), models.string()};
     spec.m_Environment = {"RAYLAB_MODELS_DIR=" + models.string()};
+    if (!extra.empty()) // a pixel trace: its words in the report's language
+        spec.m_Environment.push_back("RAYLAB_LANG=" + std::string(langCode(m_O.m_Lang)));
     spec.m_WritableDir = dir.string();
     const SandboxResult r = runJob(job, spec, slot);
     fs::remove(scene); // no other run sees this scene (a hidden one, maybe)
@@ -437,7 +446,80 @@ Grading::ImageOutcome Grading::gradeImage(const RubricImage &img, const Rubric &
     out.m_Test.m_Output = diffSummary(d, rubric.m_Diff, m_O.m_Lang) + "\n" + row.m_Message + "\n" +
                           say("See report.html for the reference, your image and their difference.",
                               "参照画像・あなたの画像・差分は report.html で見られます。");
+    if (!out.m_Test.m_Passed && fs::exists(diff))
+        traceWorstPixel(img, build, diff, out);
     return out;
+}
+
+// A failed image: the pixel trace (raytracer --pixel) of the framed region's centre, with
+// the submission's raytracer and, where the grader has it, the reference solution's, for
+// the report; the likely cause its findings name goes into the test's feedback.
+void Grading::traceWorstPixel(const RubricImage &img, const BuildResult &build, const fs::path &diff, ImageOutcome &out)
+{
+    RgbImage heatMap;
+    std::string error;
+    if (!loadImage(diff.string(), heatMap, error))
+        return;
+    ReportImageRow &row = out.m_Row;
+    row.m_Zoom = worstRegion(heatMap, zoomSide(heatMap.m_Width, heatMap.m_Height));
+    int x = 0, y = 0;
+    if (!tracedPixel(row.m_Zoom, x, y))
+        return;
+    row.m_Trace = traceSubmission(img, build, x, y);
+    if (config::kHaveSolution)
+        row.m_ReferenceTrace = traceReference(img, x, y);
+    const std::string causes = likelyCauses(row.m_Trace, m_O.m_Lang);
+    if (!causes.empty())
+        out.m_Test.m_Output += "\n" + say("Likely cause (the pixel trace of (", "考えられる原因 (画素 (") +
+                               std::to_string(x) + ", " + std::to_string(y) +
+                               say("), the centre of the framed region):\n", ") の追跡、枠の中心):\n") + causes;
+}
+
+// The submission's raytracer, sandboxed as a render is, traces (x, y) at the grading size:
+// once as text, once as JSON.
+ReportTrace Grading::traceSubmission(const RubricImage &img, const BuildResult &build, int x, int y)
+{
+    ReportTrace trace;
+    const fs::path dir = m_Work / "render" / img.m_Name / "trace";
+    const fs::path text = dir / "trace.txt", json = dir / "trace.json";
+    for (const bool asJson : {false, true}) {
+        Schedule::Slot slot;
+        const std::string job = "render.preview/" + img.m_Name + (asJson ? ".trace-json" : ".trace");
+        const fs::path file = asJson ? json : text;
+        const std::vector<std::string> args = traceArguments(x, y, asJson, file.string());
+        // traceArguments ends with -o FILE, which replaces render's own -o.
+        const SandboxResult r = render(job, img, build.m_RaytracerPath, img.m_Width, img.m_Height, file, slot, args);
+        if (!r.exitedCleanly()) {
+            trace.m_Error = r.describe();
+            return trace;
+        }
+    }
+    readReportTrace(text.string(), json.string(), trace, trace.m_Error);
+    return trace;
+}
+
+// The reference solution's raytracer (the grader's own program) traces the same pixel.
+ReportTrace Grading::traceReference(const RubricImage &img, int x, int y)
+{
+    ReportTrace trace;
+    const fs::path dir = m_Work / "grader" / "trace" / img.m_Name;
+    fs::create_directories(dir);
+    const fs::path text = dir / "trace.txt", json = dir / "trace.json";
+    const std::string raytracer = config::kReferenceRaytracer;
+    for (const bool asJson : {false, true}) {
+        std::vector<std::string> argv = {raytracer,  (fs::path(config::kSourceDir) / img.m_Scene).string(),
+                                         "--width",  std::to_string(img.m_Width),
+                                         "--height", std::to_string(img.m_Height)};
+        for (const std::string &a : traceArguments(x, y, asJson, (asJson ? json : text).string()))
+            argv.push_back(a);
+        const TrustedResult r = runTrusted(argv, {"RAYLAB_LANG=" + std::string(langCode(m_O.m_Lang))}, 30);
+        if (r.m_ExitCode != 0) {
+            trace.m_Error = r.describe() + "\n" + r.m_Output;
+            return trace;
+        }
+    }
+    readReportTrace(text.string(), json.string(), trace, trace.m_Error);
+    return trace;
 }
 
 // Every job of the run in the order it runs.

@@ -1275,6 +1275,65 @@ TEST(HtmlReport, ZoomsOnTheRegionWithTheMostDifference)
 
 // GoogleTest 1.12 writes each byte >= 0x80 of a message as its own \u00XX escape: "あ"
 // (UTF-8 E3 81 82) as \u00E3\u0081\u0082. The self-check must show "あ", not "ã\u0081\u0082".
+TEST(HtmlReport, ShowsThePixelTraceBesideTheReferencesFirstDifferenceMarked)
+{
+    // A failed scene's trace (TraceReport.h): the submission's and the reference's text
+    // agree on their first two lines and differ on the third, which is marked in both;
+    // the finding's kind and message and its likely cause (self_shadow: shadow acne) show,
+    // escaped, the cause once though two findings name it.
+    ReportData d = sampleReport();
+    ReportImageRow &img = d.m_Images[0];
+    img.m_Trace.m_Present = true;
+    img.m_Trace.m_X = 12;
+    img.m_Trace.m_Y = 34;
+    img.m_Trace.m_Text = "pixel (12, 34)\nray 0: camera ray\n  shadowHit = true <a>\nend\n";
+    img.m_Trace.m_Findings = {{"self_shadow", "the surface <b>shadows</b> itself"}, {"self_shadow", "again"}};
+    img.m_ReferenceTrace = img.m_Trace;
+    img.m_ReferenceTrace.m_Text = "pixel (12, 34)\nray 0: camera ray\n  shadowHit = false\nend\n";
+    img.m_ReferenceTrace.m_Findings.clear();
+    const std::string html = renderHtmlReport(d);
+    EXPECT_NE(html.find("Pixel trace at (12, 34), the centre of the framed region"), std::string::npos);
+    EXPECT_NE(html.find("<code>self_shadow</code> the surface &lt;b&gt;shadows&lt;/b&gt; itself"), std::string::npos);
+    const std::string cause = "shadow acne: the surface shadows itself — see shadowHit&#39;s tmin";
+    ASSERT_NE(html.find(cause), std::string::npos);
+    EXPECT_EQ(html.find(cause, html.find(cause) + 1), std::string::npos);
+    EXPECT_NE(html.find("<mark>  shadowHit = true &lt;a&gt;</mark>"), std::string::npos);
+    EXPECT_NE(html.find("<mark>  shadowHit = false</mark>"), std::string::npos);
+    EXPECT_EQ(html.find("<mark>ray 0"), std::string::npos);
+    EXPECT_NE(html.find("Reference solution"), std::string::npos);
+    // The self-check's report has no reference beside it and marks nothing.
+    d.m_Kind = ReportKind::SelfCheck;
+    const std::string own = renderHtmlReport(d);
+    EXPECT_EQ(own.find("<mark>"), std::string::npos);
+    EXPECT_EQ(own.find("Reference solution"), std::string::npos);
+    EXPECT_NE(own.find("<code>self_shadow</code>"), std::string::npos);
+    // No trace, no block.
+    EXPECT_EQ(renderHtmlReport(sampleReport()).find("class=\"trace\""), std::string::npos);
+}
+
+TEST(TraceReport, FirstDifferingLine)
+{
+    EXPECT_EQ(firstDifferingLine({"a", "b"}, {"a", "b"}), 2u); // the same: past the end
+    EXPECT_EQ(firstDifferingLine({"a", "b"}, {"a", "c"}), 1u);
+    EXPECT_EQ(firstDifferingLine({"a"}, {"a", "b"}), 1u); // a line more counts
+    EXPECT_EQ(firstDifferingLine({}, {"a"}), 0u);
+}
+
+TEST(TraceReport, TracedPixelIsTheFramedRegionsCentre)
+{
+    // A 16 x 16 square at (40, 8): its centre pixel is (48, 16).
+    ZoomRegion zoom;
+    zoom.m_X = 40;
+    zoom.m_Y = 8;
+    zoom.m_Width = zoom.m_Height = 16;
+    zoom.m_ImageWidth = zoom.m_ImageHeight = 128;
+    int x = 0, y = 0;
+    ASSERT_TRUE(tracedPixel(zoom, x, y));
+    EXPECT_EQ(x, 48);
+    EXPECT_EQ(y, 16);
+    EXPECT_FALSE(tracedPixel(ZoomRegion{}, x, y));
+}
+
 TEST(GtestResults, BytesEscapedOneByOneReadAsTheirUtf8)
 {
     const fs::path file = fs::path(::testing::TempDir()) / "gtest_results_test.json";

@@ -232,12 +232,18 @@ endif()
 # ---------------------------------------------------------------------------
 # --pixel X,Y: the trace of one pixel on stdout, no image; --json: one JSON object.
 # good.cfg's sphere covers the middle of its 16x16 image.
-run(pixel good.cfg --pixel 8,8 -o pixel.png)
+run(pixel good.cfg --pixel 8,8)
 expect_rc(pixel 0 "raytracer good.cfg --pixel 8,8")
 expect_contains(pixel out "pixel \\(8, 8\\)" "raytracer --pixel 8,8 names the pixel")
 expect_contains(pixel out "ray 0: camera ray" "raytracer --pixel 8,8 lists the camera ray")
 expect_contains(pixel out "object 0 \\(sphere\\): hit = true" "raytracer --pixel 8,8: the sphere's answer")
-expect_no_image("${WORK_DIR}" "pixel.png" "raytracer --pixel")
+# With -o: the same trace in that file, nothing on stdout.
+run(pixel_file good.cfg --pixel 8,8 -o pixel.txt)
+expect_rc(pixel_file 0 "raytracer good.cfg --pixel 8,8 -o pixel.txt")
+file(READ "${WORK_DIR}/pixel.txt" pixel_file_text)
+if(NOT pixel_file_text STREQUAL pixel_out OR NOT pixel_file_out STREQUAL "")
+  fail("raytracer --pixel 8,8 -o pixel.txt: expected the trace in pixel.txt, as on stdout without -o" pixel_file)
+endif()
 run(pixel_json good.cfg --pixel 8,8 --json)
 expect_rc(pixel_json 0 "raytracer good.cfg --pixel 8,8 --json")
 expect_contains(pixel_json out "^{\"pixel\": \\[8, 8\\]" "raytracer --pixel --json: one JSON object")

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "core/AtomicWrite.h"
 #include "core/InputError.h"
 #include "core/Language.h"
 #include "core/Platform.h"
@@ -31,7 +32,8 @@ const Text kUsage = {"usage: raytracer SCENE.cfg [-o out.png] [--width W] [--hei
                      "  --pixel X,Y        write no image: trace the centre ray of pixel (X, Y)\n"
                      "                     ((0, 0) is the top left, as in the PNG) and print every ray,\n"
                      "                     every object's answer and what a mesh's answer gets wrong\n"
-                     "                     beside the exact one (docs/pixel-trace.md)\n"
+                     "                     beside the exact one (docs/pixel-trace.md); with -o, into\n"
+                     "                     that file\n"
                      "  --json             with --pixel: print the trace as one JSON object\n"
                      "  -q, --quiet        no progress or summary on stderr\n"
                      "  -h, --help         show this help\n"
@@ -56,7 +58,8 @@ const Text kUsage = {"usage: raytracer SCENE.cfg [-o out.png] [--width W] [--hei
                      "                     残りは黒のままにする\n"
                      "  --pixel X,Y        画像は書かず、画素 (X, Y) の中心を通るレイを追って ((0, 0) は\n"
                      "                     PNG と同じく左上)、すべてのレイ、各物体の答え、メッシュの答えの\n"
-                     "                     正解との違いを表示する (docs/pixel-trace.md)\n"
+                     "                     正解との違いを表示する (docs/pixel-trace.md)。-o があればその\n"
+                     "                     ファイルに書く\n"
                      "  --json             --pixel と一緒に: 追跡結果を 1 つの JSON オブジェクトで表示\n"
                      "  -q, --quiet        進み具合とまとめを stderr に出さない\n"
                      "  -h, --help         このヘルプを表示\n"
@@ -217,14 +220,21 @@ void checkInImage(const char *option, int x, int y, const Scene &scene)
                 {"lastY", std::to_string(scene.m_Image.m_Height - 1)}});
 }
 
-// raytracer --pixel: the trace on stdout, as text or JSON.
+// raytracer --pixel: the trace, as text or JSON, on stdout or (-o) in a file.
 int tracePixelCommand(const Args &args, const Scene &scene)
 {
     checkInImage("--pixel", args.m_Pixel[0], args.m_Pixel[1], scene);
     const PixelTrace trace = tracePixel(scene, args.m_Pixel[0], args.m_Pixel[1]);
     const std::string out = args.m_Json ? pixelTraceJson(trace, processLang()) : pixelTraceText(trace, processLang());
-    std::fputs(out.c_str(), stdout);
-    return 0;
+    if (args.m_Output.empty()) {
+        std::fputs(out.c_str(), stdout);
+        return 0;
+    }
+    std::string error;
+    if (writeTextFileAtomically(args.m_Output, out, error))
+        return 0;
+    std::fprintf(stderr, "raytracer: %s\n", error.c_str());
+    return 1;
 }
 
 } // namespace

@@ -226,13 +226,16 @@ std::string rayJson(const TracedRay &ray, int index)
 
 std::string pixelTraceText(const PixelTrace &trace, Lang lang)
 {
-    std::string s = say(Text{"pixel ({x}, {y}): colour {colour}", "画素 ({x}, {y}): 色 {colour}"}, lang,
-                        {{"x", std::to_string(trace.m_Pixel.m_X)},
-                         {"y", std::to_string(trace.m_Pixel.m_Y)},
-                         {"colour", traceVector(trace.m_Colour)}}) +
+    // The pixel's colour comes last, so that two traces of one pixel (a submission's and
+    // the reference's) first differ where their rays do.
+    std::string s = say(Text{"pixel ({x}, {y})", "画素 ({x}, {y})"}, lang,
+                        {{"x", std::to_string(trace.m_Pixel.m_X)}, {"y", std::to_string(trace.m_Pixel.m_Y)}}) +
                     "\n";
     for (std::size_t i = 0; i < trace.m_Rays.size(); i++)
         s += rayText(trace.m_Rays[i], static_cast<int>(i), lang);
+    s += say(Text{"colour of the pixel {colour}", "画素の色 {colour}"}, lang,
+             {{"colour", traceVector(trace.m_Colour)}}) +
+         "\n";
     if (trace.m_Findings.empty())
         return s +
                say(Text{"no findings: every mesh's answer agrees with the exact one.",

@@ -4,7 +4,8 @@
 # in the handout; the grader builds on them (grader/imgdiff, grader/grade).
 
 # Built on the framework: its core/ (Platform, AtomicWrite) and PNG encoding.
-add_library(raylab_imgdiff STATIC ImageDiff.cpp ZoomRegion.cpp Report.cpp Phrases.cpp GtestResults.cpp SceneReference.cpp)
+add_library(raylab_imgdiff STATIC ImageDiff.cpp ZoomRegion.cpp Report.cpp Phrases.cpp GtestResults.cpp SceneReference.cpp
+            TraceReport.cpp)
 target_include_directories(raylab_imgdiff PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_features(raylab_imgdiff PUBLIC cxx_std_17)
 target_compile_options(raylab_imgdiff PRIVATE ${RAYLAB_WARNINGS})

@@ -45,6 +45,15 @@ enum class Phrase {
     ForgivenPixelsColumn,
     MaxErrorColumn,
     VerdictColumn,
+    // The pixel trace under a failed scene's images (TraceReport.h).
+    TraceHeading, // {x} {y}
+    TraceNoFindings,
+    TraceLikelyCause,
+    TraceWhole,
+    TraceYours,
+    TraceReference,
+    TraceFirstDifference,
+    TraceFailed, // {error}
 
     // The self-check (raylab_check) and its report.
     SelfCheckName,

@@ -194,6 +194,13 @@ figure { margin: 0; min-width: 0; }
 figcaption { text-align: center; font-size: 0.9em; margin-top: 0.2em; }
 .noimage { aspect-ratio: 1; border: 1px dashed #999; display: flex; align-items: center; justify-content: center; color: #777; }
 table.numbers { margin-top: 0.6em; }
+.trace { margin: 0.8em 0 0 0; }
+.trace h4 { margin: 0 0 0.3em 0; }
+.trace ul { margin: 0.2em 0 0.5em 0; }
+.trace .causes { background: #fff4e5; border-left: 4px solid #e08a00; padding: 0.3em 0.8em; white-space: pre-wrap; margin: 0.3em 0; }
+.traces { display: grid; grid-template-columns: repeat(auto-fit, minmax(0, 1fr)); gap: 12px; }
+.traces pre { white-space: pre-wrap; overflow-wrap: anywhere; background: #f7f7f7; margin: 0; padding: 0.5em 0.8em; max-height: 50vh; overflow: auto; font-size: 0.8em; }
+.traces mark { background: #ffe082; }
 .legend span.swatch { display: inline-block; width: 1em; height: 1em; border: 1px solid #777; vertical-align: middle; }
 )";
 
@@ -334,6 +341,70 @@ void appendTests(std::string &html, const std::vector<ReportTestRow> &tests, Rep
     }
 }
 
+std::vector<std::string> linesOf(const std::string &text)
+{
+    std::vector<std::string> lines;
+    std::istringstream in(text);
+    for (std::string line; std::getline(in, line);)
+        lines.push_back(line);
+    return lines;
+}
+
+// One trace's text as a <pre>, line `marked` highlighted (none when past the end).
+std::string tracePre(const std::vector<std::string> &lines, std::size_t marked, Lang lang)
+{
+    std::string text;
+    for (std::size_t i = 0; i < lines.size(); i++) {
+        const std::string line = htmlEscape(lines[i]);
+        text += (i == marked ? "<mark>" + line + "</mark>" : line) + "\n";
+    }
+    return "<pre>" + truncated(text, kMaxOutputBytes, lang) + "</pre>";
+}
+
+// Under a failed scene's images: the pixel trace's findings and likely causes, then the
+// whole trace folded (the grader's report: beside the reference solution's, the first
+// differing line marked in both).
+void appendTrace(std::string &html, const ReportImageRow &img, ReportKind kind, Lang lang)
+{
+    const ReportTrace &t = img.m_Trace;
+    if (!t.m_Present) {
+        if (!t.m_Error.empty())
+            html += "<p class=\"trace\">" + htmlEscape(phrase(Phrase::TraceFailed, lang, {{"error", t.m_Error}})) +
+                    "</p>\n";
+        return;
+    }
+    html +=
+        "<div class=\"trace\">\n<h4>" +
+        htmlEscape(phrase(Phrase::TraceHeading, lang, {{"x", std::to_string(t.m_X)}, {"y", std::to_string(t.m_Y)}})) +
+        "</h4>\n";
+    const std::string causes = likelyCauses(t, lang);
+    if (!causes.empty())
+        html += "<div class=\"causes\"><b>" + phrase(Phrase::TraceLikelyCause, lang) + "</b>\n" + htmlEscape(causes) +
+                "</div>\n";
+    if (t.m_Findings.empty())
+        html += "<p>" + htmlEscape(phrase(Phrase::TraceNoFindings, lang)) + "</p>\n";
+    else {
+        html += "<ul>\n";
+        for (const TraceFinding &f : t.m_Findings)
+            html += "<li><code>" + htmlEscape(f.m_Kind) + "</code> " + htmlEscape(f.m_Message) + "</li>\n";
+        html += "</ul>\n";
+    }
+    const std::vector<std::string> yours = linesOf(t.m_Text);
+    const bool beside = kind == ReportKind::Grading && img.m_ReferenceTrace.m_Present;
+    const std::vector<std::string> reference = beside ? linesOf(img.m_ReferenceTrace.m_Text) : yours;
+    const std::size_t marked = beside ? firstDifferingLine(yours, reference) : yours.size();
+    html += "<details><summary>" + phrase(Phrase::TraceWhole, lang) +
+            (beside ? " (" + phrase(Phrase::TraceFirstDifference, lang) + ")" : "") +
+            "</summary>\n<div class=\"traces\">\n";
+    if (beside)
+        html += "<div><b>" + phrase(Phrase::TraceYours, lang) + "</b>" + tracePre(yours, marked, lang) +
+                "</div>\n<div><b>" + phrase(Phrase::TraceReference, lang) + "</b>" + tracePre(reference, marked, lang) +
+                "</div>\n";
+    else
+        html += "<div>" + tracePre(yours, marked, lang) + "</div>\n";
+    html += "</div>\n</details>\n</div>\n";
+}
+
 void appendImages(std::string &html, const ReportData &data)
 {
     const std::vector<ReportImageRow> &images = data.m_Images;
@@ -385,6 +456,7 @@ void appendImages(std::string &html, const ReportData &data)
         if (!img.m_Message.empty())
             html +=
                 "<pre class=\"feedback\">" + htmlEscape(truncated(img.m_Message, kMaxOutputBytes, lang)) + "</pre>\n";
+        appendTrace(html, img, data.m_Kind, lang);
         html += "</section>\n";
     }
 }

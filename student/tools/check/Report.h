@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "core/Language.h"
+#include "TraceReport.h"
 #include "ZoomRegion.h"
 
 struct ReportTestRow
@@ -44,6 +45,10 @@ struct ReportImageRow
     // The region shown enlarged; when invalid, writeHtmlReport finds it in m_DiffPng.
     ZoomRegion m_Zoom;
     std::string m_VerdictShown{}; // when not empty, shown instead of m_Verdict (verdictWords)
+    // A failed scene: the pixel trace of the framed region's centre, shown under the
+    // images; the grader's report has the reference solution's beside it.
+    ReportTrace m_Trace{};
+    ReportTrace m_ReferenceTrace{};
 };
 
 // A grading report shows a submission's score; a self-check's has no score, its own title

@@ -24,6 +24,7 @@
 #include "RenderThresholds.h"
 #include "Report.h"
 #include "SceneReference.h"
+#include "TraceReport.h"
 #include "core/Language.h"
 #include "core/InputError.h"
 #include "core/Platform.h"
@@ -179,6 +180,26 @@ void describeComparison(ReportImageRow &row, const fs::path &ref, const fs::path
                 phrase(Phrase::PixelsDiffer, lang, {{"percent", percent}}).c_str());
 }
 
+// A scene whose image differs: the framed region (the heat map's worst square) and the
+// pixel trace of its centre with the student's raytracer, shown under the images.
+void traceWorstPixel(const Arguments &a, const std::string &scene, const fs::path &diff, ReportImageRow &row)
+{
+    RgbImage heatMap;
+    std::string error;
+    if (!loadImage(pathToUtf8(diff), heatMap, error))
+        return;
+    row.m_Zoom = worstRegion(heatMap, zoomSide(heatMap.m_Width, heatMap.m_Height));
+    int x = 0, y = 0;
+    if (!tracedPixel(row.m_Zoom, x, y))
+        return;
+    row.m_Trace = runPixelTrace(a.m_Raytracer, scene, x, y, diff.parent_path(), row.m_Scene, a.m_Lang);
+    std::string causes = likelyCauses(row.m_Trace, a.m_Lang);
+    for (std::size_t at = 0; (at = causes.find('\n', at)) != std::string::npos; at += 5)
+        causes.replace(at, 1, "\n    ");
+    if (!causes.empty())
+        std::printf("    %s\n", causes.c_str());
+}
+
 bool checkScene(const Arguments &a, const std::string &scene, const fs::path &out, ReportData &report)
 {
     const Lang lang = a.m_Lang;
@@ -208,6 +229,8 @@ bool checkScene(const Arguments &a, const std::string &scene, const fs::path &ou
         describeNoImage(row, status, errors, lang);
     else
         describeComparison(row, ref, img, diff, lang);
+    if (!row.m_DiffPng.empty() && !imageMatches(row))
+        traceWorstPixel(a, scene, diff, row);
     if (!sameAs.empty()) {
         const std::string note = phrase(
             Phrase::SameSceneAs, lang,
