@@ -116,8 +116,6 @@ std::string rayText(const TracedRay &ray, int index, Lang lang)
         s += "  " +
              say(ray.m_Blocked ? Text{"light blocked", "光は遮られる"} : Text{"light reaches", "光は届く"}, lang) +
              "\n";
-    else
-        s += "  " + say(Text{"colour {colour}", "色 {colour}"}, lang, {{"colour", traceVector(ray.m_Colour)}}) + "\n";
     return s;
 }
 
@@ -226,13 +224,19 @@ std::string rayJson(const TracedRay &ray, int index)
 
 std::string pixelTraceText(const PixelTrace &trace, Lang lang)
 {
-    // The pixel's colour comes last, so that two traces of one pixel (a submission's and
-    // the reference's) first differ where their rays do.
+    // The colours come last (a ray's colour depends on the rays after it), so that two
+    // traces of one pixel (a submission's and the reference's) first differ where their
+    // rays do.
     std::string s = say(Text{"pixel ({x}, {y})", "画素 ({x}, {y})"}, lang,
                         {{"x", std::to_string(trace.m_Pixel.m_X)}, {"y", std::to_string(trace.m_Pixel.m_Y)}}) +
                     "\n";
     for (std::size_t i = 0; i < trace.m_Rays.size(); i++)
         s += rayText(trace.m_Rays[i], static_cast<int>(i), lang);
+    for (std::size_t i = 0; i < trace.m_Rays.size(); i++)
+        if (trace.m_Rays[i].m_Kind != RayKind::Shadow)
+            s += say(Text{"ray {index} sees the colour {colour}", "レイ {index} の色 {colour}"}, lang,
+                     {{"index", std::to_string(i)}, {"colour", traceVector(trace.m_Rays[i].m_Colour)}}) +
+                 "\n";
     s += say(Text{"colour of the pixel {colour}", "画素の色 {colour}"}, lang,
              {{"colour", traceVector(trace.m_Colour)}}) +
          "\n";
