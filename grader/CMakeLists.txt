@@ -147,8 +147,9 @@ if(RAYLAB_HAVE_SOLUTION)
   # results.json says, not on how long grading took.
   # And two that reach for grader data (one through the compiler, one at run time),
   # with bubblewrap where it works and with rlimits only.
+  # And a class of archives as students make them, with two that cannot be graded.
   foreach(case endless_hit slow_static_init deadline include_by_macro peeks_at_grader_data
-               include_by_macro/rlimits peeks_at_grader_data/rlimits refused_without_isolation)
+               include_by_macro/rlimits peeks_at_grader_data/rlimits refused_without_isolation archives)
     string(REGEX REPLACE "/.*" "" name ${case})
     string(REGEX MATCH "[^/]*$" mode ${case})
     string(REPLACE "/" "." test ${case})

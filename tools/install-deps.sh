@@ -24,7 +24,7 @@ case "${1:-}" in
     bench)     PACKAGES="libembree-dev libtinyobjloader-dev" ;;
     fuzz)      PACKAGES="clang libclang-rt-14-dev llvm" ;;
     platforms) PACKAGES="g++-mingw-w64-x86-64-posix wine64 clang-14 libc++-14-dev libc++abi-14-dev g++-11" ;;
-    grader)    PACKAGES="cmake make g++ bubblewrap tar unzip"
+    grader)    PACKAGES="cmake make g++ bubblewrap tar unzip libarchive-dev"
                OPTIONAL="libgtest-dev libglm-dev libstb-dev libfast-float-dev nlohmann-json3-dev" ;;
     *)         if [ -d "$here/third_party" ]; then
                    PACKAGES=""
@@ -34,7 +34,7 @@ case "${1:-}" in
                    # their platforms' schemas (grader/schemas/); clang-format: the check
                    # that the C++ files are formatted (lab.format)
                    PACKAGES="cmake make g++ pkg-config libgtest-dev libglm-dev libstb-dev libfast-float-dev
-                             nlohmann-json3-dev bubblewrap tar unzip chromium fonts-noto-cjk python3-jsonschema
+                             nlohmann-json3-dev libarchive-dev bubblewrap tar unzip chromium fonts-noto-cjk python3-jsonschema
                              clang-format"
                fi ;;
 esac

@@ -37,11 +37,19 @@ target_include_directories(raylab_results PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(raylab_results PUBLIC raylab_imgdiff nlohmann_json::nlohmann_json)
 target_compile_options(raylab_results PRIVATE ${RAYLAB_WARNINGS})
 
-add_executable(raylab_grade grade_main.cpp Grade.cpp GradeClass.cpp Build.cpp Submission.cpp
+# A submission's files, found in a folder or read from its archive (libarchive: Debian's
+# libarchive-dev, which tools/install-deps.sh installs, the grading images' too).
+find_package(LibArchive REQUIRED)
+add_library(raylab_submission STATIC Submission.cpp Archive.cpp)
+target_include_directories(raylab_submission PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(raylab_submission PUBLIC raylab_framework PRIVATE LibArchive::LibArchive)
+target_compile_options(raylab_submission PRIVATE ${RAYLAB_WARNINGS})
+
+add_executable(raylab_grade grade_main.cpp Grade.cpp GradeClass.cpp Build.cpp
                             Rubric.cpp TrustedRun.cpp Limits.cpp Calibration.cpp Isolation.cpp
                             results/FailedGrading.cpp)
 target_include_directories(raylab_grade PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
-target_link_libraries(raylab_grade PRIVATE raylab_sandbox raylab_probe_client raylab_results
+target_link_libraries(raylab_grade PRIVATE raylab_submission raylab_sandbox raylab_probe_client raylab_results
                                            nlohmann_json::nlohmann_json Threads::Threads)
 target_compile_options(raylab_grade PRIVATE ${RAYLAB_WARNINGS})
 # Everything a grading run links or runs is built with the grader.
@@ -54,4 +62,13 @@ if(RAYLAB_HAVE_SOLUTION AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/results/results_t
   target_compile_options(results_tests PRIVATE ${RAYLAB_WARNINGS})
   target_compile_definitions(results_tests PRIVATE RAYLAB_RUBRIC="${CMAKE_SOURCE_DIR}/grader/rubric.json")
   gtest_discover_tests(results_tests TEST_PREFIX "grader.results." DISCOVERY_TIMEOUT 60)
+endif()
+
+# The archive reader's tests: archives written as students' tools write them, built in the test.
+if(EXISTS ${CMAKE_SOURCE_DIR}/grader/tests/archive_test.cpp)
+  add_executable(archive_tests ${CMAKE_SOURCE_DIR}/grader/tests/archive_test.cpp)
+  target_link_libraries(archive_tests PRIVATE raylab_submission LibArchive::LibArchive GTest::gtest GTest::gtest_main)
+  target_compile_options(archive_tests PRIVATE ${RAYLAB_WARNINGS})
+  target_compile_definitions(archive_tests PRIVATE RAYLAB_SKELETON_DIR="${CMAKE_SOURCE_DIR}/student/assignment")
+  gtest_discover_tests(archive_tests TEST_PREFIX "grader.archive." DISCOVERY_TIMEOUT 60)
 endif()

@@ -162,6 +162,42 @@ private:
     {
         return say("Not run: the time budget was used up.", "実行していません: 採点の持ち時間を使い切りました。");
     }
+    // The line that says why nothing was graded, or "".
+    std::string unusableLine() const
+    {
+        return m_Unusable.empty() ? ""
+                                  : say("Nothing could be graded (score 0): ", "採点できるものがありません (0 点): ") +
+                                        m_Unusable + "\n";
+    }
+    // Why a test or image was not run when the build did not give programs to run.
+    std::string notBuilt(bool image) const
+    {
+        if (!m_Unusable.empty())
+            return image ? say("Not rendered: nothing in the submission could be graded (see 'build').",
+                               "提出物に採点できるものがないのでレンダリングしていません ('build' を参照)。")
+                         : say("Not run: nothing in the submission could be graded (see 'build').",
+                               "提出物に採点できるものがないので実行していません ('build' を参照)。");
+        return image ? say("Not rendered: the submission did not build (see 'build').",
+                           "ビルドできなかったのでレンダリングしていません ('build' を参照)。")
+                     : say("Not run: the submission did not build (see 'build').",
+                           "ビルドできなかったので実行していません ('build' を参照)。");
+    }
+    // The framework staged beside the files in m_Work/src, and those built.
+    BuildResult buildFiles(const fs::path &src)
+    {
+        stageBuildInputs((m_Work / "inputs").string());
+        fs::copy(src / "models", m_Work / "inputs" / "models", fs::copy_options::recursive);
+        return buildSubmission((m_Work / "src").string(), (m_Work / "build").string(), (m_Work / "inputs").string(),
+                               [this](const std::string &job, SandboxSpec spec) {
+                                   Schedule::Slot slot;
+                                   SandboxResult r = runJob(job, std::move(spec), slot);
+                                   // A compile killed at a limit the deadline shortened ran out of
+                                   // budget, as a render does (gradeImage).
+                                   if (slot.m_CutByDeadline && timeLimit(r.m_Status))
+                                       r.m_Error = kBudgetUsedUp;
+                                   return r;
+                               });
+    }
     std::string stoppedBudget(double seconds) const
     {
         return say("Stopped after " + secondsText(seconds) + ": the time budget was used up.",
@@ -198,6 +234,7 @@ private:
     const GradeOptions &m_O;
     const Limits &m_Limits;
     ReferenceTimes *m_Record;
+    std::string m_Unusable; // why nothing of the submission can be graded (Submission::m_Unusable)
     std::chrono::steady_clock::time_point m_Start;
     std::unique_ptr<Schedule> m_Schedule;
     std::mutex m_RecordMutex; // the tests and the renders record their times from two threads
@@ -378,9 +415,7 @@ Grading::ImageOutcome Grading::gradeImage(const RubricImage &img, const Rubric &
     };
     if (!build.m_Ok)
         return noImage(build.m_OutOfTime ? "NOT RUN" : "NOT BUILT",
-                       build.m_OutOfTime ? notRunBudget()
-                                         : say("Not rendered: the submission did not build (see 'build').",
-                                               "ビルドできなかったのでレンダリングしていません ('build' を参照)。"));
+                       build.m_OutOfTime ? notRunBudget() : notBuilt(true));
 
     // First a preview at 1/16 of the width and height: a raytracer that cannot finish
     // that within its limit would not finish the full image either, and costs one short
@@ -581,33 +616,25 @@ double Grading::run()
     std::vector<TestResult> tests;
 
     // 1. The files, and the build.
-    const Submission sub = collectSubmission(m_O.m_Submission, (m_Work / "submission").string(),
-                                             (m_Work / "src").string(), (src / "student" / "assignment").string());
+    const Submission sub =
+        collectSubmission(m_O.m_Submission, (m_Work / "submission").string(), (m_Work / "src").string(),
+                          (src / "student" / "assignment").string(), m_O.m_Lang);
+    m_Unusable = sub.m_Unusable;
     TestResult build;
     build.m_Name = "build";
+    build.m_Output = unusableLine();
     for (const SubmittedFile &f : sub.m_Files)
         build.m_Output +=
             f.m_Name + ": " +
             (f.m_Source.empty() ? f.m_Note : f.m_Source + (f.m_Note.empty() ? "" : " (" + f.m_Note + ")")) + "\n";
     for (const std::string &n : sub.m_Notes)
         build.m_Output += n + "\n";
-    stageBuildInputs((m_Work / "inputs").string());
-    fs::copy(src / "models", m_Work / "inputs" / "models", fs::copy_options::recursive);
-    const BuildResult b =
-        buildSubmission((m_Work / "src").string(), (m_Work / "build").string(), (m_Work / "inputs").string(),
-                        [this](const std::string &job, SandboxSpec spec) {
-                            Schedule::Slot slot;
-                            SandboxResult r = runJob(job, std::move(spec), slot);
-                            // A compile killed at a limit the deadline shortened ran out of budget, as a
-                            // render does (gradeImage).
-                            if (slot.m_CutByDeadline && timeLimit(r.m_Status))
-                                r.m_Error = kBudgetUsedUp;
-                            return r;
-                        });
+    const BuildResult b = m_Unusable.empty() ? buildFiles(src) : BuildResult{};
     build.m_Passed = b.m_Ok;
-    build.m_Output += b.m_Ok          ? say("Built.\n", "ビルドできました。\n")
-                      : b.m_OutOfTime ? notRunBudget() + "\n"
-                                      : say("The submission did not build:\n", "ビルドできませんでした:\n");
+    if (m_Unusable.empty())
+        build.m_Output += b.m_Ok          ? say("Built.\n", "ビルドできました。\n")
+                          : b.m_OutOfTime ? notRunBudget() + "\n"
+                                          : say("The submission did not build:\n", "ビルドできませんでした:\n");
     build.m_Output += b.m_Log;
     tests.push_back(build);
 
@@ -644,10 +671,7 @@ double Grading::run()
                 r = runHiddenTest(t.first, t.second, b.m_ProbePath);
             } else {
                 r.m_Name = t.first + "/" + t.second;
-                r.m_Output = b.m_Ok          ? startFailure
-                             : b.m_OutOfTime ? notRunBudget()
-                                             : say("Not run: the submission did not build (see 'build').",
-                                                   "ビルドできなかったので実行していません ('build' を参照)。");
+                r.m_Output = b.m_Ok ? startFailure : b.m_OutOfTime ? notRunBudget() : notBuilt(false);
             }
             r.m_MaxScore = suite.m_Points / double(count);
             r.m_Score = r.m_Passed ? r.m_MaxScore : 0;
@@ -676,11 +700,13 @@ double Grading::run()
     if (!unsafe.empty())
         sandbox = unsafe + "\n" + sandbox;
     const std::string limits = limitsSummary();
-    const std::string summary = say("Graded ", "採点: ") + sub.m_Name + "\n" + sandbox + "\n" + limits;
+    const std::string summary = say("Graded ", "採点: ") + sub.m_Name + "\n" + unusableLine() + sandbox + "\n" + limits;
 
     // 4. Results, report, summary.
     ResultModel model;
-    model.m_Outcome = !b.m_Ok && !b.m_OutOfTime ? ResultModel::Outcome::BuildFailed : ResultModel::Outcome::Graded;
+    // A submission with nothing to grade is graded: 0, the reason in 'build' and on top.
+    model.m_Outcome = !b.m_Ok && !b.m_OutOfTime && m_Unusable.empty() ? ResultModel::Outcome::BuildFailed
+                                                                      : ResultModel::Outcome::Graded;
     model.m_Lang = m_O.m_Lang;
     model.m_Submission = sub.m_Name;
     model.m_Score = score;

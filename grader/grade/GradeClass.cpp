@@ -29,7 +29,7 @@ bool isSubmission(const fs::directory_entry &e)
     const std::string name = e.path().filename().string();
     if (name.empty() || name[0] == '.')
         return false;
-    return e.is_directory() || isArchiveName(name);
+    return e.is_directory() || (e.is_regular_file() && isSubmissionFileName(name));
 }
 
 std::string stem(const fs::path &p) { return submissionName(p.string()); }

@@ -5,7 +5,7 @@
 #include <map>
 #include <stdexcept>
 
-#include "sandbox/Sandbox.h"
+#include "Archive.h"
 
 namespace fs = std::filesystem;
 
@@ -24,38 +24,36 @@ bool endsWith(const std::string &s, const std::string &suffix)
     return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
-// Unpacks an archive with the system's tar or unzip, inside the sandbox (rlimits at
-// least), so that a zip bomb or odd member names cannot harm the grader.
-void unpack(const std::string &archive, const std::string &dir, const std::string &nameForErrors)
+bool isAssignmentFile(const std::string &baseName)
 {
-    fs::create_directories(dir);
-    const std::string abs = fs::absolute(archive).string();
-    SandboxSpec spec;
-    if (endsWith(archive, ".zip"))
-        spec.m_Argv = {"unzip", "-qq", "-o", abs, "-d", dir};
-    else
-        spec.m_Argv = {"tar", "-xf", abs, "-C", dir, "--no-same-owner", "--no-same-permissions"};
-    spec.m_ReadOnlyPaths = {abs};
-    spec.m_WritableDir = dir;
-    spec.m_Limits.m_WallSeconds = 60;
-    spec.m_Limits.m_MaxFileBytes = 64 << 20;
-    const SandboxResult r = runSandboxed(spec);
-    if (!r.exitedCleanly())
-        throw std::runtime_error("cannot unpack " + nameForErrors + ": " + r.describe() + "\n" + r.m_Output);
+    const auto &names = assignmentFiles();
+    return std::find(names.begin(), names.end(), baseName) != names.end();
 }
 
-// Every regular file named like an assignment file under root, shallowest first.
-std::map<std::string, std::vector<fs::path>> findFiles(const fs::path &root, std::vector<std::string> &notes)
+const std::vector<std::string> kArchiveExtensions = {".tar.gz", ".tgz", ".tar", ".zip"};
+// Archives that libarchive might read, but that the course does not ask for: the grader
+// reads zip and tar only (grader/README.md, "What a submission may be").
+const std::vector<std::string> kRefusedExtensions = {".rar", ".7z"};
+
+bool hasExtension(const std::string &fileName, const std::vector<std::string> &extensions)
 {
-    std::map<std::string, std::vector<fs::path>> found;
-    const auto &names = assignmentFiles();
+    return std::any_of(extensions.begin(), extensions.end(),
+                       [&](const std::string &ext) { return fileName.size() > ext.size() && endsWith(fileName, ext); });
+}
+
+// Every regular file named like an assignment file under root, but none in a hidden
+// folder or __MACOSX; the path shown is relative to root.
+std::vector<ArchiveFile> findFiles(const fs::path &root, Lang lang, std::vector<std::string> &notes)
+{
+    std::vector<ArchiveFile> found;
     for (auto it = fs::recursive_directory_iterator(root, fs::directory_options::none);
          it != fs::recursive_directory_iterator(); ++it) {
         const fs::path &p = it->path();
         const std::string name = p.filename().string();
+        const std::string shown = printableName(p.lexically_relative(root).generic_string());
         if (it->is_symlink()) { // never followed: it could point at the solution
-            if (std::find(names.begin(), names.end(), name) != names.end())
-                notes.push_back("ignored " + p.lexically_relative(root).string() + ": a symbolic link, not a file");
+            if (isAssignmentFile(name))
+                notes.push_back(skippedNote(MemberSkip::Link, shown, lang));
             continue;
         }
         if (it->is_directory()) {
@@ -63,63 +61,99 @@ std::map<std::string, std::vector<fs::path>> findFiles(const fs::path &root, std
                 it.disable_recursion_pending();
             continue;
         }
-        if (std::find(names.begin(), names.end(), name) == names.end() || !it->is_regular_file())
+        if (!isAssignmentFile(name) || !it->is_regular_file())
             continue;
         if (it->file_size() > kMaxFileBytes) {
-            notes.push_back("ignored " + p.lexically_relative(root).string() + ": larger than 1 MiB");
+            notes.push_back(skippedNote(MemberSkip::TooLarge, shown, lang));
             continue;
         }
-        found[name].push_back(p);
+        found.push_back({shown, p.string()});
     }
+    return found;
+}
+
+// The files found, by name, each name's nearest the top first (then by path).
+std::map<std::string, std::vector<ArchiveFile>> byName(const std::vector<ArchiveFile> &files)
+{
+    std::map<std::string, std::vector<ArchiveFile>> found;
+    for (const ArchiveFile &f : files)
+        found[fs::path(f.m_Written).filename().string()].push_back(f);
+    const auto depth = [](const ArchiveFile &f) { return std::count(f.m_Path.begin(), f.m_Path.end(), '/'); };
     for (auto &entry : found)
-        std::stable_sort(entry.second.begin(), entry.second.end(), [](const fs::path &a, const fs::path &b) {
-            const auto depth = [](const fs::path &p) { return std::distance(p.begin(), p.end()); };
-            return depth(a) != depth(b) ? depth(a) < depth(b) : a < b;
+        std::stable_sort(entry.second.begin(), entry.second.end(), [&](const ArchiveFile &a, const ArchiveFile &b) {
+            return depth(a) != depth(b) ? depth(a) < depth(b) : a.m_Path < b.m_Path;
         });
     return found;
 }
 
-const std::vector<std::string> kArchiveExtensions = {".tar.gz", ".tgz", ".tar", ".zip"};
+// The assignment files in a submission handed in as one file: itself, or the archive's.
+// Sets sub.m_Unusable where it is neither.
+std::vector<ArchiveFile> filesOfOneFile(const fs::path &path, const std::string &workDir, Lang lang, Submission &sub)
+{
+    const std::string name = path.filename().string();
+    if (isAssignmentFile(name)) {
+        if (fs::file_size(path) <= kMaxFileBytes)
+            return {{name, path.string()}};
+        sub.m_Notes.push_back(skippedNote(MemberSkip::TooLarge, name, lang));
+        return {};
+    }
+    if (hasExtension(name, kRefusedExtensions)) {
+        sub.m_Unusable = say({"{file} is not a supported archive: hand in a .zip",
+                              "{file} は対応していない形式のアーカイブです: .zip で提出してください"},
+                             lang, {{"file", printableName(name)}});
+        return {};
+    }
+    try {
+        ArchiveContents contents =
+            readArchive(path.string(), (fs::path(workDir) / "members").string(), isAssignmentFile, lang);
+        sub.m_Notes.insert(sub.m_Notes.end(), contents.m_Notes.begin(), contents.m_Notes.end());
+        return contents.m_Files;
+    } catch (const ArchiveUnreadable &e) {
+        sub.m_Unusable = e.what();
+        return {};
+    }
+}
 
 } // namespace
 
-bool isArchiveName(const std::string &fileName)
+bool isSubmissionFileName(const std::string &fileName)
 {
-    for (const std::string &ext : kArchiveExtensions)
-        if (fileName.size() > ext.size() && endsWith(fileName, ext))
-            return true;
-    return false;
+    return hasExtension(fileName, kArchiveExtensions) || hasExtension(fileName, kRefusedExtensions) ||
+           isAssignmentFile(fileName);
 }
 
 std::string submissionName(const std::string &path)
 {
     const std::string name = fs::path(path).filename().string();
-    for (const std::string &ext : kArchiveExtensions)
-        if (name.size() > ext.size() && endsWith(name, ext))
-            return name.substr(0, name.size() - ext.size());
+    for (const auto *list : {&kArchiveExtensions, &kRefusedExtensions})
+        for (const std::string &ext : *list)
+            if (name.size() > ext.size() && endsWith(name, ext))
+                return name.substr(0, name.size() - ext.size());
     return name;
 }
 
 Submission collectSubmission(const std::string &path, const std::string &workDir, const std::string &srcDir,
-                             const std::string &skeletonDir)
+                             const std::string &skeletonDir, Lang lang)
 {
     Submission sub;
-    fs::path root = path;
     const std::string name = submissionName(path);
-    if (fs::is_regular_file(path)) {
-        // A copy in the work folder, which the sandbox's user can reach wherever the
-        // archive lies (in a folder closed to other users, say).
-        fs::create_directories(workDir);
-        const fs::path copy = fs::path(workDir) / fs::path(path).filename();
-        fs::copy_file(path, copy, fs::copy_options::overwrite_existing);
-        root = fs::path(workDir) / "unpacked";
-        unpack(copy.string(), root.string(), path);
-    } else if (!fs::is_directory(path)) {
-        throw std::runtime_error("submission not found: " + path);
-    }
     sub.m_Name = name.empty() ? "submission" : name;
+    std::vector<ArchiveFile> files;
+    if (fs::is_regular_file(path))
+        files = filesOfOneFile(path, workDir, lang, sub);
+    else if (fs::is_directory(path))
+        files = findFiles(path, lang, sub.m_Notes);
+    else
+        throw std::runtime_error("submission not found: " + path);
+    if (files.empty() && sub.m_Unusable.empty())
+        sub.m_Unusable = say({"no assignment file in {file}: hand in TriangleMesh.cpp, MeshLoader.cpp and Triangle.cpp",
+                              "{file} に課題のファイルがありません: TriangleMesh.cpp, MeshLoader.cpp, Triangle.cpp "
+                              "を提出してください"},
+                             lang, {{"file", printableName(fs::path(path).filename().string())}});
+    if (!sub.m_Unusable.empty())
+        return sub;
 
-    const auto found = findFiles(root, sub.m_Notes);
+    const auto found = byName(files);
     fs::create_directories(srcDir);
     for (const std::string &file : assignmentFiles()) {
         SubmittedFile f;
@@ -128,12 +162,14 @@ Submission collectSubmission(const std::string &path, const std::string &workDir
         const auto it = found.find(file);
         if (it == found.end()) {
             fs::copy_file(fs::path(skeletonDir) / file, dest, fs::copy_options::overwrite_existing);
-            f.m_Note = "not submitted: the skeleton's " + file + " was used";
+            f.m_Note = say({"not submitted: the skeleton's {file} was used", "提出なし: 配布版の {file} を使いました"},
+                           lang, {{"file", file}});
         } else {
-            fs::copy_file(it->second.front(), dest, fs::copy_options::overwrite_existing);
-            f.m_Source = it->second.front().lexically_relative(root).string();
+            fs::copy_file(it->second.front().m_Written, dest, fs::copy_options::overwrite_existing);
+            f.m_Source = it->second.front().m_Path;
             if (it->second.size() > 1)
-                f.m_Note = std::to_string(it->second.size()) + " copies found; took " + f.m_Source;
+                f.m_Note = say({"{count} copies found; took {path}", "{count} 個見つかりました: {path} を使いました"},
+                               lang, {{"count", std::to_string(it->second.size())}, {"path", f.m_Source}});
         }
         sub.m_Files.push_back(f);
     }

@@ -28,6 +28,14 @@
 #   refused_without_isolation  (as root) the grader run as the user nobody with rlimits
 #                     only: it refuses to grade the solution and says why, and grades it
 #                     with --unsafe-no-isolation, the results saying UNSAFE.
+#   archives          a class as students hand it in, archives made here: alice.zip, her whole
+#                     Visual Studio project as Windows Explorer zips it (the solution's files
+#                     in student/assignment/, the framework's own Triangle.cpp deeper down, a
+#                     200 MB .vs/.../Browse.VC.db of zeros, build/); bob.zip, not a zip at
+#                     all; carol.rar. grade-class grades all three and goes on: alice 100,
+#                     graded from student/assignment/ with the .vs/ member skipped in a note;
+#                     bob and carol 0, each with results.json and report.html saying why;
+#                     bob's reason in Japanese too (--lang ja).
 # MODE=rlimits runs the grader with RAYLAB_SANDBOX=rlimits (no bubblewrap); not run as
 # root, the grader must then refuse (there is no other user to run the submission as),
 # and that is what is checked. -DBINARY=<the build folder> names one more place the
@@ -60,8 +68,71 @@ function(sleep_before_main duration)
        "namespace { struct Slow { Slow() { std::this_thread::sleep_for(std::chrono::${duration}); } } slow; }\n")
 endfunction()
 
+# Fails unless text matches regex, saying what was looked at.
+function(expect_match what text regex)
+  if(NOT text MATCHES "${regex}")
+    message(FATAL_ERROR "${CASE}: ${what} does not match '${regex}':\n${text}")
+  endif()
+endfunction()
+
 set(args "")
-if(CASE STREQUAL "refused_without_isolation")
+if(CASE STREQUAL "archives")
+  set(project ${WORK}/tree/raylab-handout)
+  file(COPY ${WORK}/submission/ DESTINATION ${project}/student/assignment)
+  file(COPY ${SOURCE}/student/framework/geometry/Triangle.cpp DESTINATION ${project}/student/framework/geometry)
+  file(WRITE ${project}/build/release/CMakeCache.txt "CMAKE_BUILD_TYPE:STRING=Release\n")
+  file(MAKE_DIRECTORY ${project}/.vs/raylab-handout/v17 ${WORK}/class)
+  # Sparse: 200 MB on no disk; zipped, the zeros deflate to about 200 KB.
+  execute_process(COMMAND truncate -s 200M ${project}/.vs/raylab-handout/v17/Browse.VC.db COMMAND_ERROR_IS_FATAL ANY)
+  execute_process(COMMAND ${CMAKE_COMMAND} -E tar cf ${WORK}/class/alice.zip --format=zip raylab-handout
+                  WORKING_DIRECTORY ${WORK}/tree COMMAND_ERROR_IS_FATAL ANY)
+  file(REMOVE_RECURSE ${WORK}/tree)
+  file(WRITE ${WORK}/class/bob.zip "PK, then nothing of a zip: the upload was cut short")
+  file(WRITE ${WORK}/class/carol.rar "Rar!")
+  execute_process(COMMAND ${GRADE} --class ${WORK}/class --out ${WORK}/out --lang en
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "grade-class exited with ${rc}:\n${out}\n${err}")
+  endif()
+  file(READ ${WORK}/out/gradebook.csv gradebook)
+  expect_match("gradebook.csv" "${gradebook}" "\nalice,100.00,100,graded,")
+  expect_match("gradebook.csv" "${gradebook}" "\nbob,0.00,100,graded,")
+  expect_match("gradebook.csv" "${gradebook}" "\ncarol,0.00,100,graded,")
+  foreach(name alice bob carol)
+    if(NOT EXISTS ${WORK}/out/${name}/report.html)
+      message(FATAL_ERROR "${CASE}: no report.html for ${name}")
+    endif()
+    file(READ ${WORK}/out/${name}/results.json json)
+    string(JSON build GET "${json}" tests 0 output)
+    string(JSON summary GET "${json}" output)
+    set(output_${name} "${build}")
+    set(summary_${name} "${summary}")
+  endforeach()
+  expect_match("alice's build" "${output_alice}"
+               "TriangleMesh.cpp: raylab-handout/student/assignment/TriangleMesh.cpp\n")
+  expect_match("alice's build" "${output_alice}"
+               "Triangle.cpp: raylab-handout/student/assignment/Triangle.cpp \\(2 copies found; ")
+  expect_match("alice's build" "${output_alice}"
+               "skipped raylab-handout/.vs/raylab-handout/v17/Browse.VC.db: not an assignment file\n")
+  set(bob_reason "Nothing could be graded \\(score 0\\): bob.zip cannot be read as a .zip or .tar archive \\(")
+  expect_match("bob's build" "${output_bob}" "^${bob_reason}")
+  expect_match("bob's summary" "${summary_bob}" "^Graded bob\n${bob_reason}")
+  expect_match("carol's build" "${output_carol}"
+               "^Nothing could be graded \\(score 0\\): carol.rar is not a supported archive: hand in a .zip\n")
+  execute_process(COMMAND ${GRADE} --submission ${WORK}/class/bob.zip --out ${WORK}/bob-ja --lang ja --quiet
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0 OR NOT EXISTS ${WORK}/bob-ja/report.html)
+    message(FATAL_ERROR "bob.zip in Japanese: exit ${rc}, or no report.html:\n${out}\n${err}")
+  endif()
+  file(READ ${WORK}/bob-ja/results.json json)
+  string(JSON score GET "${json}" score)
+  string(JSON build GET "${json}" tests 0 output)
+  expect_match("bob's score in Japanese" "${score}" "^0$")
+  expect_match("bob's build in Japanese" "${build}"
+               "^採点できるものがありません \\(0 点\\): bob.zip は .zip や .tar のアーカイブとして読めません \\(")
+  message(STATUS "archives: alice 100 from student/assignment/, bob and carol 0 with their reasons; grade-class went on")
+  return()
+elseif(CASE STREQUAL "refused_without_isolation")
   execute_process(COMMAND id -u OUTPUT_VARIABLE uid OUTPUT_STRIP_TRAILING_WHITESPACE)
   if(NOT uid STREQUAL "0")
     message(STATUS "refused_without_isolation: not root, so nobody to run the grader as; nothing checked")
