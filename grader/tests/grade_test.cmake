@@ -127,7 +127,7 @@ if(CASE STREQUAL "archives")
   file(READ ${WORK}/bob-ja/results.json json)
   string(JSON score GET "${json}" score)
   string(JSON build GET "${json}" tests 0 output)
-  expect_match("bob's score in Japanese" "${score}" "^0$")
+  expect_match("bob's score in Japanese" "${score}" "^0(\\.0*)?$")
   expect_match("bob's build in Japanese" "${build}"
                "^採点できるものがありません \\(0 点\\): bob.zip は .zip や .tar のアーカイブとして読めません \\(")
   message(STATUS "archives: alice 100 from student/assignment/, bob and carol 0 with their reasons; grade-class went on")
