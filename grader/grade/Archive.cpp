@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <locale.h>
 #include <memory>
 #include <set>
 
@@ -114,6 +115,33 @@ ArchivePtr openArchive(const std::string &path, Lang lang)
     return a;
 }
 
+// libarchive converts a zip's names flagged UTF-8 to the locale's character set, and the
+// grader runs in the C locale, where Japanese names cannot be written: they would come back
+// empty. While it lives, this thread's locale is C.UTF-8, in which they are kept as they are,
+// as are the bytes of names without the flag (where C.UTF-8 is missing, nothing changes).
+class Utf8Names
+{
+public:
+    Utf8Names() : m_Locale(newlocale(LC_CTYPE_MASK, "C.UTF-8", locale_t(0)))
+    {
+        if (m_Locale != locale_t(0))
+            m_Previous = uselocale(m_Locale);
+    }
+    ~Utf8Names()
+    {
+        if (m_Locale != locale_t(0)) {
+            uselocale(m_Previous);
+            freelocale(m_Locale);
+        }
+    }
+    Utf8Names(const Utf8Names &) = delete;
+    Utf8Names &operator=(const Utf8Names &) = delete;
+
+private:
+    locale_t m_Locale;
+    locale_t m_Previous = locale_t(0);
+};
+
 class Reader
 {
 public:
@@ -141,14 +169,15 @@ public:
                      {{"count", std::to_string(m_Limits.m_MaxMembers)}});
                 break;
             }
-            if (!member(entry))
-                break;
+            // What was read (decompressed) to reach this member, the members skipped included.
             if (std::uintmax_t(archive_filter_bytes(m_A.get(), 0)) > m_Limits.m_MaxReadBytes) {
                 note({"read {mib} MiB of the archive: the rest was not read",
                       "アーカイブを {mib} MiB まで読みました: 残りは読んでいません"},
                      {{"mib", std::to_string(m_Limits.m_MaxReadBytes >> 20)}});
                 break;
             }
+            if (!member(entry))
+                break;
         }
         if (m_MoreSkips > 0)
             note({"... and {count} more members skipped", "... ほか {count} 個のメンバーを読み飛ばしました"},
@@ -329,6 +358,7 @@ std::string printableName(const std::string &bytes)
 ArchiveContents readArchive(const std::string &archivePath, const std::string &outDir, const WantedName &wanted,
                             Lang lang, const ArchiveLimits &limits)
 {
+    const Utf8Names utf8;
     Reader reader(archivePath, outDir, wanted, lang, limits);
     return reader.read();
 }

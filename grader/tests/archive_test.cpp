@@ -39,10 +39,13 @@ Member zeros(const std::string &path, std::uintmax_t count) { return {path, "", 
 
 enum class Kind { Zip, Tar, TarGz };
 
-void writeMember(archive *a, const Member &m)
+void writeMember(archive *a, const Member &m, bool utf8Names)
 {
     archive_entry *e = archive_entry_new();
-    archive_entry_set_pathname(e, m.m_Path.c_str());
+    if (utf8Names)
+        archive_entry_set_pathname_utf8(e, m.m_Path.c_str());
+    else
+        archive_entry_set_pathname(e, m.m_Path.c_str());
     archive_entry_set_filetype(e, m.m_Type);
     archive_entry_set_perm(e, m.m_Type == AE_IFDIR ? 0755 : 0644);
     archive_entry_set_mtime(e, 1700000000, 0);
@@ -65,13 +68,16 @@ void writeMember(archive *a, const Member &m)
 }
 
 // Names are written as the bytes given, without the zip's UTF-8 flag (this process runs
-// in the C locale), as Windows' own zip writers do.
-void writeArchive(const fs::path &path, Kind kind, const std::vector<Member> &members)
+// in the C locale), as Windows' own zip writers do; with utf8Names, in UTF-8 with the flag.
+void writeArchive(const fs::path &path, Kind kind, const std::vector<Member> &members, bool utf8Names = false)
 {
     archive *a = archive_write_new();
     if (kind == Kind::Zip) {
         archive_write_set_format_zip(a);
         archive_write_set_options(a, "zip:compression-level=1"); // 200 MB of zeros deflate quickly
+        if (utf8Names) {
+            ASSERT_EQ(archive_write_set_options(a, "zip:hdrcharset=UTF-8"), ARCHIVE_OK) << archive_error_string(a);
+        }
     } else {
         archive_write_set_format_pax_restricted(a);
         if (kind == Kind::TarGz)
@@ -79,7 +85,7 @@ void writeArchive(const fs::path &path, Kind kind, const std::vector<Member> &me
     }
     ASSERT_EQ(archive_write_open_filename(a, path.c_str()), ARCHIVE_OK) << archive_error_string(a);
     for (const Member &m : members)
-        writeMember(a, m);
+        writeMember(a, m, utf8Names);
     ASSERT_EQ(archive_write_close(a), ARCHIVE_OK) << archive_error_string(a);
     archive_write_free(a);
 }
@@ -231,6 +237,45 @@ TEST_F(ArchiveTest, SevenZipFolderMembersAreSilent)
                                     file("kadai/src/MeshLoader.cpp", kLoader)});
     EXPECT_EQ(paths(c), (Paths{"kadai/src/Triangle.cpp", "kadai/src/MeshLoader.cpp"}));
     EXPECT_TRUE(c.m_Notes.empty()) << joinedNotes(c.m_Notes);
+}
+
+// 7-Zip and Info-ZIP write names that are not ASCII in UTF-8 with the zip's UTF-8 flag:
+// they are shown as they are (read in the grader's C locale, libarchive would give them
+// back empty: Archive.cpp reads in C.UTF-8).
+TEST_F(ArchiveTest, Utf8FlaggedNamesStayAsTheyAre)
+{
+    writeArchive(m_Dir / "in" / "jp.zip", Kind::Zip, {file("課題/TriangleMesh.cpp", kMesh), file("課題/メモ.txt", "")},
+                 true);
+    const ArchiveContents c =
+        readArchive((m_Dir / "in" / "jp.zip").string(), (m_Dir / "out").string(), isAssignmentName, Lang::En);
+    EXPECT_EQ(paths(c), Paths{"課題/TriangleMesh.cpp"});
+    EXPECT_EQ(c.m_Notes, std::vector<std::string>{"skipped 課題/メモ.txt: not an assignment file"});
+}
+
+// Copies in hidden folders (a .git checkout, an editor's backup) are not the student's
+// hand-in, as in a folder submission.
+TEST_F(ArchiveTest, CopiesInHiddenFoldersAreSkipped)
+{
+    const ArchiveContents c = read("hidden.zip", Kind::Zip,
+                                   {file("proj/.git/TriangleMesh.cpp", "old"), file(".backup/Triangle.cpp", "old"),
+                                    file("proj/Triangle.cpp", kTriangle)});
+    EXPECT_EQ(paths(c), Paths{"proj/Triangle.cpp"});
+    EXPECT_EQ(c.m_Notes, (std::vector<std::string>{"skipped proj/.git/TriangleMesh.cpp: in a hidden folder",
+                                                   "skipped .backup/Triangle.cpp: in a hidden folder"}));
+}
+
+// Skipping a member of a compressed tar means inflating it: past the budget of bytes read
+// the rest is not read. Here 1 MiB: a 2 MiB member, then the assignment file.
+TEST_F(ArchiveTest, ReadBudgetStopsACompressedTar)
+{
+    ArchiveLimits limits;
+    limits.m_MaxReadBytes = 1 << 20;
+    const ArchiveContents c =
+        read("zeros.tgz", Kind::TarGz, {zeros("proj/build/app.pdb", 2u << 20), file("proj/TriangleMesh.cpp", kMesh)},
+             limits);
+    EXPECT_TRUE(c.m_Files.empty());
+    EXPECT_EQ(c.m_Notes, (std::vector<std::string>{"skipped proj/build/app.pdb: not an assignment file",
+                                                   "read 1 MiB of the archive: the rest was not read"}));
 }
 
 // `tar czf proj.tgz .` names every member from "./". A tar keeps a '\' in a name as it is
