@@ -157,8 +157,11 @@ std::vector<std::string> paths(const ArchiveContents &c)
 using Paths = std::vector<std::string>;
 
 // Windows Explorer's "Send to > Compressed (zipped) folder" on the project folder: one top
-// folder, a member per file and none for folders that hold files, '/' between folders,
-// names in the ANSI code page without the UTF-8 flag. The whole handout folder, built by
+// folder, '/' between folders, names in the system's OEM code page (CP932 on Japanese
+// Windows) without the UTF-8 flag, as Windows' built-in zip has long written them (the
+// CP932 case is NamesThatAreNotUtf8PrintValidly). Written here without folder members:
+// whether a tool writes them does not matter, they are skipped silently (the 7-Zip case).
+// The whole handout folder, built by
 // Visual Studio: its 200 MB IntelliSense database in .vs/ (zeros here: they deflate to
 // about 200 KB), build/, and the framework's own Triangle.cpp deeper down.
 TEST_F(ArchiveTest, WindowsExplorerProjectZipGivesTheAssignmentFolder)
