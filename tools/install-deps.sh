@@ -34,7 +34,7 @@ case "${1:-}" in
                # already (NodeSource's nodejs carries npm and conflicts with Debian's npm)
                command -v node >/dev/null 2>&1 || PACKAGES="$PACKAGES nodejs"
                command -v npm >/dev/null 2>&1 || PACKAGES="$PACKAGES npm" ;;
-    grader)    PACKAGES="cmake make g++ bubblewrap tar unzip"
+    grader)    PACKAGES="cmake make g++ bubblewrap tar unzip libarchive-dev"
                OPTIONAL="libgtest-dev libglm-dev libstb-dev libfast-float-dev nlohmann-json3-dev" ;;
     *)         if [ -d "$here/third_party" ]; then
                    PACKAGES=""
@@ -45,7 +45,7 @@ case "${1:-}" in
                    # against docs/pixel-trace.schema.json; clang-format: the check
                    # that the C++ files are formatted (lab.format)
                    PACKAGES="cmake make g++ pkg-config libgtest-dev libglm-dev libstb-dev libfast-float-dev
-                             nlohmann-json3-dev bubblewrap tar unzip chromium fonts-noto-cjk python3-jsonschema
+                             nlohmann-json3-dev libarchive-dev bubblewrap tar unzip chromium fonts-noto-cjk python3-jsonschema
                              clang-format"
                fi ;;
 esac

@@ -39,11 +39,13 @@ target_include_directories(raylab_results PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(raylab_results PUBLIC raylab_imgdiff nlohmann_json::nlohmann_json)
 target_compile_options(raylab_results PRIVATE ${RAYLAB_WARNINGS})
 
-# A submission's files, a class's submissions, the grader's own programs run: shared
-# with raylab_similarity.
-add_library(raylab_submission STATIC Submission.cpp ClassFolder.cpp TrustedRun.cpp)
+# A submission's files, found in a folder or read from its archive (libarchive: Debian's
+# libarchive-dev, which tools/install-deps.sh installs, the grading images' too), a
+# class's submissions, the grader's own programs run: shared with raylab_similarity.
+find_package(LibArchive REQUIRED)
+add_library(raylab_submission STATIC Submission.cpp Archive.cpp ClassFolder.cpp TrustedRun.cpp)
 target_include_directories(raylab_submission PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(raylab_submission PUBLIC raylab_sandbox)
+target_link_libraries(raylab_submission PUBLIC raylab_sandbox raylab_framework PRIVATE LibArchive::LibArchive)
 target_compile_options(raylab_submission PRIVATE ${RAYLAB_WARNINGS})
 
 add_executable(raylab_grade grade_main.cpp Grade.cpp GradeClass.cpp ClassReport.cpp Build.cpp
@@ -72,4 +74,13 @@ if(RAYLAB_HAVE_SOLUTION AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/results/results_t
                                                    GTest::gtest GTest::gtest_main)
   target_compile_options(class_report_tests PRIVATE ${RAYLAB_WARNINGS})
   gtest_discover_tests(class_report_tests TEST_PREFIX "grader.class_report." DISCOVERY_TIMEOUT 60)
+endif()
+
+# The archive reader's tests: archives written as students' tools write them, built in the test.
+if(EXISTS ${CMAKE_SOURCE_DIR}/grader/tests/archive_test.cpp)
+  add_executable(archive_tests ${CMAKE_SOURCE_DIR}/grader/tests/archive_test.cpp)
+  target_link_libraries(archive_tests PRIVATE raylab_submission LibArchive::LibArchive GTest::gtest GTest::gtest_main)
+  target_compile_options(archive_tests PRIVATE ${RAYLAB_WARNINGS})
+  target_compile_definitions(archive_tests PRIVATE RAYLAB_SKELETON_DIR="${CMAKE_SOURCE_DIR}/student/assignment")
+  gtest_discover_tests(archive_tests TEST_PREFIX "grader.archive." DISCOVERY_TIMEOUT 60)
 endif()

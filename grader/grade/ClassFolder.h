@@ -5,5 +5,5 @@
 #include <vector>
 
 // The submissions in classDir, sorted by name: its folders and the archives the grader
-// unpacks (isArchiveName), hidden entries (".x") left out.
+// reads (isSubmissionFileName), hidden entries (".x") left out.
 std::vector<std::filesystem::path> classSubmissions(const std::filesystem::path &classDir);
