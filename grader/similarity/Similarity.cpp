@@ -51,7 +51,8 @@ struct Skeleton
 std::string submissionSource(const fs::path &path, const fs::path &work, const Skeleton &skeleton)
 {
     const Submission sub =
-        collectSubmission(path.string(), (work / "unpack").string(), (work / "src").string(), skeleton.m_Dir.string());
+        collectSubmission(path.string(), (work / "unpack").string(), (work / "src").string(), skeleton.m_Dir.string(),
+                          Lang::En); // its notes are not shown
     std::vector<Piece> pieces;
     for (std::size_t i = 0; i < assignmentFiles().size(); i++) {
         const std::string &file = assignmentFiles()[i];
