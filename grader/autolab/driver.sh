@@ -41,8 +41,8 @@ else
 fi
 
 # The unpacked tree holds the rubric, the references and the hidden tests: closed to the
-# users the submission runs as (where this user may). The handin's copy stays where the
-# sandbox that unpacks it reaches it.
+# users the submission runs as (where this user may). The grader reads the handin's copy
+# itself (an archive member by member: grader/README.md, "What a submission may be").
 chmod 700 "$tree" 2>/dev/null || true
 set -- --lang "$RAYLAB_LANG"
 [ "$RAYLAB_UNSAFE_NO_ISOLATION" = 1 ] && set -- "$@" --unsafe-no-isolation
