@@ -98,12 +98,25 @@ std::string buildError(const std::string &output)
     return firstLine(log);
 }
 
-// What kept a graded submission from a fair run: it did not build, or ran out of time;
-// {"", ""} when neither. The second is the first line of the reason.
+// Whether a build's output begins with Grade.cpp's line for a submission with nothing to
+// grade (an unreadable archive, no assignment file), in either language.
+bool nothingToGrade(const std::string &output)
+{
+    for (const char *line : {"Nothing could be graded", "採点できるものがありません"})
+        if (output.rfind(line, 0) == 0)
+            return true;
+    return false;
+}
+
+// What kept a graded submission from a fair run: nothing in it could be graded, it did
+// not build, or it ran out of time; {"", ""} when none. The second is the first line of
+// the reason.
 std::pair<Text, std::string> trouble(const json &results)
 {
     for (const json &t : results.at("tests")) {
         const std::string name = t.value("name", ""), output = t.value("output", "");
+        if (name == "build" && nothingToGrade(output))
+            return {{"nothing to grade", "採点できるものなし"}, firstLine(output)};
         if (name == "build" && t.value("status", "") != "passed")
             return {{"did not build", "ビルドできず"}, buildError(output)};
         if (t.value("status", "") != "passed" && ranOutOfTime(output))
@@ -294,12 +307,13 @@ void appendTrouble(std::string &html, const ClassReportData &data)
                       bi("the first line of the reason", "理由の 1 行目") + "</th></tr>\n" + rows + "</table>\n";
 }
 
-// The limits of the first graded submission's run, by phase (the part of a job's name
+// The limits of the first graded submission that ran a job, by phase (the part of a job's name
 // before its first '/'): how many jobs, and their wall-clock limits.
 void appendLimits(std::string &html, const ClassReportData &data)
 {
     const auto it = std::find_if(data.m_Members.begin(), data.m_Members.end(), [](const ClassMember &m) {
-        return m.m_Graded && m.m_Results.contains("extra_data") && m.m_Results["extra_data"].contains("limits");
+        return m.m_Graded && m.m_Results.contains("extra_data") && m.m_Results["extra_data"].contains("limits") &&
+               !m.m_Results["extra_data"]["limits"].value("jobs", json::array()).empty();
     });
     if (it == data.m_Members.end())
         return;

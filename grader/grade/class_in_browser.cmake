@@ -48,7 +48,10 @@ foreach(name solution first_hit empty no_build broken)
   endif()
 endforeach()
 file(READ ${WORK}/out/class.html page)
-foreach(expected "no_build" "broken" "did not build" "TriangleMesh::hit")
+# first_hit's diagnosis (grader/hidden_tests/Messages.cpp), the most frequent among the
+# failures of the hidden tests it fails; broken and empty have nothing to grade.
+foreach(expected "no_build" "broken" "did not build" "the FIRST triangle in m_Triangles"
+                 "broken</a></td><td>nothing to grade" "empty</a></td><td>nothing to grade")
   string(FIND "${page}" "${expected}" at)
   if(at LESS 0)
     message(FATAL_ERROR "class.html does not mention \"${expected}\"")
