@@ -68,26 +68,10 @@ if(NOT CHROMIUM)
   message("SKIP: Chromium is not installed (Debian: apt-get install chromium); class.html was not checked")
   return()
 endif()
-# The copy with the measuring scripts, beside the page so that its links resolve.
-set(copy ${WORK}/out/class.browser-check.html)
-file(READ ${SOURCE}/grader/imgdiff/report_check.js fonts_script)
-file(READ ${CMAKE_CURRENT_LIST_DIR}/class_check.js class_script)
-string(FIND "${page}" "</body>" at REVERSE)
-string(SUBSTRING "${page}" 0 ${at} head)
-string(SUBSTRING "${page}" ${at} -1 tail)
-file(WRITE ${copy} "${head}<script>\n${fonts_script}</script>\n<script>\n${class_script}</script>\n${tail}")
-set(browser ${CHROMIUM} --headless --no-sandbox --disable-gpu --disable-quic --no-first-run
-            --disable-background-networking --disable-component-update --disable-sync
-            --user-data-dir=${WORK}/profile --window-size=1280,2000 --virtual-time-budget=5000)
-execute_process(COMMAND ${browser} --dump-dom file://${copy} RESULT_VARIABLE rc OUTPUT_VARIABLE dom
-                ERROR_VARIABLE errors TIMEOUT 120)
-if(NOT dom MATCHES "<pre id=\"browser-check\">([^<]*)</pre>")
-  message(FATAL_ERROR "Chromium (${rc}) gave no measurements for ${copy}:\n${errors}")
-endif()
-set(found "${CMAKE_MATCH_1}")
-string(REPLACE "&amp;" "&" found "${found}")
-execute_process(COMMAND ${browser} --screenshot=${WORK}/class.png file://${WORK}/out/class.html OUTPUT_QUIET
-                ERROR_QUIET TIMEOUT 120)
+# A copy of the page with the measuring scripts (browser_measure.cmake), and class.png.
+include(${SOURCE}/grader/imgdiff/browser_measure.cmake)
+browser_measure(${WORK}/out/class.html "${SOURCE}/grader/imgdiff/report_check.js;${CMAKE_CURRENT_LIST_DIR}/class_check.js"
+                ${WORK}/class.png found)
 string(JSON page_width GET "${found}" pageWidth)
 string(JSON bars GET "${found}" histogramBarsDrawn)
 string(JSON chart_width GET "${found}" histogramWidth)

@@ -41,31 +41,9 @@ else()
   set(PAGE ${WORK}/page/${name})
 endif()
 
-# The copy with the measuring script, beside the page so that its images load.
-get_filename_component(folder ${PAGE} DIRECTORY)
-set(copy ${folder}/report.browser-check.html)
-file(READ ${PAGE} html)
-file(READ ${CMAKE_CURRENT_LIST_DIR}/report_check.js script)
-string(FIND "${html}" "</body>" at REVERSE)
-if(at LESS 0)
-  message(FATAL_ERROR "${PAGE} has no </body>")
-endif()
-string(SUBSTRING "${html}" 0 ${at} head)
-string(SUBSTRING "${html}" ${at} -1 tail)
-file(WRITE ${copy} "${head}<script>\n${script}</script>\n${tail}")
-
-set(browser ${CHROMIUM} --headless --no-sandbox --disable-gpu --disable-quic --no-first-run
-            --disable-background-networking --disable-component-update --disable-sync
-            --user-data-dir=${WORK}/profile --window-size=1280,2000 --virtual-time-budget=5000)
-execute_process(COMMAND ${browser} --dump-dom file://${copy} RESULT_VARIABLE rc OUTPUT_VARIABLE dom
-                ERROR_VARIABLE errors TIMEOUT 120)
-if(NOT dom MATCHES "<pre id=\"browser-check\">([^<]*)</pre>")
-  message(FATAL_ERROR "Chromium (${rc}) gave no measurements for ${copy}:\n${errors}")
-endif()
-set(found "${CMAKE_MATCH_1}")
-string(REPLACE "&amp;" "&" found "${found}")
-execute_process(COMMAND ${browser} --screenshot=${WORK}/report.png file://${PAGE} OUTPUT_QUIET ERROR_QUIET
-                TIMEOUT 120)
+# A copy of the page with the measuring script (browser_measure.cmake), and report.png.
+include(${CMAKE_CURRENT_LIST_DIR}/browser_measure.cmake)
+browser_measure(${PAGE} ${CMAKE_CURRENT_LIST_DIR}/report_check.js ${WORK}/report.png found)
 
 macro(get var)
   string(JSON ${var} GET "${found}" ${ARGN})
