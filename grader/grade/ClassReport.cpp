@@ -338,6 +338,20 @@ void appendLimits(std::string &html, const ClassReportData &data)
     html += "</table>\n";
 }
 
+// "build.compile 2.1, test 3.4, render 5.0": the time each phase's jobs took
+// (results.json's limits.phase_seconds; the two lanes of a grading overlap), or "-".
+std::string phaseTimes(const ClassMember &m)
+{
+    if (!m.m_Graded || !m.m_Results.contains("extra_data") || !m.m_Results["extra_data"].contains("limits"))
+        return "-";
+    std::string text;
+    const json phases = m.m_Results["extra_data"]["limits"].value("phase_seconds", json::object());
+    for (const auto &[phase, seconds] : phases.items())
+        if (seconds.is_number())
+            text += (text.empty() ? "" : ", ") + phase + " " + number(seconds.get<double>());
+    return text.empty() ? "-" : text;
+}
+
 void appendSlowest(std::string &html, const ClassReportData &data)
 {
     std::vector<const ClassMember *> slow;
@@ -348,10 +362,12 @@ void appendSlowest(std::string &html, const ClassReportData &data)
     slow.resize(std::min<std::size_t>(slow.size(), 10));
     html += "<h2>" + bi("Slowest gradings", "採点に時間がかかった提出") + "</h2>\n<table><tr><th>" +
             bi("submission", "提出") + "</th><th>" + bi("grading (s)", "採点 (秒)") + "</th><th>" +
-            bi("of which timed by the grader (s)", "うち採点器の計測 (秒)") + "</th></tr>\n";
+            bi("of which timed by the grader (s)", "うち採点器の計測 (秒)") + "</th><th>" +
+            bi("time in each phase's jobs (s)", "段階ごとのジョブの時間 (秒)") + "</th></tr>\n";
     for (const ClassMember *m : slow)
         html += "<tr><td>" + htmlEscape(m->m_Name) + "</td><td>" + number(m->m_WallSeconds) + "</td><td>" +
-                (m->m_Graded ? number(m->m_Results.value("execution_time", 0.0)) : "-") + "</td></tr>\n";
+                (m->m_Graded ? number(m->m_Results.value("execution_time", 0.0)) : "-") + "</td><td>" +
+                htmlEscape(phaseTimes(*m)) + "</td></tr>\n";
     html += "</table>\n";
     appendLimits(html, data);
 }

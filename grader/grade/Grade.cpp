@@ -202,6 +202,14 @@ private:
                    secondsText(seconds) + " で打ち切りました: 採点の持ち時間を使い切りました。");
     }
 
+    // The time a job took, added to its phase's (the part of its name before the first
+    // '/'): results.json's limits.phase_seconds, class.html's slowest gradings.
+    void addPhaseTime(const std::string &job, double wall)
+    {
+        std::lock_guard<std::mutex> lock(m_RecordMutex);
+        m_PhaseSeconds[job.substr(0, job.find('/'))] += wall;
+    }
+
     void recordTime(const std::string &job, double wall, double cpu)
     {
         if (!m_Record)
@@ -239,7 +247,8 @@ private:
     std::string m_Unusable; // why nothing of the submission can be graded (Submission::m_Unusable)
     std::chrono::steady_clock::time_point m_Start;
     std::unique_ptr<Schedule> m_Schedule;
-    std::mutex m_RecordMutex; // the tests and the renders record their times from two threads
+    std::mutex m_RecordMutex;                     // the tests and the renders record their times from two threads
+    std::map<std::string, double> m_PhaseSeconds; // by phase: the time its jobs took
     fs::path m_Work, m_OutDir;
     int m_Threads = 1;
 };
@@ -255,6 +264,7 @@ SandboxResult Grading::runJob(const std::string &job, SandboxSpec spec, Schedule
     }
     spec.m_Limits = sandboxLimitsFor(slot.m_Limit, spec.m_Limits);
     const SandboxResult r = runSandboxed(spec);
+    addPhaseTime(job, r.m_WallSeconds);
     if (r.exitedCleanly())
         recordTime(job, r.m_WallSeconds, r.m_CpuSeconds);
     return r;
@@ -296,6 +306,7 @@ TestResult Grading::runHiddenTest(const std::string &suite, const std::string &t
                                         "--gtest_output=json:" + report.string(), "--gtest_brief=1"},
                                        env, wall + 2);
     const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    addPhaseTime(job, took);
     bool ranOutOfTime = r.m_TimedOut;
     size_t printed = 0;
     std::ifstream log(calls);
@@ -598,7 +609,10 @@ json Grading::limitsJson() const
     }
     json j = {{"references", m_Limits.references().m_Source.empty() ? "none measured: typical times"
                                                                     : m_Limits.references().m_Source},
-              {"jobs", jobs}};
+              {"jobs", jobs},
+              {"phase_seconds", json::object()}};
+    for (const auto &[phase, seconds] : m_PhaseSeconds)
+        j["phase_seconds"][phase] = seconds;
     if (m_Schedule->hasDeadline())
         j["deadline_seconds"] = m_Schedule->deadline();
     return j;

@@ -58,6 +58,12 @@ foreach(expected "no_build" "broken" "did not build" "the FIRST triangle in m_Tr
   endif()
 endforeach()
 
+# The slowest gradings give the time each phase's jobs took (results.json's
+# limits.phase_seconds): the solution ran every phase.
+if(NOT page MATCHES "<td>solution</td><td>[0-9.]+</td><td>[0-9.]+</td><td>build.compile [0-9.]+, build.link [0-9.]+, render [0-9.]+, render.preview [0-9.]+, test [0-9.]+</td>")
+  message(FATAL_ERROR "class.html does not give the solution's time per phase")
+endif()
+
 # The submission that did not build is listed with the compiler's first error line.
 if(NOT page MATCHES "no_build</a></td><td>did not build[^\n]*<code>[^<\n]*error")
   message(FATAL_ERROR "class.html does not give no_build's compiler error")
