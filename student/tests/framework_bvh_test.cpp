@@ -648,12 +648,13 @@ TEST(framework_Bvh, LeavesHoldUpToFourTriangles)
 
 TEST(framework_Bvh, KernelsOfThisProcessor)
 {
-    // Plain C++ runs everywhere and comes first; every x86-64 processor has SSE2; a
-    // new tree runs on the last (fastest) one.
+    // Plain C++ runs everywhere and comes first; a build with SSE2 (every x86-64
+    // processor; not an arm64 Mac, nor a build without it) has the SSE2 kernel; a new
+    // tree runs on the last (fastest) one.
     const std::vector<BvhKernel> kernels = BvhMesh::availableKernels();
     ASSERT_FALSE(kernels.empty());
     EXPECT_EQ(kernels.front(), BvhKernel::Scalar);
-#if defined(__x86_64__) || defined(_M_X64)
+#if defined(__SSE2__) || defined(_M_X64)
     EXPECT_NE(std::find(kernels.begin(), kernels.end(), BvhKernel::Sse2), kernels.end());
 #endif
     BvhMesh bvh(flatGrid(4));
