@@ -98,25 +98,16 @@ std::string buildError(const std::string &output)
     return firstLine(log);
 }
 
-// Whether a build's output begins with Grade.cpp's line for a submission with nothing to
-// grade (an unreadable archive, no assignment file), in either language.
-bool nothingToGrade(const std::string &output)
-{
-    for (const char *line : {"Nothing could be graded", "採点できるものがありません"})
-        if (output.rfind(line, 0) == 0)
-            return true;
-    return false;
-}
-
 // What kept a graded submission from a fair run: nothing in it could be graded, it did
 // not build, or it ran out of time; {"", ""} when none. The second is the first line of
 // the reason.
 std::pair<Text, std::string> trouble(const json &results)
 {
+    const json extra = results.value("extra_data", json::object());
+    if (extra.contains("nothing_to_grade"))
+        return {{"nothing to grade", "採点できるものなし"}, firstLine(extra.value("nothing_to_grade", ""))};
     for (const json &t : results.at("tests")) {
         const std::string name = t.value("name", ""), output = t.value("output", "");
-        if (name == "build" && nothingToGrade(output))
-            return {{"nothing to grade", "採点できるものなし"}, firstLine(output)};
         if (name == "build" && t.value("status", "") != "passed")
             return {{"did not build", "ビルドできず"}, buildError(output)};
         if (t.value("status", "") != "passed" && ranOutOfTime(output))

@@ -815,6 +815,8 @@ double Grading::run()
     model.m_BuildLog = b.m_Log;
     model.m_Tests = tests;
     model.m_Extra = {{"limits", limitsJson()}, {"isolation", sandbox}};
+    if (!m_Unusable.empty())
+        model.m_Extra["nothing_to_grade"] = m_Unusable; // why, for class.html
     writeResults(model, m_O.m_Format, m_OutDir.string());
     report.m_Lang = m_O.m_Lang;
     report.m_Submission = sub.m_Name;
