@@ -630,8 +630,7 @@ TEST(framework_Renderer, CropRendersOnlyItsRectangleTheRestBlack)
     RenderOptions options;
     options.m_ShowProgress = false;
     const Image full = render(scene, options);
-    options.m_Cropped = true;
-    options.m_Crop = {{5, 3}, {20, 11}};
+    options.m_Crop = PixelRect{{5, 3}, {20, 11}};
     const Image cropped = render(scene, options);
     ASSERT_EQ(cropped.m_Width, full.m_Width);
     ASSERT_EQ(cropped.m_Height, full.m_Height);

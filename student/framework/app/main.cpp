@@ -269,8 +269,7 @@ int main(int argc, char **argv)
     options.m_ShowProgress = !args.m_Quiet;
     if (!args.m_Crop.empty()) {
         checkInImage("--crop", args.m_Crop[2], args.m_Crop[3], scene);
-        options.m_Cropped = true;
-        options.m_Crop = {{args.m_Crop[0], args.m_Crop[1]}, {args.m_Crop[2], args.m_Crop[3]}};
+        options.m_Crop = PixelRect{{args.m_Crop[0], args.m_Crop[1]}, {args.m_Crop[2], args.m_Crop[3]}};
     }
     RenderReport report;
     const Image image = render(scene, options, &report);

@@ -84,7 +84,7 @@ Image render(const Scene &scene, const RenderOptions &options, RenderReport *rep
             const int y0 = (tile / tilesX) * kTileSize;
             for (int y = y0; y < std::min(y0 + kTileSize, height); y++)
                 for (int x = x0; x < std::min(x0 + kTileSize, width); x++) {
-                    if (options.m_Cropped && !options.m_Crop.contains(x, y))
+                    if (options.m_Crop && !options.m_Crop->contains(x, y))
                         image.at(x, y) = vec3(0);
                     else
                         finite[size_t(y) * width + x] = renderPixel(scene, tracer, x, y, image.at(x, y));

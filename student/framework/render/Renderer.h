@@ -1,6 +1,7 @@
 // Renders a scene into an image on several threads, tile by tile.
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include "render/Image.h"
@@ -22,10 +23,9 @@ struct PixelRect
 
 struct RenderOptions
 {
-    int m_Threads = 0;          // 0: one per hardware thread
-    bool m_ShowProgress = true; // on stderr, only when it is a terminal and the render is slow
-    bool m_Cropped = false;     // true: only the pixels of m_Crop are rendered, the rest stay black
-    PixelRect m_Crop;
+    int m_Threads = 0;               // 0: one per hardware thread
+    bool m_ShowProgress = true;      // on stderr, only when it is a terminal and the render is slow
+    std::optional<PixelRect> m_Crop; // only its pixels are rendered, the rest stay black
 };
 
 // What a render found besides the image.
