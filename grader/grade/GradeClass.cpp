@@ -177,12 +177,13 @@ void compareClass(const std::string &classDir, const std::string &pastDir, const
     std::string line;
     std::getline(csv, line); // the header
     while (data.m_Similar.size() < 10 && std::getline(csv, line)) {
-        std::istringstream fields(line);
+        const std::vector<std::string> fields = csvFields(line); // first,second,similarity,...
         SimilarPair p;
-        std::string similarity;
-        if (std::getline(fields, p.m_First, ',') && std::getline(fields, p.m_Second, ',') &&
-            std::getline(fields, similarity, ','))
-            p.m_Similarity = std::atof(similarity.c_str());
+        if (fields.size() >= 3) {
+            p.m_First = fields[0];
+            p.m_Second = fields[1];
+            p.m_Similarity = std::atof(fields[2].c_str());
+        }
         data.m_Similar.push_back(p);
     }
     data.m_HaveSimilarityHtml = r.m_ExitCode == 0 && fs::exists(out / "similarity.html");

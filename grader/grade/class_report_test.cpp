@@ -5,6 +5,7 @@
 #include <cstring>
 
 #include "ClassReport.h"
+#include "Csv.h"
 #include "Messages.h"
 
 using nlohmann::json;
@@ -92,4 +93,16 @@ TEST(ClassReport, pageOfAClassOfThree)
     EXPECT_NE(html.find("<a href=\"alice/report.html\">alice</a>"), std::string::npos);
     EXPECT_EQ(html.find("<a href=\"carol/report.html\">"), std::string::npos);
     EXPECT_NE(html.find("similarity: not computed: Dolos is not installed"), std::string::npos);
+}
+
+TEST(ClassReport, similarityCsvNamesWithCommasAndQuotesReadBack)
+{
+    // A submission named as a student may name an archive: csvField quotes it, csvFields
+    // gives it back whole, its doubled quote single again.
+    const std::string name = "yamada, \"taro\"";
+    const std::vector<std::string> fields = csvFields(csvField(name) + ",bob,0.875");
+    ASSERT_EQ(fields.size(), 3u);
+    EXPECT_EQ(fields[0], name);
+    EXPECT_EQ(fields[1], "bob");
+    EXPECT_EQ(fields[2], "0.875");
 }
