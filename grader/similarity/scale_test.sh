@@ -4,10 +4,16 @@
 # submission i hands in entry a's TriangleMesh.cpp, entry b's MeshLoader.cpp and entry
 # c's Triangle.cpp (a, b, c walking the corpus at different strides), each file with a
 # comment line of its own. Not a CTest test: run it by hand, after building.
-#   sh grader/similarity/scale_test.sh [N] [WORK]
+#   sh grader/similarity/scale_test.sh [--grade] [N] [WORK]
 # Prints the seconds raylab_similarity took (region extraction and Dolos together).
+# With --grade, the class (plus a broken zip, an empty folder and a submission that does
+# not compile) is then graded as make grade-class does it, with JOBS (2 unless told) at
+# once, similarity included, and the whole time is printed.
 set -eu
+GRADE=0
+if [ "${1:-}" = --grade ]; then GRADE=1; shift; fi
 N=${1:-300}
+JOBS=${JOBS:-2}
 HERE=$(cd "$(dirname "$0")" && pwd)
 ROOT=$(cd "$HERE/../.." && pwd)
 WORK=${2:-$ROOT/build/similarity-scale}
@@ -42,3 +48,24 @@ start=$(date +%s.%N)
 "$BIN/raylab_similarity" --class "$WORK/class" --out "$WORK/out"
 end=$(date +%s.%N)
 awk -v s="$start" -v e="$end" -v n="$N" 'BEGIN { printf "similarity of %d submissions: %.1f s\n", n, e - s }'
+
+[ "$GRADE" = 1 ] || exit 0
+# Three submissions that must not stop the class: nothing to read, nothing at all, and
+# code that does not compile.
+printf 'PK\003\004 truncated' >"$WORK/class/broken.zip"
+mkdir -p "$WORK/class/empty" "$WORK/class/no_build"
+cp "$WORK/corpus/0/"*.cpp "$WORK/class/no_build/"
+echo 'this is not C++' >>"$WORK/class/no_build/TriangleMesh.cpp"
+start=$(date +%s.%N)
+rc=0
+"$BIN/raylab_grade" --class "$WORK/class" --out "$WORK/graded" --jobs "$JOBS" >"$WORK/grade.log" 2>&1 || rc=$?
+end=$(date +%s.%N)
+tail -n 3 "$WORK/grade.log"
+echo "raylab_grade --class exited $rc (1: some submission was not graded)"
+for f in gradebook.csv class.html similarity.csv similarity.html; do
+    test -s "$WORK/graded/$f" || { echo "missing: $WORK/graded/$f" >&2; exit 1; }
+done
+graded=$(($(wc -l <"$WORK/graded/gradebook.csv") - 1))
+awk -v s="$start" -v e="$end" -v n="$graded" -v j="$JOBS" 'BEGIN {
+    printf "grade-class of %d submissions, JOBS=%d, similarity included: %.0f s (%.1f s a submission)\n",
+           n, j, e - s, (e - s) / n }'
