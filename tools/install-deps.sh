@@ -87,8 +87,15 @@ finish() {
     mkdir -p "$dir"
     rm -f "$dir/installed-lock.json"
     cp "$here/grader/similarity/package.json" "$lock" "$dir/"
+    # node-gyp compiles the parsers against the headers of the Node.js that runs it. They
+    # come with the package (Debian's npm brings libnode-dev; NodeSource's nodejs has
+    # them) under its prefix: pointed there, node-gyp downloads nothing (its download
+    # needs a newer Node.js than Debian 12's 18).
+    nodedir=""
+    prefix=$(dirname "$(dirname "$(readlink -f "$(command -v node)")")")
+    [ -f "$prefix/include/node/common.gypi" ] && nodedir="--nodedir=$prefix"
     echo "raylab: installing Dolos into build/similarity (npm ci; its parsers are compiled, a few minutes)" >&2
-    if ! (cd "$dir" && npm ci --no-audit --no-fund --loglevel=error >npm-ci.log 2>&1); then
+    if ! (cd "$dir" && npm ci --no-audit --no-fund --loglevel=error $nodedir >npm-ci.log 2>&1); then
         echo "raylab: npm ci failed in $dir (its log: $dir/npm-ci.log); the last lines:" >&2
         tail -n 5 "$dir/npm-ci.log" >&2
         exit 1
