@@ -445,6 +445,59 @@ TEST(framework_AcceleratorAgreement, FarFromTheOrigin)
     expectSameAsBruteForce("sphere at 1e4", translated(uvSphere(20, 40), vec3(1e4, -2e4, 3e3)), 4000);
 }
 
+// The BVH tests boxes in single precision where the ray and the mesh allow it (Bvh.h,
+// BvhTraverse.h: tmin >= 0, every |origin| and the mesh within 2^40, every direction
+// component between 2^-40 and 2^40 in size), widened by what rounding the ray's origin
+// and inverse direction to float can move. Rays at the edges of that rule, aimed at
+// vertices, edges and centres: origins that are no float, one direction component
+// just above 2^-40 (the largest inverse the fast test takes: the widest slack) and just
+// below it (the exact test then), starting on the surface and from afar.
+std::vector<TestRay> raysAtTheFastBoxTestsLimits(const std::vector<Triangle> &tris, size_t n, unsigned seed)
+{
+    std::mt19937_64 rng(seed);
+    auto unit = [&rng] { return std::uniform_real_distribution<Real>(-1, 1)(rng); };
+    const Real tiny[] = {0x1p-40 * 1.0000001, 0x1p-40 * 0.9999999, 1e-9, 1e-6};
+    std::vector<TestRay> rays;
+    for (size_t i = 0; i < n; i++) {
+        const Triangle &t = tris[std::uniform_int_distribution<size_t>(0, tris.size() - 1)(rng)];
+        const int k = int(i % 3);
+        const vec3 target = i % 2 ? t.m_Vertices[k] : (t.m_Vertices[k] + t.m_Vertices[(k + 1) % 3]) * Real(0.5);
+        vec3 dir(unit(), unit(), unit());
+        dir[(i / 2) % 3] = std::copysign(tiny[(i / 6) % 4], dir[(i / 2) % 3]);
+        // From a point just off the surface (0.1 of the way back along the ray: no
+        // float) or from afar.
+        const Real back = (i / 24) % 2 ? Real(0.1) : Real(3.3);
+        rays.push_back({Ray(target - back * dir, dir), (i / 48) % 2 ? Real(1e-9) : Real(0), kInf});
+        rays.push_back({Ray(target - back * dir, dir), 0, back}); // ends right at the target
+    }
+    return rays;
+}
+
+TEST(framework_AcceleratorAgreement, RaysAtTheFastBoxTestsLimits)
+{
+    struct Case
+    {
+        const char *m_Name;
+        Real m_Radius;
+        vec3 m_Centre;
+    };
+    // The build widens boxes by 2^-20 of the mesh's largest coordinate: on a small mesh
+    // near the origin (radius 0.001: 1e-9) that is far less than what rounding an
+    // origin some 3 away to float moves (up to 2e-7), so there only the fast test's
+    // own widening keeps the hits.
+    for (const Case &c : {Case{"sphere", 1, vec3(0.1, -0.3, 0.2)},
+                          Case{"sphere of radius 0.001, rays from 3000 radii away", 1e-3, vec3(1e-4, 0, -2e-4)},
+                          Case{"sphere at 1e11 (fast box test, wide slack)", 1, vec3(1e11, 3, -1e11)},
+                          Case{"sphere at 2e12 (beyond 2^40: exact box test)", 1, vec3(2e12, 0, 0)}}) {
+        std::vector<Triangle> tris = uvSphere(12, 24);
+        for (Triangle &t : tris)
+            for (vec3 &v : t.m_Vertices)
+                v = v * c.m_Radius + c.m_Centre;
+        const TaggedMesh mesh(c.m_Name, std::move(tris));
+        expectSameAsBruteForce(mesh, raysAtTheFastBoxTestsLimits(mesh.m_Triangles, 3000, 21));
+    }
+}
+
 TEST(framework_AcceleratorAgreement, LabModels)
 {
     for (const char *file : {"bunny.obj", "teapot.obj", "torus.obj"}) {
@@ -589,23 +642,25 @@ TEST(framework_Bvh, EveryBoxHoldsWhatIsBelowIt)
         for (int c = 0; c < BvhNode::kWidth; c++) {
             if (n.isNode(c)) {
                 // The child node's boxes (the used slots) lie inside this one.
-                const BvhNode &child = bvh.node(n.m_First[c]);
+                const BvhNode &child = bvh.node(n.first(c));
                 for (int cc = 0; cc < BvhNode::kWidth; cc++) {
-                    if (child.m_Count[cc] == 0)
+                    if (child.isEmpty(cc))
                         continue;
                     const vec3 lo(child.m_Lo[0][cc], child.m_Lo[1][cc], child.m_Lo[2][cc]);
                     const vec3 hi(child.m_Hi[0][cc], child.m_Hi[1][cc], child.m_Hi[2][cc]);
                     EXPECT_TRUE(contains(n, c, lo) && contains(n, c, hi))
-                        << "a box of node " << n.m_First[c] << " pokes out of child " << c << " of node " << index;
+                        << "a box of node " << n.first(c) << " pokes out of child " << c << " of node " << index;
                 }
-                todo.push_back({n.m_First[c], depth + 1});
+                todo.push_back({n.first(c), depth + 1});
                 continue;
             }
+            if (n.isEmpty(c))
+                continue;
             // A leaf: at most kMaxLeafSize triangles, each inside the box.
-            EXPECT_LE(n.m_Count[c], BvhMesh::kMaxLeafSize);
+            EXPECT_LE(n.count(c), BvhMesh::kMaxLeafSize);
             // A leaf is one block: its first position is a block's lane 0.
-            EXPECT_EQ(n.m_First[c] % BvhLeafBlock::kLanes, 0u);
-            for (uint32_t k = n.m_First[c]; k < n.m_First[c] + n.m_Count[c]; k++) {
+            EXPECT_EQ(n.first(c) % BvhLeafBlock::kLanes, 0u);
+            for (uint32_t k = n.first(c); k < n.first(c) + n.count(c); k++) {
                 seen.insert(k);
                 ASSERT_LT(bvh.leafTriangle(k), tris.size());
                 const Triangle &t = tris[bvh.leafTriangle(k)];

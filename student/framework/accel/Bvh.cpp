@@ -23,21 +23,22 @@
 
 namespace {
 
-// Plain C++: intersectTriangleEdges itself on each triangle, the box test one child at a time.
-struct ScalarKernel
+// The exact box test one child at a time, as DoubleBoxes (BvhTraverse.h) does it.
+struct ScalarBoxes
 {
+    using Dist = Real;
+
     struct Ray
     {
-        const ::Ray &m_Ray;
-        vec3 m_InvDir;
+        vec3 m_Origin, m_InvDir;
         bool m_Negative[3];
 
-        explicit Ray(const ::Ray &r) : m_Ray(r)
+        explicit Ray(const ::Ray &r) : m_Origin(r.m_Origin)
         {
             for (int a = 0; a < 3; a++) {
                 const Real d = r.m_Direction[a];
                 Real inv = 1 / d;
-                // As PackBoxRay (BvhTraverse.h): no 0 * infinity.
+                // As DoubleBoxes: no 0 * infinity.
                 if (!std::isfinite(inv))
                     inv = std::copysign(std::numeric_limits<Real>::max(), d);
                 m_InvDir[a] = inv;
@@ -46,14 +47,18 @@ struct ScalarKernel
         }
     };
 
+    static bool fits(const ::Ray &, Real, const BvhMesh &) { return true; }
+    static Real down(Real t) { return t; }
+    static Real up(Real t) { return t; }
+
     static int enter(const BvhNode &n, const Ray &ray, Real tmin, Real tmax, Real entry[BvhNode::kWidth])
     {
         int mask = 0;
         for (int c = 0; c < BvhNode::kWidth; c++) {
             Real tNear = tmin, tFar = tmax;
             for (int a = 0; a < 3; a++) {
-                const Real lo = (Real(n.m_Lo[a][c]) - ray.m_Ray.m_Origin[a]) * ray.m_InvDir[a];
-                const Real hi = (Real(n.m_Hi[a][c]) - ray.m_Ray.m_Origin[a]) * ray.m_InvDir[a];
+                const Real lo = (Real(n.m_Lo[a][c]) - ray.m_Origin[a]) * ray.m_InvDir[a];
+                const Real hi = (Real(n.m_Hi[a][c]) - ray.m_Origin[a]) * ray.m_InvDir[a];
                 tNear = std::max(tNear, ray.m_Negative[a] ? hi : lo);
                 tFar = std::min(tFar, ray.m_Negative[a] ? lo : hi);
             }
@@ -63,6 +68,19 @@ struct ScalarKernel
         }
         return mask;
     }
+};
+
+// Plain C++: intersectTriangleEdges itself on each triangle, the exact box test.
+struct ScalarKernel
+{
+    struct Ray
+    {
+        const ::Ray &m_Ray;
+
+        explicit Ray(const ::Ray &r) : m_Ray(r) {}
+    };
+    using FastBoxes = ScalarBoxes;
+    using ExactBoxes = ScalarBoxes;
 
     static int hits(const BvhLeafBlock &b, unsigned count, const Ray &ray, Real tmin, Real tmax,
                     Real t[BvhLeafBlock::kLanes])
@@ -119,7 +137,26 @@ struct Sse2Pack
     static int mask(V v) { return _mm_movemask_pd(v); }
 };
 
-using Sse2Kernel = PackKernel<Sse2Pack>;
+// Four floats per register, for the box test.
+struct Sse2Floats
+{
+    using V = __m128;
+    static constexpr int kLanes = 4;
+    static constexpr bool kFused = false; // no fused multiply-subtract in SSE2
+
+    static V load(const float *p) { return _mm_load_ps(p); }
+    static void store(float *p, V v) { _mm_storeu_ps(p, v); }
+    static V set1(float x) { return _mm_set1_ps(x); }
+    static V add(V a, V b) { return _mm_add_ps(a, b); }
+    static V sub(V a, V b) { return _mm_sub_ps(a, b); }
+    static V mul(V a, V b) { return _mm_mul_ps(a, b); }
+    static V min(V a, V b) { return _mm_min_ps(a, b); }
+    static V max(V a, V b) { return _mm_max_ps(a, b); }
+    static V lessEqual(V a, V b) { return _mm_cmple_ps(a, b); }
+    static int mask(V v) { return _mm_movemask_ps(v); }
+};
+
+using Sse2Kernel = PackKernel<Sse2Pack, Sse2Floats>;
 #endif
 
 } // namespace

@@ -5,9 +5,10 @@
 // with the candidate planes taken from a few bins per axis, and leaves of up to four
 // triangles (BvhBuild.cpp). The binary tree is then collapsed into one with eight
 // children per node.
-// Traversal (BvhTraverse.h): the child boxes tested four at a time, a leaf's four
-// triangles in one pass; for the nearest hit the nearest child entered first, the
-// others on a stack, a child skipped once the nearest hit so far lies in front of it;
+// Traversal (BvhTraverse.h): a node's eight boxes tested in single precision in one
+// pass with AVX2 (two with SSE2), made conservative; a leaf's four triangles in one
+// pass. For the nearest hit the nearest child entered first, the others on a stack,
+// nearest on top, a child skipped once the nearest hit so far lies in front of it;
 // for shadow rays the children in the order the build left them, no sorting.
 // The tests run as plain C++ on any processor (BvhKernel::Scalar), with SSE2 on every
 // x86-64 processor, and with AVX2 where the processor has it (chosen when the program
@@ -15,7 +16,8 @@
 //
 // Exactness: each triangle (and each SIMD lane) runs intersectTriangle's own test
 // (intersectTriangleEdges), operation for operation on the same precomputed edges,
-// node boxes are widened a little so that rounding never loses a triangle, and ties
+// node boxes are widened a little so that rounding never loses a triangle, the
+// box test never rejects a box the exact double-precision test would enter, and ties
 // (a ray through a shared edge or vertex) go to the lowest triangle index, as they
 // do in a front-to-back loop that only accepts strictly nearer hits. So hit() finds
 // the same triangle at the same t as brute force, whichever kernel runs.
@@ -35,26 +37,34 @@
 // One node of the tree: up to eight children, each a box and either another node
 // or a leaf (a short run of triangles). 256 bytes, four cache lines. The boxes are
 // stored axis by axis (all children's low x, then their low y, ...) so that the
-// traversal tests them four at a time (Bvh.cpp).
+// traversal tests all eight at once (BvhTraverse.h).
 struct alignas(64) BvhNode
 {
     static constexpr int kWidth = 8;
-    static constexpr std::uint8_t kNode = 0xFF; // m_Count of a child that is a node
+    // m_Child[c]: a node's index (below kLeaf), a leaf (kLeaf + its first position
+    // in the leaf order, a multiple of 4, + its count - 1), or kEmpty.
+    static constexpr std::uint32_t kLeaf = 0x80000000u;
+    static constexpr std::uint32_t kEmpty = 0xFFFFFFFFu;
 
     // Child c's box: m_Lo[axis][c] .. m_Hi[axis][c]. Floats rounded outwards, so the
     // box still holds everything inside it. An unused slot has an empty box
     // (low +infinity, high -infinity), which no ray enters.
     float m_Lo[3][kWidth];
     float m_Hi[3][kWidth];
-    // Child c is a node (m_Count[c] == kNode) with index m_First[c], or a leaf of
-    // triangles m_First[c] .. m_First[c] + m_Count[c] - 1 in leaf order, all in leaf
-    // block m_First[c] / 4 (an unused slot: m_Count[c] == 0).
-    std::uint32_t m_First[kWidth];
-    std::uint8_t m_Count[kWidth];
+    // What child c is, in one word (see kLeaf), read by the traversal as it is.
+    std::uint32_t m_Child[kWidth];
     // Fills the node to 256 bytes itself (MSVC warns when alignas has to pad).
-    std::uint8_t m_Unused[256 - 2 * 3 * kWidth * sizeof(float) - kWidth * (sizeof(std::uint32_t) + 1)];
+    std::uint8_t m_Unused[256 - 2 * 3 * kWidth * sizeof(float) - kWidth * sizeof(std::uint32_t)];
 
-    bool isNode(int c) const { return m_Count[c] == kNode; }
+    bool isEmpty(int c) const { return m_Child[c] == kEmpty; }
+    bool isNode(int c) const { return m_Child[c] < kLeaf; }
+    // A node's index, or a leaf's triangles: positions first(c) .. first(c) +
+    // count(c) - 1 of the leaf order, all in leaf block first(c) / 4.
+    std::uint32_t first(int c) const { return isNode(c) ? m_Child[c] : leafFirst(m_Child[c]); }
+    unsigned count(int c) const { return leafCount(m_Child[c]); }
+
+    static std::uint32_t leafFirst(std::uint32_t child) { return child & ~(kLeaf | 3u); }
+    static unsigned leafCount(std::uint32_t child) { return (child & 3u) + 1; }
 };
 static_assert(sizeof(BvhNode) % 64 == 0 && BvhNode::kWidth % 4 == 0, "BvhNode: whole cache lines, children in fours");
 
@@ -117,6 +127,10 @@ public:
     // k / 4); kNoTriangle for an unused lane.
     std::uint32_t leafTriangle(std::size_t k) const { return m_TriangleIndex[k]; }
 
+    // Whether every box of the tree lies within -range .. range on every axis (the
+    // fast box test asks, BvhTraverse.h).
+    bool boxesWithin(Real range) const { return m_BoxReach <= range; }
+
     // Memory of the acceleration structure itself (nodes, leaf blocks, the
     // leaf-order-to-triangle map), not counting the Triangle objects.
     std::size_t memoryBytes() const;
@@ -130,6 +144,7 @@ private:
     CacheAlignedVector<BvhLeafBlock> m_Blocks;
     std::uint32_t m_FirstThinBlock = 0;
     std::size_t m_NumTreeTriangles = 0, m_NumThinTriangles = 0;
+    Real m_BoxReach = 0;                               // the largest |coordinate| of the root's boxes
     CacheAlignedVector<std::uint32_t> m_TriangleIndex; // leaf order -> index in m_Triangles
     BvhKernel m_Kernel = BvhKernel::Scalar;
 };

@@ -1,5 +1,5 @@
 // The BVH's AVX2 kernel: a leaf's four triangles in one pass, a node's eight boxes in
-// two. Only the code after the target switch below uses AVX2 (GCC and clang: a
+// one (with FMA, BvhTraverse.h). Only the code after the target switch below uses AVX2 and FMA (GCC and clang: a
 // target attribute on each function, not a flag for the whole program; MSVC needs
 // neither), so the program still runs on any x86-64 processor, and this code runs
 // only where bvhAvx2Available() said yes.
@@ -41,24 +41,28 @@ bool bvhAvx2Available()
         __cpuid(info, 1);
         const bool osSavesAvx = (info[2] & (1 << 27)) != 0 && (_xgetbv(0) & 6) == 6; // OSXSAVE, XMM and YMM state
         const bool avx = (info[2] & (1 << 28)) != 0;
+        const bool fma = (info[2] & (1 << 12)) != 0;
         __cpuidex(info, 7, 0);
-        return osSavesAvx && avx && (info[1] & (1 << 5)) != 0; // AVX2
+        return osSavesAvx && avx && fma && (info[1] & (1 << 5)) != 0; // AVX2
     }();
 #else
     static const bool available = [] {
         __builtin_cpu_init(); // in case this runs before the program's own constructors
-        return __builtin_cpu_supports("avx2") != 0;
+        return __builtin_cpu_supports("avx2") != 0 && __builtin_cpu_supports("fma") != 0;
     }();
 #endif
     return available;
 }
 
-// From here on, every function may use AVX2.
+// From here on, every function may use AVX2 and FMA (which every processor with AVX2
+// has; both are asked for above). The triangle test has no FMA in it all the same:
+// the build turns contraction off (-ffp-contract=off), and only the box test asks
+// for a fused operation by name.
 #if defined(__clang__)
-#pragma clang attribute push(__attribute__((target("avx2"))), apply_to = function)
+#pragma clang attribute push(__attribute__((target("avx2,fma"))), apply_to = function)
 #elif defined(__GNUC__)
 #pragma GCC push_options
-#pragma GCC target("avx2")
+#pragma GCC target("avx2,fma")
 #endif
 
 #include "accel/BvhTraverse.h"
@@ -99,7 +103,28 @@ struct Avx2Pack
     static int mask(V v) { return _mm256_movemask_pd(v); }
 };
 
-using Avx2Kernel = PackKernel<Avx2Pack>;
+// Eight floats per register, for the box test: a node's eight boxes in one pass.
+struct Avx2Floats
+{
+    using V = __m256;
+    static constexpr int kLanes = 8;
+    static constexpr bool kFused = true;
+
+    static V load(const float *p) { return _mm256_load_ps(p); }
+    // a * b - c, rounded once
+    static V mulSub(V a, V b, V c) { return _mm256_fmsub_ps(a, b, c); }
+    static void store(float *p, V v) { _mm256_storeu_ps(p, v); }
+    static V set1(float x) { return _mm256_set1_ps(x); }
+    static V add(V a, V b) { return _mm256_add_ps(a, b); }
+    static V sub(V a, V b) { return _mm256_sub_ps(a, b); }
+    static V mul(V a, V b) { return _mm256_mul_ps(a, b); }
+    static V min(V a, V b) { return _mm256_min_ps(a, b); }
+    static V max(V a, V b) { return _mm256_max_ps(a, b); }
+    static V lessEqual(V a, V b) { return _mm256_cmp_ps(a, b, _CMP_LE_OQ); }
+    static int mask(V v) { return _mm256_movemask_ps(v); }
+};
+
+using Avx2Kernel = PackKernel<Avx2Pack, Avx2Floats>;
 
 } // namespace
 

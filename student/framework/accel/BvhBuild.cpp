@@ -32,6 +32,9 @@ constexpr float kTraversalCost = 1.0f;                   // cost of visiting a n
 constexpr float kBlockCost = 1.0f;                       // ... testing one block of four triangles
 
 constexpr unsigned kLanes = BvhLeafBlock::kLanes;
+// Leaf positions (kLanes per leaf) stay below 2^31 (BvhNode::kLeaf marks a leaf), and
+// the last leaf's word below BvhNode::kEmpty.
+constexpr std::size_t kMaxLeaves = (std::size_t(1) << 31) / kLanes - 1;
 
 // Blocks of four needed for n triangles.
 float blocksFor(std::uint32_t n) { return static_cast<float>((n + kLanes - 1) / kLanes); }
@@ -164,6 +167,11 @@ public:
             m_Mesh.m_Nodes.clear();
             m_Mesh.m_Nodes.reserve(m_Nodes.size() / 2 + 1);
             collapse(0);
+            const BvhNode &root = m_Mesh.m_Nodes[0];
+            for (int c = 0; c < BvhNode::kWidth && !root.isEmpty(c); c++)
+                for (int a = 0; a < 3; a++)
+                    m_Mesh.m_BoxReach = std::max(
+                        {m_Mesh.m_BoxReach, std::fabs(Real(root.m_Lo[a][c])), std::fabs(Real(root.m_Hi[a][c]))});
         }
         writeBlocks();
     }
@@ -254,12 +262,13 @@ private:
                 node.m_Lo[a][c] = c < n ? m_Nodes[kids[c]].m_Bounds[a] : kInf;
                 node.m_Hi[a][c] = c < n ? m_Nodes[kids[c]].m_Bounds[3 + a] : -kInf;
             }
-            node.m_First[c] = 0;
-            node.m_Count[c] = c < n ? BvhNode::kNode : 0;
+            node.m_Child[c] = c < n ? 0 : BvhNode::kEmpty; // a node's index: filled in below
             if (c < n && m_Nodes[kids[c]].isLeaf()) {
                 // A leaf: a block of its own, at the next position of the leaf order.
-                node.m_First[c] = static_cast<std::uint32_t>(m_Leaves.size() * kLanes);
-                node.m_Count[c] = static_cast<std::uint8_t>(m_Nodes[kids[c]].m_Count);
+                if (m_Leaves.size() >= kMaxLeaves)
+                    throw std::length_error("BvhMesh: too many leaves");
+                node.m_Child[c] = BvhNode::kLeaf | static_cast<std::uint32_t>(m_Leaves.size() * kLanes) |
+                                  (m_Nodes[kids[c]].m_Count - 1);
                 m_Leaves.push_back(kids[c]);
             }
         }
@@ -267,7 +276,7 @@ private:
         for (int c = 0; c < n; c++)
             if (!m_Nodes[kids[c]].isLeaf()) {
                 const std::uint32_t child = collapse(kids[c]);
-                m_Mesh.m_Nodes[index].m_First[c] = child;
+                m_Mesh.m_Nodes[index].m_Child[c] = child;
             }
         return index;
     }

@@ -1,22 +1,34 @@
 // The walk through the BVH and the four-triangle leaf test, written once for every
 // kernel (Bvh.h): each kernel's source file includes this header and fills in the
-// two steps that differ, as a struct K with
-//     struct K::Ray                 the ray as its tests want it, made from a Ray;
-//     int K::enter(node, ray, tmin, tmax, entry)
-//                                   the children whose boxes the ray enters within
-//                                   [tmin, tmax] (a bit mask) and where (entry[c]);
+// steps that differ, as a struct K with
+//     struct K::Ray                 the ray as its triangle test wants it, made from a Ray;
 //     int K::hits(block, count, ray, tmin, tmax, t)
 //                                   the triangles of the block's first count lanes
-//                                   hit at tmin < t < tmax (a bit mask) and their t.
+//                                   hit at tmin < t < tmax (a bit mask) and their t;
+//     K::FastBoxes, K::ExactBoxes   two box tests B, each with
+//         B::Dist                   the type of its distances along the ray;
+//         struct B::Ray             the ray as the test wants it, made from a Ray;
+//         bool B::fits(ray, tmin, mesh)
+//                                   whether the test may run on this ray and mesh;
+//         Dist B::down(t), B::up(t) a Real distance rounded to a Dist, down or up;
+//         int B::enter(node, ray, tmin, tmax, entry)
+//                                   the children whose boxes the ray may enter within
+//                                   [tmin, tmax] (a bit mask) and where (entry[c],
+//                                   never after the ray really enters).
+//   Each ray takes the fast test where it fits, else the exact one (ExactBoxes::fits
+//   is always true).
 // Everything here has internal linkage, so that each file compiles its own copy for
 // the instructions its kernel may use (BvhAvx2.cpp: AVX2).
 //
 // Include the headers this one includes before it.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <type_traits>
 
 #include "accel/Bits.h"
 #include "accel/Bvh.h"
@@ -27,11 +39,12 @@ namespace {
 // the tree is visited once on the way down.
 constexpr int kStackSize = (BvhNode::kWidth - 1) * BvhMesh::kMaxDepth + 1;
 
-struct StackEntry
-{
-    std::uint32_t m_Node;
-    Real m_Entry; // where the ray enters its box
-};
+// A child as the walk keeps it: the node's word for it (BvhNode::m_Child).
+constexpr std::uint32_t kLeafRef = BvhNode::kLeaf;
+
+inline std::uint32_t childRef(const BvhNode &n, int c) { return n.m_Child[c]; }
+inline std::uint32_t leafFirst(std::uint32_t ref) { return BvhNode::leafFirst(ref); }
+inline unsigned leafCount(std::uint32_t ref) { return BvhNode::leafCount(ref); }
 
 // The triangles of the leaf at position first of the leaf order (count of them):
 // the nearest hit so far is bestT, on triangle best (an index into triangles()). A
@@ -60,83 +73,123 @@ bool blockedInLeaf(const BvhMesh &mesh, std::uint32_t first, unsigned count, con
     return K::hits(mesh.block(first / BvhLeafBlock::kLanes), count, ray, tmin, tmax, t) != 0;
 }
 
-// The children of node n the ray enters before bestT, nearest first, in order[];
-// returns how many.
-template <class K>
-int nearestFirst(const BvhNode &n, const typename K::Ray &ray, Real tmin, Real bestT, Real entry[BvhNode::kWidth],
-                 int order[BvhNode::kWidth])
+template <class Dist>
+struct StackEntry
 {
-    int count = 0;
-    for (int mask = K::enter(n, ray, tmin, bestT, entry); mask != 0; mask &= mask - 1) {
-        const int c = lowestSetBit(static_cast<unsigned>(mask));
-        int k = count++;
-        for (; k > 0 && entry[order[k - 1]] > entry[c]; k--)
-            order[k] = order[k - 1];
-        order[k] = c;
+    std::uint32_t m_Ref;
+    Dist m_Entry; // where the ray enters its box (or a little before)
+};
+
+// Node n's children that the ray enters before limit: the nearest into next, the
+// others onto the stack, the nearest of them on top. False if the ray enters none.
+// One or two children (the common case) need no sorting.
+template <class B>
+bool enterNearest(const BvhNode &n, const typename B::Ray &ray, typename B::Dist tmin, typename B::Dist limit,
+                  StackEntry<typename B::Dist> *stack, int &top, std::uint32_t &next)
+{
+    using Dist = typename B::Dist;
+    Dist entry[BvhNode::kWidth];
+    int mask = B::enter(n, ray, tmin, limit, entry);
+    if (mask == 0)
+        return false;
+    const int c0 = lowestSetBit(static_cast<unsigned>(mask));
+    mask &= mask - 1;
+    if (mask == 0) {
+        next = childRef(n, c0);
+        return true;
     }
-    return count;
+    const int c1 = lowestSetBit(static_cast<unsigned>(mask));
+    mask &= mask - 1;
+    if (mask == 0) {
+        const bool firstNearer = entry[c0] <= entry[c1];
+        const int nearC = firstNearer ? c0 : c1, farC = firstNearer ? c1 : c0;
+        stack[top++] = {childRef(n, farC), entry[farC]};
+        next = childRef(n, nearC);
+        return true;
+    }
+    // Three or more: all onto the stack, kept sorted farthest first (insertion
+    // sort), then the nearest off again.
+    const int bottom = top;
+    auto push = [&](int c) {
+        const StackEntry<Dist> e{childRef(n, c), entry[c]};
+        int k = top++;
+        for (; k > bottom && stack[k - 1].m_Entry < e.m_Entry; k--)
+            stack[k] = stack[k - 1];
+        stack[k] = e;
+    };
+    push(c0);
+    push(c1);
+    for (; mask != 0; mask &= mask - 1)
+        push(lowestSetBit(static_cast<unsigned>(mask)));
+    next = stack[--top].m_Ref;
+    return true;
 }
 
-// The nearest hit with tmin < t < tmax in the tree: kept in bestT, best.
-template <class K>
-void nearestInTree(const BvhMesh &mesh, const typename K::Ray &ray, Real tmin, Real tmax, Real &bestT,
-                   std::uint32_t &best)
+// The nearest hit with tmin < t < tmax in the tree: kept in bestT, best. Nodes and
+// leaves are visited nearest first; a child is skipped once the nearest hit so far
+// lies in front of it ("<=" keeps ties, which go to the lowest triangle index).
+template <class K, class B>
+void nearestInTree(const BvhMesh &mesh, const typename K::Ray &tri, const typename B::Ray &box, Real tmin, Real tmax,
+                   Real &bestT, std::uint32_t &best)
 {
-    StackEntry stack[kStackSize];
+    using Dist = typename B::Dist;
+    StackEntry<Dist> stack[kStackSize];
     int top = 0;
-    std::uint32_t node = 0;
+    const Dist boxMin = B::down(tmin);
+    Dist limit = B::up(bestT);
+    std::uint32_t ref = 0; // the root
     for (;;) {
-        const BvhNode &n = mesh.node(node);
-        Real entry[BvhNode::kWidth];
-        int order[BvhNode::kWidth];
-        const int count = nearestFirst<K>(n, ray, tmin, bestT, entry, order);
-        // Leaves at once, nearest first; nodes onto the stack, farthest first, so
-        // that the nearest comes off next.
-        for (int i = 0; i < count; i++) {
-            const int c = order[i];
-            if (!n.isNode(c) && entry[c] <= bestT)
-                nearestInLeaf<K>(mesh, n.m_First[c], n.m_Count[c], ray, tmin, tmax, bestT, best);
+        if ((ref & kLeafRef) == 0) {
+            if (enterNearest<B>(mesh.node(ref), box, boxMin, limit, stack, top, ref))
+                continue;
+        } else {
+            const Real before = bestT;
+            nearestInLeaf<K>(mesh, leafFirst(ref), leafCount(ref), tri, tmin, tmax, bestT, best);
+            if (bestT != before)
+                limit = B::up(bestT);
         }
-        for (int i = count - 1; i >= 0; i--)
-            if (n.isNode(order[i]))
-                stack[top++] = {n.m_First[order[i]], entry[order[i]]};
-        // Next: the nearest postponed node not beyond the best hit ("<=" keeps ties,
-        // which go to the lowest triangle index).
-        while (top > 0 && stack[top - 1].m_Entry > bestT)
-            top--;
-        if (top == 0)
-            return;
-        node = stack[--top].m_Node;
+        // Next: the nearest postponed child not beyond the best hit.
+        do {
+            if (top == 0)
+                return;
+            --top;
+        } while (stack[top].m_Entry > limit);
+        ref = stack[top].m_Ref;
     }
 }
 
 // Does any triangle of the tree block the ray? The children in the order the build
 // left them (the larger boxes first): no distances, no sorting.
-template <class K>
-bool blockedInTree(const BvhMesh &mesh, const typename K::Ray &ray, Real tmin, Real tmax)
+template <class K, class B>
+bool blockedInTree(const BvhMesh &mesh, const typename K::Ray &tri, const typename B::Ray &box, Real tmin, Real tmax)
 {
     std::uint32_t stack[kStackSize];
     int top = 0;
-    std::uint32_t node = 0;
+    const typename B::Dist boxMin = B::down(tmin), boxMax = B::up(tmax);
+    std::uint32_t ref = 0; // the root
     for (;;) {
-        const BvhNode &n = mesh.node(node);
-        Real entry[BvhNode::kWidth];
-        const int mask = K::enter(n, ray, tmin, tmax, entry);
-        int nodes[BvhNode::kWidth];
-        int numNodes = 0;
-        for (int m = mask; m != 0; m &= m - 1) {
-            const int c = lowestSetBit(static_cast<unsigned>(m));
-            if (n.isNode(c))
-                nodes[numNodes++] = c;
-            else if (blockedInLeaf<K>(mesh, n.m_First[c], n.m_Count[c], ray, tmin, tmax))
-                return true;
+        if ((ref & kLeafRef) == 0) {
+            typename B::Dist entry[BvhNode::kWidth];
+            const BvhNode &n = mesh.node(ref);
+            int mask = B::enter(n, box, boxMin, boxMax, entry);
+            if (mask != 0) {
+                // The first child next, the others onto the stack, the second on top.
+                ref = childRef(n, lowestSetBit(static_cast<unsigned>(mask)));
+                mask &= mask - 1;
+                int children[BvhNode::kWidth];
+                int count = 0;
+                for (; mask != 0; mask &= mask - 1)
+                    children[count++] = lowestSetBit(static_cast<unsigned>(mask));
+                while (count > 0)
+                    stack[top++] = childRef(n, children[--count]);
+                continue;
+            }
+        } else if (blockedInLeaf<K>(mesh, leafFirst(ref), leafCount(ref), tri, tmin, tmax)) {
+            return true;
         }
-        // The first child comes off the stack first.
-        while (numNodes > 0)
-            stack[top++] = n.m_First[nodes[--numNodes]];
         if (top == 0)
             return false;
-        node = stack[--top];
+        ref = stack[--top];
     }
 }
 
@@ -166,12 +219,18 @@ bool blockedInThin(const BvhMesh &mesh, const typename K::Ray &ray, Real tmin, R
 template <class K>
 bool nearestHitWith(const BvhMesh &mesh, const Ray &r, Real tmin, Real tmax, MeshHit &hit)
 {
-    const typename K::Ray ray(r);
+    using Fast = typename K::FastBoxes;
+    using Exact = typename K::ExactBoxes;
+    const typename K::Ray tri(r);
     Real bestT = tmax;
     std::uint32_t best = BvhMesh::kNoTriangle;
-    nearestInThin<K>(mesh, ray, tmin, tmax, bestT, best);
-    if (mesh.numNodes() > 0)
-        nearestInTree<K>(mesh, ray, tmin, tmax, bestT, best);
+    nearestInThin<K>(mesh, tri, tmin, tmax, bestT, best);
+    if (mesh.numNodes() > 0) {
+        if (Fast::fits(r, tmin, mesh))
+            nearestInTree<K, Fast>(mesh, tri, typename Fast::Ray(r), tmin, tmax, bestT, best);
+        else if (!std::is_same<Fast, Exact>::value)
+            nearestInTree<K, Exact>(mesh, tri, typename Exact::Ray(r), tmin, tmax, bestT, best);
+    }
     if (best == BvhMesh::kNoTriangle)
         return false;
     hit.m_Triangle = best;
@@ -182,8 +241,16 @@ bool nearestHitWith(const BvhMesh &mesh, const Ray &r, Real tmin, Real tmax, Mes
 template <class K>
 bool shadowHitWith(const BvhMesh &mesh, const Ray &r, Real tmin, Real tmax)
 {
-    const typename K::Ray ray(r);
-    return blockedInThin<K>(mesh, ray, tmin, tmax) || (mesh.numNodes() > 0 && blockedInTree<K>(mesh, ray, tmin, tmax));
+    using Fast = typename K::FastBoxes;
+    using Exact = typename K::ExactBoxes;
+    const typename K::Ray tri(r);
+    if (blockedInThin<K>(mesh, tri, tmin, tmax))
+        return true;
+    if (mesh.numNodes() == 0)
+        return false;
+    if (Fast::fits(r, tmin, mesh))
+        return blockedInTree<K, Fast>(mesh, tri, typename Fast::Ray(r), tmin, tmax);
+    return !std::is_same<Fast, Exact>::value && blockedInTree<K, Exact>(mesh, tri, typename Exact::Ray(r), tmin, tmax);
 }
 
 // ---- the leaf test on P::kLanes lanes at a time ----------------------------------------------
@@ -240,77 +307,195 @@ int packHits(const BvhLeafBlock &b, int at, const PackRay<P> &ray, typename P::V
     return P::mask(ok);
 }
 
-// The ray's box test on P::kLanes children at a time, in double precision:
+// The exact box test, P::kLanes children at a time, in double precision:
 //     t = (bound - origin) * inverse direction
 // for the entry and exit face of each axis; entered if the latest entry is not after
 // the earliest exit. The float bounds are widened outwards at the build, and the
 // subtraction and product are each rounded once, which the widening covers.
 template <class P>
-struct PackBoxRay
+struct DoubleBoxes
 {
-    typename P::V m_O[3], m_Inv[3];
-    bool m_Negative[3];
+    using Dist = Real;
 
-    explicit PackBoxRay(const Ray &r)
-    {
-        for (int a = 0; a < 3; a++) {
-            const Real d = r.m_Direction[a];
-            Real inv = 1 / d;
-            // A zero (or denormal) component: the huge finite stand-in keeps
-            // (bound - origin) * inv from ever being 0 * infinity = NaN.
-            if (!std::isfinite(inv))
-                inv = std::copysign(std::numeric_limits<Real>::max(), d);
-            m_Negative[a] = std::signbit(d);
-            m_O[a] = P::set1(r.m_Origin[a]);
-            m_Inv[a] = P::set1(inv);
-        }
-    }
-};
-
-template <class P>
-int packEnter(const BvhNode &n, const PackBoxRay<P> &ray, Real tmin, Real tmax, Real entry[BvhNode::kWidth])
-{
-    using V = typename P::V;
-    int mask = 0;
-    for (int g = 0; g < BvhNode::kWidth; g += P::kLanes) {
-        V tNear = P::set1(tmin), tFar = P::set1(tmax);
-        for (int a = 0; a < 3; a++) {
-            const V nearFace = P::loadFloats((ray.m_Negative[a] ? n.m_Hi[a] : n.m_Lo[a]) + g);
-            const V farFace = P::loadFloats((ray.m_Negative[a] ? n.m_Lo[a] : n.m_Hi[a]) + g);
-            tNear = P::max(tNear, P::mul(P::sub(nearFace, ray.m_O[a]), ray.m_Inv[a]));
-            tFar = P::min(tFar, P::mul(P::sub(farFace, ray.m_O[a]), ray.m_Inv[a]));
-        }
-        P::store(entry + g, tNear);
-        mask |= P::mask(P::lessEqual(tNear, tFar)) << g;
-    }
-    return mask;
-}
-
-// A kernel (see the top of this file) made of the pack P's tests: a leaf's lanes
-// P::kLanes at a time (only as many passes as the leaf has triangles for).
-template <class P>
-struct PackKernel
-{
     struct Ray
     {
-        PackRay<P> m_Tri;
-        PackBoxRay<P> m_Box;
+        typename P::V m_O[3], m_Inv[3];
+        bool m_Negative[3];
 
-        explicit Ray(const ::Ray &r) : m_Tri(r), m_Box(r) {}
+        explicit Ray(const ::Ray &r)
+        {
+            for (int a = 0; a < 3; a++) {
+                const Real d = r.m_Direction[a];
+                Real inv = 1 / d;
+                // A zero (or denormal) component: the huge finite stand-in keeps
+                // (bound - origin) * inv from ever being 0 * infinity = NaN.
+                if (!std::isfinite(inv))
+                    inv = std::copysign(std::numeric_limits<Real>::max(), d);
+                m_Negative[a] = std::signbit(d);
+                m_O[a] = P::set1(r.m_Origin[a]);
+                m_Inv[a] = P::set1(inv);
+            }
+        }
     };
+
+    static bool fits(const ::Ray &, Real, const BvhMesh &) { return true; }
+    static Real down(Real t) { return t; }
+    static Real up(Real t) { return t; }
 
     static int enter(const BvhNode &n, const Ray &ray, Real tmin, Real tmax, Real entry[BvhNode::kWidth])
     {
-        return packEnter<P>(n, ray.m_Box, tmin, tmax, entry);
+        using V = typename P::V;
+        int mask = 0;
+        for (int g = 0; g < BvhNode::kWidth; g += P::kLanes) {
+            V tNear = P::set1(tmin), tFar = P::set1(tmax);
+            for (int a = 0; a < 3; a++) {
+                const V nearFace = P::loadFloats((ray.m_Negative[a] ? n.m_Hi[a] : n.m_Lo[a]) + g);
+                const V farFace = P::loadFloats((ray.m_Negative[a] ? n.m_Lo[a] : n.m_Hi[a]) + g);
+                tNear = P::max(tNear, P::mul(P::sub(nearFace, ray.m_O[a]), ray.m_Inv[a]));
+                tFar = P::min(tFar, P::mul(P::sub(farFace, ray.m_O[a]), ray.m_Inv[a]));
+            }
+            P::store(entry + g, tNear);
+            mask |= P::mask(P::lessEqual(tNear, tFar)) << g;
+        }
+        return mask;
     }
+};
+
+// The fast box test, F::kLanes children at a time, in single precision: the same
+// formula on the node's floats as they are, with the ray's origin and inverse
+// direction rounded to float. Made conservative, so that it enters every box the
+// exact test enters, and never later:
+// - the inverse direction is scaled by 1 - 2^-20 for the entry faces and by
+//   1 + 2^-20 for the exit faces, which covers the float rounding of the
+//   subtraction, the product and the inverse itself (each at most 2^-24 relative:
+//   2^-20 is 16 of them), with room to spare for the exact test's own rounding
+//   (2^-53 each);
+// - the origin's own rounding to float, |o - float(o)| * |1 / d| along the ray, is
+//   covered by the slack: four times the largest over the axes, taken off the entry
+//   and added to the exit (the factor covers the rounding of those two operations).
+// With a fused multiply-subtract (F::kFused: AVX2 with FMA), a face's distance is
+//     face * inv - origin * inv
+// in one rounding, where origin * inv (exact in double) has the slack already in it,
+// rounded outwards: no subtraction before and no slack after.
+// The relative scaling is right for positive distances only, so the test runs on
+// rays with tmin >= 0 (the entry is then at least tmin), and on rays and meshes
+// whose numbers stay far from float's limits (fits() below): then no product
+// overflows, no inverse underflows, and nothing is NaN. Every other ray takes the
+// exact test.
+template <class F>
+struct FloatBoxes
+{
+    using Dist = float;
+    using V = typename F::V;
+    static constexpr Real kRange = 1099511627776.0; // 2^40: |o|, |d|, 1/|d| and the mesh's coordinates
+
+    struct Ray
+    {
+        V m_O[3], m_InvNear[3], m_InvFar[3];
+        V m_Slack;
+        V m_ONear[3], m_OFar[3]; // F::kFused: origin * inverse, slack included, rounded outwards
+        // Where in a node axis a's entry and exit faces are, in bytes: its low faces
+        // where the direction is positive, else its high ones (no branch per node).
+        std::size_t m_NearAt[3], m_FarAt[3];
+
+        explicit Ray(const ::Ray &r)
+        {
+            float o[3], invNear[3], invFar[3];
+            Real slack = 0;
+            for (int a = 0; a < 3; a++) {
+                const Real d = r.m_Direction[a], inv = 1 / d;
+                const auto invf = static_cast<float>(inv);
+                o[a] = static_cast<float>(r.m_Origin[a]);
+                invNear[a] = invf * (1.0f - 1.0f / 1048576);
+                invFar[a] = invf * (1.0f + 1.0f / 1048576);
+                const std::size_t low = offsetof(BvhNode, m_Lo) + sizeof(BvhNode::m_Lo[0]) * a,
+                                  high = offsetof(BvhNode, m_Hi) + sizeof(BvhNode::m_Hi[0]) * a;
+                m_NearAt[a] = std::signbit(d) ? high : low;
+                m_FarAt[a] = std::signbit(d) ? low : high;
+                slack = std::max(slack, std::fabs(r.m_Origin[a] - Real(o[a])) * std::fabs(inv));
+            }
+            // (2^-100: room for a product that lands among float's denormals)
+            slack = 4 * slack + 0x1p-100;
+            m_Slack = F::set1(up(slack));
+            for (int a = 0; a < 3; a++) {
+                m_O[a] = F::set1(o[a]);
+                m_InvNear[a] = F::set1(invNear[a]);
+                m_InvFar[a] = F::set1(invFar[a]);
+                // (the product of two floats is exact in double)
+                m_ONear[a] = F::set1(up(Real(o[a]) * invNear[a] + slack));
+                m_OFar[a] = F::set1(down(Real(o[a]) * invFar[a] - slack));
+            }
+        }
+    };
+
+    static bool fits(const ::Ray &r, Real tmin, const BvhMesh &mesh)
+    {
+        if (!(tmin >= 0) || !mesh.boxesWithin(kRange))
+            return false;
+        for (int a = 0; a < 3; a++) {
+            const Real d = std::fabs(r.m_Direction[a]);
+            if (!(d >= 1 / kRange && d <= kRange && std::fabs(r.m_Origin[a]) <= kRange))
+                return false;
+        }
+        return true;
+    }
+    // t rounded to a float at or above it / at or below it: moved out by 2^-23 of
+    // itself (and 2^-126) first, more than the rounding to float can take back.
+    // Without branches (each ray rounds a dozen numbers); t = infinity stays infinity.
+    static float up(Real t) { return static_cast<float>(t + std::fabs(t) * 0x1p-23 + 0x1p-126); }
+    static float down(Real t) { return static_cast<float>(t - std::fabs(t) * 0x1p-23 - 0x1p-126); }
+
+    // The distances to the near faces (entry) or far faces (exit) of an axis.
+    static V faceDistances(V face, const Ray &ray, int a, bool entry)
+    {
+        if constexpr (F::kFused)
+            return F::mulSub(face, entry ? ray.m_InvNear[a] : ray.m_InvFar[a], entry ? ray.m_ONear[a] : ray.m_OFar[a]);
+        else
+            return F::mul(F::sub(face, ray.m_O[a]), entry ? ray.m_InvNear[a] : ray.m_InvFar[a]);
+    }
+
+    static int enter(const BvhNode &n, const Ray &ray, float tmin, float tmax, float entry[BvhNode::kWidth])
+    {
+        int mask = 0;
+        for (int g = 0; g < BvhNode::kWidth; g += F::kLanes) {
+            V tNear[3], tFar[3];
+            const char *node = reinterpret_cast<const char *>(&n) + g * sizeof(float);
+            for (int a = 0; a < 3; a++) {
+                tNear[a] =
+                    faceDistances(F::load(reinterpret_cast<const float *>(node + ray.m_NearAt[a])), ray, a, true);
+                tFar[a] = faceDistances(F::load(reinterpret_cast<const float *>(node + ray.m_FarAt[a])), ray, a, false);
+            }
+            // (as a tree, not a chain: the walk waits for this)
+            V entered = F::max(F::max(tNear[0], tNear[1]), F::max(tNear[2], F::set1(tmin)));
+            V exited = F::min(F::min(tFar[0], tFar[1]), F::min(tFar[2], F::set1(tmax)));
+            if constexpr (!F::kFused) {
+                entered = F::sub(entered, ray.m_Slack);
+                exited = F::add(exited, ray.m_Slack);
+            }
+            F::store(entry + g, entered);
+            mask |= F::mask(F::lessEqual(entered, exited)) << g;
+        }
+        return mask;
+    }
+};
+
+// A kernel (see the top of this file) made of the double pack P's tests, a leaf's
+// lanes P::kLanes at a time (only as many passes as the leaf has triangles for), and
+// of the float pack F's box test.
+template <class P, class F>
+struct PackKernel
+{
+    using Ray = PackRay<P>;
+    using FastBoxes = FloatBoxes<F>;
+    using ExactBoxes = DoubleBoxes<P>;
 
     static int hits(const BvhLeafBlock &b, unsigned count, const Ray &ray, Real tmin, Real tmax,
                     Real t[BvhLeafBlock::kLanes])
     {
         const typename P::V lo = P::set1(tmin), hi = P::set1(tmax);
-        int mask = packHits<P>(b, 0, ray.m_Tri, lo, hi, t);
+        int mask = packHits<P>(b, 0, ray, lo, hi, t);
         for (int at = P::kLanes; at < static_cast<int>(count); at += P::kLanes)
-            mask |= packHits<P>(b, at, ray.m_Tri, lo, hi, t) << at;
+            mask |= packHits<P>(b, at, ray, lo, hi, t) << at;
         return mask;
     }
 };
