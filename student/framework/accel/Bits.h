@@ -27,6 +27,16 @@ inline int lowestSetBit(unsigned mask)
 #endif
 }
 
+// Asks the compiler to inline a function into every caller (where it knows how to be
+// asked): for the small steps of a loop whose cost is in the call itself.
+#if defined(__GNUC__) || defined(__clang__)
+#define RAYLAB_ALWAYS_INLINE inline __attribute__((always_inline))
+#elif defined(_MSC_VER)
+#define RAYLAB_ALWAYS_INLINE __forceinline
+#else
+#define RAYLAB_ALWAYS_INLINE inline
+#endif
+
 // Asks for the memory at p to be brought into the cache, to be read soon. Only a hint:
 // it does nothing where the compiler has no way to say it.
 inline void prefetchForRead(const void *p)

@@ -22,6 +22,7 @@
 #include "accel/Bits.h"
 #include "accel/Bvh.h"
 #include "accel/Float4.h"
+#include "accel/FloatRounding.h"
 #include "accel/TriangleBounds.h"
 
 namespace {
@@ -46,18 +47,6 @@ constexpr float kInf = std::numeric_limits<float>::infinity();
 // BvhMesh::kMaxDepth entries always suffices.
 constexpr unsigned kMaxSahDepth = 64;
 static_assert(kMaxSahDepth + 32 <= BvhMesh::kMaxDepth, "the traversal stack must hold");
-
-// The nearest float at or below x / at or above x.
-float floatDown(double x)
-{
-    const float f = static_cast<float>(x);
-    return static_cast<double>(f) > x ? std::nextafter(f, -kInf) : f;
-}
-float floatUp(double x)
-{
-    const float f = static_cast<float>(x);
-    return static_cast<double>(f) < x ? std::nextafter(f, kInf) : f;
-}
 
 // An axis-aligned box; lane 3 of both corners is unused (kept finite).
 struct Box
@@ -212,8 +201,8 @@ private:
             if (t.m_Kind != TriangleKind::Boxed)
                 continue;
             Box b;
-            b.m_Lo = Float4(floatDown(t.m_Lo.x), floatDown(t.m_Lo.y), floatDown(t.m_Lo.z), 0);
-            b.m_Hi = Float4(floatUp(t.m_Hi.x), floatUp(t.m_Hi.y), floatUp(t.m_Hi.z), 0);
+            b.m_Lo = Float4(floatAtOrBelow(t.m_Lo.x), floatAtOrBelow(t.m_Lo.y), floatAtOrBelow(t.m_Lo.z), 0);
+            b.m_Hi = Float4(floatAtOrAbove(t.m_Hi.x), floatAtOrAbove(t.m_Hi.y), floatAtOrAbove(t.m_Hi.z), 0);
             m_Boxes.push_back(b);
             m_Index.push_back(static_cast<std::uint32_t>(i));
         }

@@ -32,6 +32,7 @@
 
 #include "accel/Bits.h"
 #include "accel/Bvh.h"
+#include "accel/FloatRounding.h"
 
 namespace {
 
@@ -50,8 +51,9 @@ inline unsigned leafCount(std::uint32_t ref) { return BvhNode::leafCount(ref); }
 // the nearest hit so far is bestT, on triangle best (an index into triangles()). A
 // tie goes to the lower triangle index, as in brute force.
 template <class K>
-void nearestInLeaf(const BvhMesh &mesh, std::uint32_t first, unsigned count, const typename K::Ray &ray, Real tmin,
-                   Real tmax, Real &bestT, std::uint32_t &best)
+RAYLAB_ALWAYS_INLINE void nearestInLeaf(const BvhMesh &mesh, std::uint32_t first, unsigned count,
+                                        const typename K::Ray &ray, Real tmin, Real tmax, Real &bestT,
+                                        std::uint32_t &best)
 {
     Real t[BvhLeafBlock::kLanes];
     for (int mask = K::hits(mesh.block(first / BvhLeafBlock::kLanes), count, ray, tmin, tmax, t); mask != 0;
@@ -277,7 +279,8 @@ struct PackRay
 // the lane's mask is cleared instead. Writes t of those lanes to t[at ..]; returns
 // the lanes hit as a mask (bit 0: lane at).
 template <class P>
-int packHits(const BvhLeafBlock &b, int at, const PackRay<P> &ray, typename P::V tmin, typename P::V tmax, Real *t)
+RAYLAB_ALWAYS_INLINE int packHits(const BvhLeafBlock &b, int at, const PackRay<P> &ray, typename P::V tmin,
+                                  typename P::V tmax, Real *t)
 {
     using V = typename P::V;
     const V e1[3] = {P::load(b.m_E1[0] + at), P::load(b.m_E1[1] + at), P::load(b.m_E1[2] + at)};
@@ -439,11 +442,8 @@ struct FloatBoxes
         }
         return true;
     }
-    // t rounded to a float at or above it / at or below it: moved out by 2^-23 of
-    // itself (and 2^-126) first, more than the rounding to float can take back.
-    // Without branches (each ray rounds a dozen numbers); t = infinity stays infinity.
-    static float up(Real t) { return static_cast<float>(t + std::fabs(t) * 0x1p-23 + 0x1p-126); }
-    static float down(Real t) { return static_cast<float>(t - std::fabs(t) * 0x1p-23 - 0x1p-126); }
+    static float up(Real t) { return floatAtOrAbove(t); }
+    static float down(Real t) { return floatAtOrBelow(t); }
 
     // The distances to the near faces (entry) or far faces (exit) of an axis.
     static V faceDistances(V face, const Ray &ray, int a, bool entry)
