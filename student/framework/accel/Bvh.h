@@ -70,8 +70,9 @@ static_assert(sizeof(BvhNode) % 64 == 0 && BvhNode::kWidth % 4 == 0, "BvhNode: w
 
 // Up to four triangles of a leaf, ready for the test: each one's corner v0 and edges
 // e1 = v1 - v0, e2 = v2 - v0 (the subtractions intersectTriangle makes), stored axis by
-// axis (all four v0.x, then all four v0.y, ...) so that one SIMD pass tests all four.
-// An unused lane holds NaN, which no ray hits.
+// axis (all four v0.x, then all four v0.y, ...) so that one SIMD pass tests all four,
+// and which triangle each is, in the same lines of memory (a scattered ray that hits
+// waits for no other). An unused lane holds NaN, which no ray hits.
 struct alignas(32) BvhLeafBlock
 {
     static constexpr int kLanes = 4;
@@ -79,6 +80,7 @@ struct alignas(32) BvhLeafBlock
     Real m_V0[3][kLanes];
     Real m_E1[3][kLanes];
     Real m_E2[3][kLanes];
+    std::uint32_t m_Triangle[kLanes]; // index in triangles(), or BvhMesh::kNoTriangle
 };
 
 // The ways of running the tests: plain C++ (any processor), SSE2 (every x86-64
@@ -125,14 +127,17 @@ public:
     std::size_t numBlocks() const { return m_Blocks.size(); }
     // Which of triangles() sits at position k of the leaf order (lane k % 4 of block
     // k / 4); kNoTriangle for an unused lane.
-    std::uint32_t leafTriangle(std::size_t k) const { return m_TriangleIndex[k]; }
+    std::uint32_t leafTriangle(std::size_t k) const
+    {
+        return m_Blocks[k / BvhLeafBlock::kLanes].m_Triangle[k % BvhLeafBlock::kLanes];
+    }
 
     // Whether every box of the tree lies within -range .. range on every axis (the
     // fast box test asks, BvhTraverse.h).
     bool boxesWithin(Real range) const { return m_BoxReach <= range; }
 
-    // Memory of the acceleration structure itself (nodes, leaf blocks, the
-    // leaf-order-to-triangle map), not counting the Triangle objects.
+    // Memory of the acceleration structure itself (nodes, leaf blocks), not counting
+    // the Triangle objects.
     std::size_t memoryBytes() const;
 
 private:
@@ -144,7 +149,6 @@ private:
     CacheAlignedVector<BvhLeafBlock> m_Blocks;
     std::uint32_t m_FirstThinBlock = 0;
     std::size_t m_NumTreeTriangles = 0, m_NumThinTriangles = 0;
-    Real m_BoxReach = 0;                               // the largest |coordinate| of the root's boxes
-    CacheAlignedVector<std::uint32_t> m_TriangleIndex; // leaf order -> index in m_Triangles
+    Real m_BoxReach = 0; // the largest |coordinate| of the root's boxes
     BvhKernel m_Kernel = BvhKernel::Scalar;
 };

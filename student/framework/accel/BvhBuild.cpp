@@ -457,7 +457,6 @@ private:
         m_Mesh.m_NumTreeTriangles = m_Index.size();
         m_Mesh.m_NumThinTriangles = numThin;
         m_Mesh.m_Blocks.resize(numBlocks);
-        m_Mesh.m_TriangleIndex.assign(numBlocks * kLanes, BvhMesh::kNoTriangle);
         for (std::size_t b = 0; b < m_Leaves.size(); b++) {
             // The triangles are read out of their own order: ask for those of a leaf
             // a few steps ahead, so that they are on their way from memory.
@@ -480,13 +479,14 @@ private:
         BvhLeafBlock &block = m_Mesh.m_Blocks[b];
         for (std::uint32_t lane = 0; lane < kLanes; lane++) {
             vec3 v0(kNaN), e1(kNaN), e2(kNaN);
+            block.m_Triangle[lane] = BvhMesh::kNoTriangle;
             if (lane < count) {
                 const Triangle &t = m_Mesh.m_Triangles[triangles[lane]];
                 // The subtractions intersectTriangle makes.
                 v0 = t.m_Vertices[0];
                 e1 = t.m_Vertices[1] - v0;
                 e2 = t.m_Vertices[2] - v0;
-                m_Mesh.m_TriangleIndex[b * kLanes + lane] = triangles[lane];
+                block.m_Triangle[lane] = triangles[lane];
             }
             for (int a = 0; a < 3; a++) {
                 block.m_V0[a][lane] = v0[a];
@@ -513,6 +513,5 @@ BvhMesh::BvhMesh(std::vector<Triangle> triangles) : AcceleratedMesh(std::move(tr
 
 std::size_t BvhMesh::memoryBytes() const
 {
-    return m_Nodes.size() * sizeof(BvhNode) + m_Blocks.size() * sizeof(BvhLeafBlock) +
-           m_TriangleIndex.size() * sizeof(std::uint32_t);
+    return m_Nodes.size() * sizeof(BvhNode) + m_Blocks.size() * sizeof(BvhLeafBlock);
 }

@@ -32,6 +32,7 @@
 
 #include "accel/Bits.h"
 #include "accel/Bvh.h"
+#include "accel/Float4.h"
 #include "accel/FloatRounding.h"
 
 namespace {
@@ -365,21 +366,23 @@ struct DoubleBoxes
 };
 
 // The fast box test, F::kLanes children at a time, in single precision: the same
-// formula on the node's floats as they are, with the ray's origin and inverse
-// direction rounded to float. Made conservative, so that it enters every box the
-// exact test enters, and never later:
+// formula on the node's floats as they are, with the ray's origin and direction
+// rounded to float, and the inverse direction computed in float. Made conservative,
+// so that it enters every box the exact test enters, and never later:
 // - the inverse direction is scaled by 1 - 2^-20 for the entry faces and by
 //   1 + 2^-20 for the exit faces, which covers the float rounding of the
-//   subtraction, the product and the inverse itself (each at most 2^-24 relative:
-//   2^-20 is 16 of them), with room to spare for the exact test's own rounding
-//   (2^-53 each);
+//   subtraction, the product, the direction and its inverse (each at most 2^-24
+//   relative: 2^-20 is 16 of them), with room to spare for the exact test's own
+//   rounding (2^-53 each);
 // - the origin's own rounding to float, |o - float(o)| * |1 / d| along the ray, is
 //   covered by the slack: four times the largest over the axes, taken off the entry
-//   and added to the exit (the factor covers the rounding of those two operations).
+//   and added to the exit (the factor covers the rounding of the slack itself and of
+//   those two operations).
 // With a fused multiply-subtract (F::kFused: AVX2 with FMA), a face's distance is
 //     face * inv - origin * inv
-// in one rounding, where origin * inv (exact in double) has the slack already in it,
-// rounded outwards: no subtraction before and no slack after.
+// in one rounding, where origin * inv has the slack already in it, and 2^-21 of
+// itself more, which covers its own three roundings: no subtraction before and no
+// slack after.
 // The relative scaling is right for positive distances only, so the test runs on
 // rays with tmin >= 0 (the entry is then at least tmin), and on rays and meshes
 // whose numbers stay far from float's limits (fits() below): then no product
@@ -394,39 +397,40 @@ struct FloatBoxes
 
     struct Ray
     {
-        V m_O[3], m_InvNear[3], m_InvFar[3];
-        V m_Slack;
-        V m_ONear[3], m_OFar[3]; // F::kFused: origin * inverse, slack included, rounded outwards
+        // Per axis (the last lane unused), each broadcast to every lane where the test
+        // uses it.
+        float m_O[4], m_InvNear[4], m_InvFar[4];
+        float m_ONear[4], m_OFar[4]; // F::kFused: origin * inverse, slack included
+        float m_Slack;
         // Where in a node axis a's entry and exit faces are, in bytes: its low faces
         // where the direction is positive, else its high ones (no branch per node).
         std::size_t m_NearAt[3], m_FarAt[3];
 
+        // The three axes at once.
         explicit Ray(const ::Ray &r)
         {
-            float o[3], invNear[3], invFar[3];
-            Real slack = 0;
+            const vec3 &o = r.m_Origin, &d = r.m_Direction;
+            const Float4 of(float(o.x), float(o.y), float(o.z), 0);
+            const Float4 inv = Float4(1.0f) / Float4(float(d.x), float(d.y), float(d.z), 1);
+            const Float4 invNear = inv * Float4(1.0f - 0x1p-20f), invFar = inv * Float4(1.0f + 0x1p-20f);
+            of.store(m_O);
+            invNear.store(m_InvNear);
+            invFar.store(m_InvFar);
+            // The origin's rounding, along the ray.
+            float moved[4];
+            (abs(inv) *
+             Float4(float(std::fabs(o.x - m_O[0])), float(std::fabs(o.y - m_O[1])), float(std::fabs(o.z - m_O[2])), 0))
+                .store(moved);
+            // (2^-100: room for a product that lands among float's denormals)
+            m_Slack = 4 * std::max({moved[0], moved[1], moved[2]}) + 0x1p-100f;
+            const Float4 slack(m_Slack), oNear = of * invNear, oFar = of * invFar;
+            (oNear + slack + abs(oNear) * Float4(0x1p-21f)).store(m_ONear);
+            (oFar - slack - abs(oFar) * Float4(0x1p-21f)).store(m_OFar);
             for (int a = 0; a < 3; a++) {
-                const Real d = r.m_Direction[a], inv = 1 / d;
-                const auto invf = static_cast<float>(inv);
-                o[a] = static_cast<float>(r.m_Origin[a]);
-                invNear[a] = invf * (1.0f - 1.0f / 1048576);
-                invFar[a] = invf * (1.0f + 1.0f / 1048576);
                 const std::size_t low = offsetof(BvhNode, m_Lo) + sizeof(BvhNode::m_Lo[0]) * a,
                                   high = offsetof(BvhNode, m_Hi) + sizeof(BvhNode::m_Hi[0]) * a;
-                m_NearAt[a] = std::signbit(d) ? high : low;
-                m_FarAt[a] = std::signbit(d) ? low : high;
-                slack = std::max(slack, std::fabs(r.m_Origin[a] - Real(o[a])) * std::fabs(inv));
-            }
-            // (2^-100: room for a product that lands among float's denormals)
-            slack = 4 * slack + 0x1p-100;
-            m_Slack = F::set1(up(slack));
-            for (int a = 0; a < 3; a++) {
-                m_O[a] = F::set1(o[a]);
-                m_InvNear[a] = F::set1(invNear[a]);
-                m_InvFar[a] = F::set1(invFar[a]);
-                // (the product of two floats is exact in double)
-                m_ONear[a] = F::set1(up(Real(o[a]) * invNear[a] + slack));
-                m_OFar[a] = F::set1(down(Real(o[a]) * invFar[a] - slack));
+                m_NearAt[a] = std::signbit(d[a]) ? high : low;
+                m_FarAt[a] = std::signbit(d[a]) ? low : high;
             }
         }
     };
@@ -448,10 +452,11 @@ struct FloatBoxes
     // The distances to the near faces (entry) or far faces (exit) of an axis.
     static V faceDistances(V face, const Ray &ray, int a, bool entry)
     {
+        const V inv = F::set1(entry ? ray.m_InvNear[a] : ray.m_InvFar[a]);
         if constexpr (F::kFused)
-            return F::mulSub(face, entry ? ray.m_InvNear[a] : ray.m_InvFar[a], entry ? ray.m_ONear[a] : ray.m_OFar[a]);
+            return F::mulSub(face, inv, F::set1(entry ? ray.m_ONear[a] : ray.m_OFar[a]));
         else
-            return F::mul(F::sub(face, ray.m_O[a]), entry ? ray.m_InvNear[a] : ray.m_InvFar[a]);
+            return F::mul(F::sub(face, F::set1(ray.m_O[a])), inv);
     }
 
     static int enter(const BvhNode &n, const Ray &ray, float tmin, float tmax, float entry[BvhNode::kWidth])
@@ -469,8 +474,8 @@ struct FloatBoxes
             V entered = F::max(F::max(tNear[0], tNear[1]), F::max(tNear[2], F::set1(tmin)));
             V exited = F::min(F::min(tFar[0], tFar[1]), F::min(tFar[2], F::set1(tmax)));
             if constexpr (!F::kFused) {
-                entered = F::sub(entered, ray.m_Slack);
-                exited = F::add(exited, ray.m_Slack);
+                entered = F::sub(entered, F::set1(ray.m_Slack));
+                exited = F::add(exited, F::set1(ray.m_Slack));
             }
             F::store(entry + g, entered);
             mask |= F::mask(F::lessEqual(entered, exited)) << g;
