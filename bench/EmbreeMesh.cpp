@@ -2,11 +2,19 @@
 
 #ifdef RAYLAB_HAVE_EMBREE
 
+#include <algorithm>
 #include <atomic>
+#include <cctype>
+#include <cstdio>
+#include <iostream>
+#include <sstream>
 #include <stdexcept>
 #include <vector>
 
 #include <embree3/rtcore.h>
+#ifdef __unix__
+#include <unistd.h> // dup, dup2: Embree's report on stdout, caught in a file
+#endif
 
 #include "CpuTime.h"
 
@@ -49,6 +57,94 @@ struct EmbreeMesh::Impl
 };
 
 bool EmbreeMesh::available() { return true; }
+
+namespace {
+
+// Embree's words of a verbose run: its report on stdout while a device is made and a
+// one-triangle scene built with verbose=2.
+std::string verboseReport(const std::string &config)
+{
+#ifdef __unix__
+    std::FILE *caught = std::tmpfile();
+    if (!caught)
+        return "";
+    std::fflush(stdout);
+    std::cout.flush();
+    const int saved = dup(1);
+    dup2(fileno(caught), 1);
+    RTCDevice device = rtcNewDevice((config + ",verbose=2").c_str());
+    if (device) {
+        RTCScene scene = rtcNewScene(device);
+        RTCGeometry geom = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
+        auto *v = static_cast<float *>(
+            rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), 4));
+        auto *i = static_cast<unsigned *>(
+            rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), 1));
+        const float corners[12] = {0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 0};
+        std::copy(corners, corners + 12, v);
+        i[0] = 0, i[1] = 1, i[2] = 2;
+        rtcCommitGeometry(geom);
+        rtcAttachGeometry(scene, geom);
+        rtcReleaseGeometry(geom);
+        rtcCommitScene(scene);
+        rtcReleaseScene(scene);
+        rtcReleaseDevice(device);
+    }
+    std::cout.flush();
+    std::fflush(stdout);
+    dup2(saved, 1);
+    close(saved);
+    std::rewind(caught);
+    std::string text;
+    char buffer[4096];
+    for (size_t n; (n = std::fread(buffer, 1, sizeof buffer, caught)) > 0;)
+        text.append(buffer, n);
+    std::fclose(caught);
+    return text;
+#else
+    (void)config;
+    return "";
+#endif
+}
+
+// The words of the report's line that ends with the given words, without them.
+std::vector<std::string> wordsOfLineEndingWith(const std::string &report, const std::string &ending)
+{
+    std::istringstream lines(report);
+    for (std::string line; std::getline(lines, line);) {
+        const size_t at = line.find(ending);
+        if (at == std::string::npos)
+            continue;
+        std::istringstream words(line.substr(0, at));
+        std::vector<std::string> out;
+        for (std::string w; words >> w;)
+            if (w != "Targets" && w != ":")
+                out.push_back(w);
+        return out;
+    }
+    return {};
+}
+
+} // namespace
+
+std::string EmbreeMesh::describe(const EmbreeMode &mode)
+{
+    const std::string report = verboseReport("threads=1" + (mode.m_Isa.empty() ? std::string() : ",isa=" + mode.m_Isa));
+    // Its kernels: the last of the targets the processor supports that it was built for.
+    const std::vector<std::string> supported = wordsOfLineEndingWith(report, "(supported)");
+    const std::vector<std::string> built = wordsOfLineEndingWith(report, "(compile time enabled)");
+    std::string isa = "?";
+    for (const std::string &t : supported)
+        if (std::find(built.begin(), built.end(), t) != built.end())
+            isa = t;
+    for (char &c : isa)
+        c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    std::string structure = "?";
+    const size_t at = report.find("building ");
+    if (at != std::string::npos)
+        structure = report.substr(at + 9, report.find(" ...", at) - at - 9);
+    return report.empty() ? "" : isa + "; " + structure;
+}
 
 EmbreeMesh::EmbreeMesh(const MeshData &mesh, const EmbreeMode &mode) : m_Impl(std::make_unique<Impl>())
 {
@@ -164,6 +260,7 @@ struct EmbreeMesh::Impl
 {};
 
 bool EmbreeMesh::available() { return false; }
+std::string EmbreeMesh::describe(const EmbreeMode &) { return ""; }
 struct EmbreeRaySet
 {};
 

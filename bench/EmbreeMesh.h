@@ -33,6 +33,11 @@ class EmbreeMesh
 {
 public:
     static bool available();
+    // What Embree chooses in this mode on this processor, as its own verbose report
+    // says: the instruction set of its kernels (the best it was built with and the
+    // processor has) and the structure and builder ("avx512; BVH8<triangle4> using
+    // avx::BVH8BuilderSAH"). Empty where it cannot be asked (not a POSIX system).
+    static std::string describe(const EmbreeMode &mode);
 
     // Builds Embree's BVH over mesh (vertices rounded to float; triangle i stays i).
     explicit EmbreeMesh(const MeshData &mesh, const EmbreeMode &mode = {});

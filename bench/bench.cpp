@@ -732,6 +732,13 @@ int main(int argc, char **argv)
     const std::string shared = RAYLAB_SHARED_MODELS_DIR;
     std::printf("raylab_bench: one thread for rays and builds; same rays for every implementation\n");
     std::printf("embree: %s\n", EmbreeMesh::available() ? "Embree 3, threads=1" : "not installed, skipped");
+    std::string kernels;
+    for (BvhKernel k : BvhMesh::availableKernels())
+        kernels += std::string(kernels.empty() ? "" : ", ") + BvhMesh::kernelName(k);
+    std::printf("bvh: kernels on this processor: %s (impl=bvh: the last)\n", kernels.c_str());
+    if (EmbreeMesh::available())
+        for (const auto &mode : kEmbreeModes)
+            std::printf("embree: %-14s %s\n", mode.m_Impl, EmbreeMesh::describe(mode.m_Mode).c_str());
     std::printf("tinyobjloader: %s\n", tinyObjAvailable() ? "installed" : "not installed, skipped");
     std::printf("machine: %u hardware threads; load average (1, 5, 15 min): %s\n", std::thread::hardware_concurrency(),
                 loadAverage().c_str());
