@@ -22,6 +22,7 @@
 #include "accel/Bits.h"
 #include "accel/Bvh.h"
 #include "accel/Float4.h"
+#include "accel/FloatRounding.h"
 #include "accel/TriangleBounds.h"
 
 namespace {
@@ -32,6 +33,9 @@ constexpr float kTraversalCost = 1.0f;                   // cost of visiting a n
 constexpr float kBlockCost = 1.0f;                       // ... testing one block of four triangles
 
 constexpr unsigned kLanes = BvhLeafBlock::kLanes;
+// Leaf positions (kLanes per leaf) stay below 2^31 (BvhNode::kLeaf marks a leaf), and
+// the last leaf's word below BvhNode::kEmpty.
+constexpr std::size_t kMaxLeaves = (std::size_t(1) << 31) / kLanes - 1;
 
 // Blocks of four needed for n triangles.
 float blocksFor(std::uint32_t n) { return static_cast<float>((n + kLanes - 1) / kLanes); }
@@ -43,18 +47,6 @@ constexpr float kInf = std::numeric_limits<float>::infinity();
 // BvhMesh::kMaxDepth entries always suffices.
 constexpr unsigned kMaxSahDepth = 64;
 static_assert(kMaxSahDepth + 32 <= BvhMesh::kMaxDepth, "the traversal stack must hold");
-
-// The nearest float at or below x / at or above x.
-float floatDown(double x)
-{
-    const float f = static_cast<float>(x);
-    return static_cast<double>(f) > x ? std::nextafter(f, -kInf) : f;
-}
-float floatUp(double x)
-{
-    const float f = static_cast<float>(x);
-    return static_cast<double>(f) < x ? std::nextafter(f, kInf) : f;
-}
 
 // An axis-aligned box; lane 3 of both corners is unused (kept finite).
 struct Box
@@ -164,6 +156,11 @@ public:
             m_Mesh.m_Nodes.clear();
             m_Mesh.m_Nodes.reserve(m_Nodes.size() / 2 + 1);
             collapse(0);
+            const BvhNode &root = m_Mesh.m_Nodes[0];
+            for (int c = 0; c < BvhNode::kWidth && !root.isEmpty(c); c++)
+                for (int a = 0; a < 3; a++)
+                    m_Mesh.m_BoxReach = std::max(
+                        {m_Mesh.m_BoxReach, std::fabs(Real(root.m_Lo[a][c])), std::fabs(Real(root.m_Hi[a][c]))});
         }
         writeBlocks();
     }
@@ -204,8 +201,8 @@ private:
             if (t.m_Kind != TriangleKind::Boxed)
                 continue;
             Box b;
-            b.m_Lo = Float4(floatDown(t.m_Lo.x), floatDown(t.m_Lo.y), floatDown(t.m_Lo.z), 0);
-            b.m_Hi = Float4(floatUp(t.m_Hi.x), floatUp(t.m_Hi.y), floatUp(t.m_Hi.z), 0);
+            b.m_Lo = Float4(floatAtOrBelow(t.m_Lo.x), floatAtOrBelow(t.m_Lo.y), floatAtOrBelow(t.m_Lo.z), 0);
+            b.m_Hi = Float4(floatAtOrAbove(t.m_Hi.x), floatAtOrAbove(t.m_Hi.y), floatAtOrAbove(t.m_Hi.z), 0);
             m_Boxes.push_back(b);
             m_Index.push_back(static_cast<std::uint32_t>(i));
         }
@@ -254,12 +251,13 @@ private:
                 node.m_Lo[a][c] = c < n ? m_Nodes[kids[c]].m_Bounds[a] : kInf;
                 node.m_Hi[a][c] = c < n ? m_Nodes[kids[c]].m_Bounds[3 + a] : -kInf;
             }
-            node.m_First[c] = 0;
-            node.m_Count[c] = c < n ? BvhNode::kNode : 0;
+            node.m_Child[c] = c < n ? 0 : BvhNode::kEmpty; // a node's index: filled in below
             if (c < n && m_Nodes[kids[c]].isLeaf()) {
                 // A leaf: a block of its own, at the next position of the leaf order.
-                node.m_First[c] = static_cast<std::uint32_t>(m_Leaves.size() * kLanes);
-                node.m_Count[c] = static_cast<std::uint8_t>(m_Nodes[kids[c]].m_Count);
+                if (m_Leaves.size() >= kMaxLeaves)
+                    throw std::length_error("BvhMesh: too many leaves");
+                node.m_Child[c] = BvhNode::kLeaf | static_cast<std::uint32_t>(m_Leaves.size() * kLanes) |
+                                  (m_Nodes[kids[c]].m_Count - 1);
                 m_Leaves.push_back(kids[c]);
             }
         }
@@ -267,7 +265,7 @@ private:
         for (int c = 0; c < n; c++)
             if (!m_Nodes[kids[c]].isLeaf()) {
                 const std::uint32_t child = collapse(kids[c]);
-                m_Mesh.m_Nodes[index].m_First[c] = child;
+                m_Mesh.m_Nodes[index].m_Child[c] = child;
             }
         return index;
     }
@@ -459,7 +457,6 @@ private:
         m_Mesh.m_NumTreeTriangles = m_Index.size();
         m_Mesh.m_NumThinTriangles = numThin;
         m_Mesh.m_Blocks.resize(numBlocks);
-        m_Mesh.m_TriangleIndex.assign(numBlocks * kLanes, BvhMesh::kNoTriangle);
         for (std::size_t b = 0; b < m_Leaves.size(); b++) {
             // The triangles are read out of their own order: ask for those of a leaf
             // a few steps ahead, so that they are on their way from memory.
@@ -482,13 +479,14 @@ private:
         BvhLeafBlock &block = m_Mesh.m_Blocks[b];
         for (std::uint32_t lane = 0; lane < kLanes; lane++) {
             vec3 v0(kNaN), e1(kNaN), e2(kNaN);
+            block.m_Triangle[lane] = BvhMesh::kNoTriangle;
             if (lane < count) {
                 const Triangle &t = m_Mesh.m_Triangles[triangles[lane]];
                 // The subtractions intersectTriangle makes.
                 v0 = t.m_Vertices[0];
                 e1 = t.m_Vertices[1] - v0;
                 e2 = t.m_Vertices[2] - v0;
-                m_Mesh.m_TriangleIndex[b * kLanes + lane] = triangles[lane];
+                block.m_Triangle[lane] = triangles[lane];
             }
             for (int a = 0; a < 3; a++) {
                 block.m_V0[a][lane] = v0[a];
@@ -515,6 +513,5 @@ BvhMesh::BvhMesh(std::vector<Triangle> triangles) : AcceleratedMesh(std::move(tr
 
 std::size_t BvhMesh::memoryBytes() const
 {
-    return m_Nodes.size() * sizeof(BvhNode) + m_Blocks.size() * sizeof(BvhLeafBlock) +
-           m_TriangleIndex.size() * sizeof(std::uint32_t);
+    return m_Nodes.size() * sizeof(BvhNode) + m_Blocks.size() * sizeof(BvhLeafBlock);
 }
