@@ -5,16 +5,13 @@
 #include <algorithm>
 #include <atomic>
 #include <cctype>
-#include <cstdio>
-#include <iostream>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
 
 #include <embree3/rtcore.h>
-#ifdef __unix__
-#include <unistd.h> // dup, dup2: Embree's report on stdout, caught in a file
-#endif
+
+#include "core/Platform.h"
 
 #include "CpuTime.h"
 
@@ -64,16 +61,10 @@ namespace {
 // one-triangle scene built with verbose=2.
 std::string verboseReport(const std::string &config)
 {
-#ifdef __unix__
-    std::FILE *caught = std::tmpfile();
-    if (!caught)
-        return "";
-    std::fflush(stdout);
-    std::cout.flush();
-    const int saved = dup(1);
-    dup2(fileno(caught), 1);
-    RTCDevice device = rtcNewDevice((config + ",verbose=2").c_str());
-    if (device) {
+    return platform::capturedStdout([&config] {
+        RTCDevice device = rtcNewDevice((config + ",verbose=2").c_str());
+        if (!device)
+            return;
         RTCScene scene = rtcNewScene(device);
         RTCGeometry geom = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
         auto *v = static_cast<float *>(
@@ -89,22 +80,7 @@ std::string verboseReport(const std::string &config)
         rtcCommitScene(scene);
         rtcReleaseScene(scene);
         rtcReleaseDevice(device);
-    }
-    std::cout.flush();
-    std::fflush(stdout);
-    dup2(saved, 1);
-    close(saved);
-    std::rewind(caught);
-    std::string text;
-    char buffer[4096];
-    for (size_t n; (n = std::fread(buffer, 1, sizeof buffer, caught)) > 0;)
-        text.append(buffer, n);
-    std::fclose(caught);
-    return text;
-#else
-    (void)config;
-    return "";
-#endif
+    });
 }
 
 // The words of the report's line that ends with the given words, without them.

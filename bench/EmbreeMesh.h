@@ -36,7 +36,7 @@ public:
     // What Embree chooses in this mode on this processor, as its own verbose report
     // says: the instruction set of its kernels (the best it was built with and the
     // processor has) and the structure and builder ("avx512; BVH8<triangle4> using
-    // avx::BVH8BuilderSAH"). Empty where it cannot be asked (not a POSIX system).
+    // avx::BVH8BuilderSAH"). Empty where the report cannot be caught.
     static std::string describe(const EmbreeMode &mode);
 
     // Builds Embree's BVH over mesh (vertices rounded to float; triangle i stays i).

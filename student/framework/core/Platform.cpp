@@ -220,6 +220,13 @@ bool fileSizeLimitAllows(std::uint64_t) { return true; }
 
 void adviseHugePages(void *, std::size_t) {}
 
+namespace {
+int duplicateFd(int fd) { return _dup(fd); }
+void moveFd(int from, int to) { _dup2(from, to); }
+void closeFd(int fd) { _close(fd); }
+int fdOf(std::FILE *f) { return _fileno(f); }
+} // namespace
+
 #else // POSIX
 
 bool stderrIsTerminal() { return ::isatty(STDERR_FILENO) != 0; }
@@ -315,6 +322,13 @@ void adviseHugePages(void *p, std::size_t bytes)
 #endif
 }
 
+namespace {
+int duplicateFd(int fd) { return ::dup(fd); }
+void moveFd(int from, int to) { ::dup2(from, to); }
+void closeFd(int fd) { ::close(fd); }
+int fdOf(std::FILE *f) { return ::fileno(f); }
+} // namespace
+
 #endif
 
 // --- The same everywhere ----------------------------------------------------------------
@@ -327,6 +341,50 @@ std::string errorText(const std::error_code &error)
     if (condition.category() == std::generic_category())
         return errorText(condition.value());
     return error.message();
+}
+
+std::string capturedStdout(const std::function<void()> &run)
+{
+    // A file of this process's own in the temporary folder (std::tmpfile would put it
+    // in the root of the drive on some Windows runtimes, where it may not write).
+    static int count = 0;
+    std::error_code error;
+    const fs::path file = fs::temp_directory_path(error) /
+                          pathFromUtf8("raylab-stdout-" + std::to_string(processId()) + "-" + std::to_string(++count));
+    std::FILE *caught = error ? nullptr : openFile(file, "w+b");
+    const int saved = caught ? duplicateFd(1) : -1;
+    auto forget = [&] {
+        std::fclose(caught);
+        fs::remove(file, error);
+    };
+    if (saved < 0) {
+        if (caught)
+            forget();
+        run();
+        return "";
+    }
+    std::fflush(stdout);
+    moveFd(fdOf(caught), 1);
+    auto restore = [&] {
+        std::fflush(stdout);
+        moveFd(saved, 1);
+        closeFd(saved);
+    };
+    try {
+        run();
+    } catch (...) {
+        restore();
+        forget();
+        throw;
+    }
+    restore();
+    std::rewind(caught);
+    std::string text;
+    char buffer[4096];
+    for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, caught)) > 0;)
+        text.append(buffer, n);
+    forget();
+    return text;
 }
 
 } // namespace platform

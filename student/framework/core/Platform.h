@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <system_error>
@@ -81,6 +82,13 @@ std::string errorText(const std::error_code &error);
 // on file sizes (POSIX RLIMIT_FSIZE, `ulimit -f`) is lower; true where there is no
 // such limit (Windows).
 bool fileSizeLimitAllows(std::uint64_t bytes);
+
+// Runs run() with this process's standard output (file descriptor 1, where printf,
+// std::cout and libraries alike write) going to a temporary file, and returns what was
+// written there (the file is then removed). Output of other threads meanwhile is
+// caught too. If no temporary file can be made, run() writes to the standard output
+// as usual and "" comes back.
+std::string capturedStdout(const std::function<void()> &run);
 
 // --- Memory ---------------------------------------------------------------------------
 
