@@ -24,11 +24,11 @@ TEST(framework_Platform, CapturedStdoutHoldsWhatWasWrittenThere)
 
 TEST(framework_Platform, StdoutComesBackAfterACaptureEvenWhenItThrows)
 {
-    EXPECT_THROW(platform::capturedStdout([] {
+    const auto throwing = [] {
         std::printf("lost\n");
         throw std::runtime_error("inside");
-    }),
-                 std::runtime_error);
+    };
+    EXPECT_THROW(platform::capturedStdout(throwing), std::runtime_error);
     // A second capture sees only its own output: the first one's file is gone and the
     // standard output was put back in between.
     EXPECT_EQ(platform::capturedStdout([] { std::printf("again\n"); }), "again\n");
