@@ -262,15 +262,9 @@ bool shadowHitWith(const BvhMesh &mesh, const Ray &r, Real tmin, Real tmax)
 template <class P>
 struct PackRay
 {
-    typename P::V m_O[3], m_D[3];
+    const Ray &m_Ray; // its numbers broadcast to every lane where the test uses them
 
-    explicit PackRay(const Ray &r)
-    {
-        for (int a = 0; a < 3; a++) {
-            m_O[a] = P::set1(r.m_Origin[a]);
-            m_D[a] = P::set1(r.m_Direction[a]);
-        }
-    }
+    explicit PackRay(const Ray &r) : m_Ray(r) {}
 };
 
 // intersectTriangleEdges (geometry/TriangleIntersection.h) on lanes at .. at +
@@ -286,7 +280,9 @@ RAYLAB_ALWAYS_INLINE int packHits(const BvhLeafBlock &b, int at, const PackRay<P
     using V = typename P::V;
     const V e1[3] = {P::load(b.m_E1[0] + at), P::load(b.m_E1[1] + at), P::load(b.m_E1[2] + at)};
     const V e2[3] = {P::load(b.m_E2[0] + at), P::load(b.m_E2[1] + at), P::load(b.m_E2[2] + at)};
-    const V *d = ray.m_D;
+    const Ray &r = ray.m_Ray;
+    const V d[3] = {P::set1(r.m_Direction[0]), P::set1(r.m_Direction[1]), P::set1(r.m_Direction[2])};
+    const V o[3] = {P::set1(r.m_Origin[0]), P::set1(r.m_Origin[1]), P::set1(r.m_Origin[2])};
     // p = cross(d, e2), det = dot(e1, p)
     const V p[3] = {P::sub(P::mul(d[1], e2[2]), P::mul(e2[1], d[2])), P::sub(P::mul(d[2], e2[0]), P::mul(e2[2], d[0])),
                     P::sub(P::mul(d[0], e2[1]), P::mul(e2[0], d[1]))};
@@ -295,8 +291,8 @@ RAYLAB_ALWAYS_INLINE int packHits(const BvhLeafBlock &b, int at, const PackRay<P
     V ok = P::andv(P::notEqual(det, P::set1(0)), P::finite(det));
     const V invDet = P::div(P::set1(1), det);
     // s = o - v0, beta = dot(s, p) * invDet: not (beta < 0 || beta > 1)
-    const V s[3] = {P::sub(ray.m_O[0], P::load(b.m_V0[0] + at)), P::sub(ray.m_O[1], P::load(b.m_V0[1] + at)),
-                    P::sub(ray.m_O[2], P::load(b.m_V0[2] + at))};
+    const V s[3] = {P::sub(o[0], P::load(b.m_V0[0] + at)), P::sub(o[1], P::load(b.m_V0[1] + at)),
+                    P::sub(o[2], P::load(b.m_V0[2] + at))};
     const V beta = P::mul(P::add(P::add(P::mul(s[0], p[0]), P::mul(s[1], p[1])), P::mul(s[2], p[2])), invDet);
     ok = P::andv(ok, P::andv(P::notLess(beta, P::set1(0)), P::notGreater(beta, P::set1(1))));
     // q = cross(s, e1), gamma = dot(d, q) * invDet: not (gamma < 0 || beta + gamma > 1)
