@@ -57,6 +57,13 @@ bool EmbreeMesh::available() { return true; }
 
 namespace {
 
+// The device of a mode: one thread, like our build and traversal, and its instruction
+// set where the mode names one.
+std::string deviceConfig(const EmbreeMode &mode)
+{
+    return "threads=1" + (mode.m_Isa.empty() ? std::string() : ",isa=" + mode.m_Isa);
+}
+
 // Embree's words of a verbose run: its report on stdout while a device is made and a
 // one-triangle scene built with verbose=2.
 std::string verboseReport(const std::string &config)
@@ -105,7 +112,7 @@ std::vector<std::string> wordsOfLineEndingWith(const std::string &report, const 
 
 std::string EmbreeMesh::describe(const EmbreeMode &mode)
 {
-    const std::string report = verboseReport("threads=1" + (mode.m_Isa.empty() ? std::string() : ",isa=" + mode.m_Isa));
+    const std::string report = verboseReport(deviceConfig(mode));
     // Its kernels: the last of the targets the processor supports that it was built for.
     const std::vector<std::string> supported = wordsOfLineEndingWith(report, "(supported)");
     const std::vector<std::string> built = wordsOfLineEndingWith(report, "(compile time enabled)");
@@ -125,9 +132,7 @@ std::string EmbreeMesh::describe(const EmbreeMode &mode)
 EmbreeMesh::EmbreeMesh(const MeshData &mesh, const EmbreeMode &mode) : m_Impl(std::make_unique<Impl>())
 {
     Impl &e = *m_Impl;
-    // One thread, like our build and traversal.
-    const std::string config = "threads=1" + (mode.m_Isa.empty() ? std::string() : ",isa=" + mode.m_Isa);
-    e.m_Device = rtcNewDevice(config.c_str());
+    e.m_Device = rtcNewDevice(deviceConfig(mode).c_str());
     if (!e.m_Device)
         throw std::runtime_error("embree: rtcNewDevice failed");
     rtcSetDeviceMemoryMonitorFunction(e.m_Device, countBytes, &e.m_Allocated);

@@ -36,13 +36,8 @@ struct ScalarBoxes
         explicit Ray(const ::Ray &r) : m_Origin(r.m_Origin)
         {
             for (int a = 0; a < 3; a++) {
-                const Real d = r.m_Direction[a];
-                Real inv = 1 / d;
-                // As DoubleBoxes: no 0 * infinity.
-                if (!std::isfinite(inv))
-                    inv = std::copysign(std::numeric_limits<Real>::max(), d);
-                m_InvDir[a] = inv;
-                m_Negative[a] = std::signbit(d);
+                m_InvDir[a] = exactInverse(r.m_Direction[a]);
+                m_Negative[a] = std::signbit(r.m_Direction[a]);
             }
         }
     };
@@ -73,16 +68,10 @@ struct ScalarBoxes
 // Plain C++: intersectTriangleEdges itself on each triangle, the exact box test.
 struct ScalarKernel
 {
-    struct Ray
-    {
-        const ::Ray &m_Ray;
-
-        explicit Ray(const ::Ray &r) : m_Ray(r) {}
-    };
     using FastBoxes = ScalarBoxes;
     using ExactBoxes = ScalarBoxes;
 
-    static int hits(const BvhLeafBlock &b, unsigned count, const Ray &ray, Real tmin, Real tmax,
+    static int hits(const BvhLeafBlock &b, unsigned count, const ::Ray &ray, Real tmin, Real tmax,
                     Real t[BvhLeafBlock::kLanes])
     {
         int mask = 0;
@@ -91,7 +80,7 @@ struct ScalarKernel
             const vec3 e1(b.m_E1[0][l], b.m_E1[1][l], b.m_E1[2][l]);
             const vec3 e2(b.m_E2[0][l], b.m_E2[1][l], b.m_E2[2][l]);
             TriangleIntersection hit;
-            if (intersectTriangleEdges(ray.m_Ray, v0, e1, e2, tmin, tmax, hit)) {
+            if (intersectTriangleEdges(ray, v0, e1, e2, tmin, tmax, hit)) {
                 t[l] = hit.m_ParamT;
                 mask |= 1 << l;
             }

@@ -1,8 +1,8 @@
 // The BVH's AVX2 kernel: a leaf's four triangles in one pass, a node's eight boxes in
-// one (with FMA, BvhTraverse.h). Only the code after the target switch below uses AVX2 and FMA (GCC and clang: a
-// target attribute on each function, not a flag for the whole program; MSVC needs
-// neither), so the program still runs on any x86-64 processor, and this code runs
-// only where bvhAvx2Available() said yes.
+// one (with FMA, BvhTraverse.h). Only the code after the target switch below uses AVX2
+// and FMA (GCC and clang: a target attribute on each function, not a flag for the
+// whole program; MSVC needs neither), so the program still runs on any x86-64
+// processor, and this code runs only where bvhAvx2Available() said yes.
 #include "accel/BvhAvx2.h"
 
 #include <cmath>

@@ -1,7 +1,6 @@
 // The walk through the BVH and the four-triangle leaf test, written once for every
 // kernel (Bvh.h): each kernel's source file includes this header and fills in the
 // steps that differ, as a struct K with
-//     struct K::Ray                 the ray as its triangle test wants it, made from a Ray;
 //     int K::hits(block, count, ray, tmin, tmax, t)
 //                                   the triangles of the block's first count lanes
 //                                   hit at tmin < t < tmax (a bit mask) and their t;
@@ -41,20 +40,12 @@ namespace {
 // the tree is visited once on the way down.
 constexpr int kStackSize = (BvhNode::kWidth - 1) * BvhMesh::kMaxDepth + 1;
 
-// A child as the walk keeps it: the node's word for it (BvhNode::m_Child).
-constexpr std::uint32_t kLeafRef = BvhNode::kLeaf;
-
-inline std::uint32_t childRef(const BvhNode &n, int c) { return n.m_Child[c]; }
-inline std::uint32_t leafFirst(std::uint32_t ref) { return BvhNode::leafFirst(ref); }
-inline unsigned leafCount(std::uint32_t ref) { return BvhNode::leafCount(ref); }
-
 // The triangles of the leaf at position first of the leaf order (count of them):
 // the nearest hit so far is bestT, on triangle best (an index into triangles()). A
 // tie goes to the lower triangle index, as in brute force.
 template <class K>
-RAYLAB_ALWAYS_INLINE void nearestInLeaf(const BvhMesh &mesh, std::uint32_t first, unsigned count,
-                                        const typename K::Ray &ray, Real tmin, Real tmax, Real &bestT,
-                                        std::uint32_t &best)
+RAYLAB_ALWAYS_INLINE void nearestInLeaf(const BvhMesh &mesh, std::uint32_t first, unsigned count, const Ray &ray,
+                                        Real tmin, Real tmax, Real &bestT, std::uint32_t &best)
 {
     Real t[BvhLeafBlock::kLanes];
     for (int mask = K::hits(mesh.block(first / BvhLeafBlock::kLanes), count, ray, tmin, tmax, t); mask != 0;
@@ -69,8 +60,7 @@ RAYLAB_ALWAYS_INLINE void nearestInLeaf(const BvhMesh &mesh, std::uint32_t first
 }
 
 template <class K>
-bool blockedInLeaf(const BvhMesh &mesh, std::uint32_t first, unsigned count, const typename K::Ray &ray, Real tmin,
-                   Real tmax)
+bool blockedInLeaf(const BvhMesh &mesh, std::uint32_t first, unsigned count, const Ray &ray, Real tmin, Real tmax)
 {
     Real t[BvhLeafBlock::kLanes];
     return K::hits(mesh.block(first / BvhLeafBlock::kLanes), count, ray, tmin, tmax, t) != 0;
@@ -98,7 +88,7 @@ bool enterNearest(const BvhNode &n, const typename B::Ray &ray, typename B::Dist
     const int c0 = lowestSetBit(static_cast<unsigned>(mask));
     mask &= mask - 1;
     if (mask == 0) {
-        next = childRef(n, c0);
+        next = n.m_Child[c0];
         return true;
     }
     const int c1 = lowestSetBit(static_cast<unsigned>(mask));
@@ -106,15 +96,15 @@ bool enterNearest(const BvhNode &n, const typename B::Ray &ray, typename B::Dist
     if (mask == 0) {
         const bool firstNearer = entry[c0] <= entry[c1];
         const int nearC = firstNearer ? c0 : c1, farC = firstNearer ? c1 : c0;
-        stack[top++] = {childRef(n, farC), entry[farC]};
-        next = childRef(n, nearC);
+        stack[top++] = {n.m_Child[farC], entry[farC]};
+        next = n.m_Child[nearC];
         return true;
     }
     // Three or more: all onto the stack, kept sorted farthest first (insertion
     // sort), then the nearest off again.
     const int bottom = top;
     auto push = [&](int c) {
-        const StackEntry<Dist> e{childRef(n, c), entry[c]};
+        const StackEntry<Dist> e{n.m_Child[c], entry[c]};
         int k = top++;
         for (; k > bottom && stack[k - 1].m_Entry < e.m_Entry; k--)
             stack[k] = stack[k - 1];
@@ -132,8 +122,8 @@ bool enterNearest(const BvhNode &n, const typename B::Ray &ray, typename B::Dist
 // leaves are visited nearest first; a child is skipped once the nearest hit so far
 // lies in front of it ("<=" keeps ties, which go to the lowest triangle index).
 template <class K, class B>
-void nearestInTree(const BvhMesh &mesh, const typename K::Ray &tri, const typename B::Ray &box, Real tmin, Real tmax,
-                   Real &bestT, std::uint32_t &best)
+void nearestInTree(const BvhMesh &mesh, const Ray &ray, const typename B::Ray &box, Real tmin, Real tmax, Real &bestT,
+                   std::uint32_t &best)
 {
     using Dist = typename B::Dist;
     StackEntry<Dist> stack[kStackSize];
@@ -142,12 +132,12 @@ void nearestInTree(const BvhMesh &mesh, const typename K::Ray &tri, const typena
     Dist limit = B::up(bestT);
     std::uint32_t ref = 0; // the root
     for (;;) {
-        if ((ref & kLeafRef) == 0) {
+        if ((ref & BvhNode::kLeaf) == 0) {
             if (enterNearest<B>(mesh.node(ref), box, boxMin, limit, stack, top, ref))
                 continue;
         } else {
             const Real before = bestT;
-            nearestInLeaf<K>(mesh, leafFirst(ref), leafCount(ref), tri, tmin, tmax, bestT, best);
+            nearestInLeaf<K>(mesh, BvhNode::leafFirst(ref), BvhNode::leafCount(ref), ray, tmin, tmax, bestT, best);
             if (bestT != before)
                 limit = B::up(bestT);
         }
@@ -164,30 +154,30 @@ void nearestInTree(const BvhMesh &mesh, const typename K::Ray &tri, const typena
 // Does any triangle of the tree block the ray? The children in the order the build
 // left them (the larger boxes first): no distances, no sorting.
 template <class K, class B>
-bool blockedInTree(const BvhMesh &mesh, const typename K::Ray &tri, const typename B::Ray &box, Real tmin, Real tmax)
+bool blockedInTree(const BvhMesh &mesh, const Ray &ray, const typename B::Ray &box, Real tmin, Real tmax)
 {
     std::uint32_t stack[kStackSize];
     int top = 0;
     const typename B::Dist boxMin = B::down(tmin), boxMax = B::up(tmax);
     std::uint32_t ref = 0; // the root
     for (;;) {
-        if ((ref & kLeafRef) == 0) {
+        if ((ref & BvhNode::kLeaf) == 0) {
             typename B::Dist entry[BvhNode::kWidth];
             const BvhNode &n = mesh.node(ref);
             int mask = B::enter(n, box, boxMin, boxMax, entry);
             if (mask != 0) {
                 // The first child next, the others onto the stack, the second on top.
-                ref = childRef(n, lowestSetBit(static_cast<unsigned>(mask)));
+                ref = n.m_Child[lowestSetBit(static_cast<unsigned>(mask))];
                 mask &= mask - 1;
                 int children[BvhNode::kWidth];
                 int count = 0;
                 for (; mask != 0; mask &= mask - 1)
                     children[count++] = lowestSetBit(static_cast<unsigned>(mask));
                 while (count > 0)
-                    stack[top++] = childRef(n, children[--count]);
+                    stack[top++] = n.m_Child[children[--count]];
                 continue;
             }
-        } else if (blockedInLeaf<K>(mesh, leafFirst(ref), leafCount(ref), tri, tmin, tmax)) {
+        } else if (blockedInLeaf<K>(mesh, BvhNode::leafFirst(ref), BvhNode::leafCount(ref), ray, tmin, tmax)) {
             return true;
         }
         if (top == 0)
@@ -198,8 +188,7 @@ bool blockedInTree(const BvhMesh &mesh, const typename K::Ray &tri, const typena
 
 // The thin triangles' blocks, tested on every ray.
 template <class K>
-void nearestInThin(const BvhMesh &mesh, const typename K::Ray &ray, Real tmin, Real tmax, Real &bestT,
-                   std::uint32_t &best)
+void nearestInThin(const BvhMesh &mesh, const Ray &ray, Real tmin, Real tmax, Real &bestT, std::uint32_t &best)
 {
     const auto end = static_cast<std::uint32_t>(mesh.numBlocks() * BvhLeafBlock::kLanes);
     for (auto k = static_cast<std::uint32_t>(mesh.firstThinBlock() * BvhLeafBlock::kLanes); k < end;
@@ -208,7 +197,7 @@ void nearestInThin(const BvhMesh &mesh, const typename K::Ray &ray, Real tmin, R
 }
 
 template <class K>
-bool blockedInThin(const BvhMesh &mesh, const typename K::Ray &ray, Real tmin, Real tmax)
+bool blockedInThin(const BvhMesh &mesh, const Ray &ray, Real tmin, Real tmax)
 {
     const auto end = static_cast<std::uint32_t>(mesh.numBlocks() * BvhLeafBlock::kLanes);
     for (auto k = static_cast<std::uint32_t>(mesh.firstThinBlock() * BvhLeafBlock::kLanes); k < end;
@@ -224,15 +213,14 @@ bool nearestHitWith(const BvhMesh &mesh, const Ray &r, Real tmin, Real tmax, Mes
 {
     using Fast = typename K::FastBoxes;
     using Exact = typename K::ExactBoxes;
-    const typename K::Ray tri(r);
     Real bestT = tmax;
     std::uint32_t best = BvhMesh::kNoTriangle;
-    nearestInThin<K>(mesh, tri, tmin, tmax, bestT, best);
+    nearestInThin<K>(mesh, r, tmin, tmax, bestT, best);
     if (mesh.numNodes() > 0) {
         if (Fast::fits(r, tmin, mesh))
-            nearestInTree<K, Fast>(mesh, tri, typename Fast::Ray(r), tmin, tmax, bestT, best);
+            nearestInTree<K, Fast>(mesh, r, typename Fast::Ray(r), tmin, tmax, bestT, best);
         else if (!std::is_same<Fast, Exact>::value)
-            nearestInTree<K, Exact>(mesh, tri, typename Exact::Ray(r), tmin, tmax, bestT, best);
+            nearestInTree<K, Exact>(mesh, r, typename Exact::Ray(r), tmin, tmax, bestT, best);
     }
     if (best == BvhMesh::kNoTriangle)
         return false;
@@ -246,26 +234,16 @@ bool shadowHitWith(const BvhMesh &mesh, const Ray &r, Real tmin, Real tmax)
 {
     using Fast = typename K::FastBoxes;
     using Exact = typename K::ExactBoxes;
-    const typename K::Ray tri(r);
-    if (blockedInThin<K>(mesh, tri, tmin, tmax))
+    if (blockedInThin<K>(mesh, r, tmin, tmax))
         return true;
     if (mesh.numNodes() == 0)
         return false;
     if (Fast::fits(r, tmin, mesh))
-        return blockedInTree<K, Fast>(mesh, tri, typename Fast::Ray(r), tmin, tmax);
-    return !std::is_same<Fast, Exact>::value && blockedInTree<K, Exact>(mesh, tri, typename Exact::Ray(r), tmin, tmax);
+        return blockedInTree<K, Fast>(mesh, r, typename Fast::Ray(r), tmin, tmax);
+    return !std::is_same<Fast, Exact>::value && blockedInTree<K, Exact>(mesh, r, typename Exact::Ray(r), tmin, tmax);
 }
 
 // ---- the leaf test on P::kLanes lanes at a time ----------------------------------------------
-
-// The ray, each component in every lane of a P::V.
-template <class P>
-struct PackRay
-{
-    const Ray &m_Ray; // its numbers broadcast to every lane where the test uses them
-
-    explicit PackRay(const Ray &r) : m_Ray(r) {}
-};
 
 // intersectTriangleEdges (geometry/TriangleIntersection.h) on lanes at .. at +
 // P::kLanes - 1 of block b, operation for operation (the same products, sums and
@@ -274,13 +252,13 @@ struct PackRay
 // the lane's mask is cleared instead. Writes t of those lanes to t[at ..]; returns
 // the lanes hit as a mask (bit 0: lane at).
 template <class P>
-RAYLAB_ALWAYS_INLINE int packHits(const BvhLeafBlock &b, int at, const PackRay<P> &ray, typename P::V tmin,
-                                  typename P::V tmax, Real *t)
+RAYLAB_ALWAYS_INLINE int packHits(const BvhLeafBlock &b, int at, const Ray &r, typename P::V tmin, typename P::V tmax,
+                                  Real *t)
 {
     using V = typename P::V;
     const V e1[3] = {P::load(b.m_E1[0] + at), P::load(b.m_E1[1] + at), P::load(b.m_E1[2] + at)};
     const V e2[3] = {P::load(b.m_E2[0] + at), P::load(b.m_E2[1] + at), P::load(b.m_E2[2] + at)};
-    const Ray &r = ray.m_Ray;
+    // The ray's numbers, each in every lane.
     const V d[3] = {P::set1(r.m_Direction[0]), P::set1(r.m_Direction[1]), P::set1(r.m_Direction[2])};
     const V o[3] = {P::set1(r.m_Origin[0]), P::set1(r.m_Origin[1]), P::set1(r.m_Origin[2])};
     // p = cross(d, e2), det = dot(e1, p)
@@ -307,6 +285,39 @@ RAYLAB_ALWAYS_INLINE int packHits(const BvhLeafBlock &b, int at, const PackRay<P
     return P::mask(ok);
 }
 
+// 1 / d for the exact box tests (DoubleBoxes, and Bvh.cpp's ScalarBoxes): a zero (or
+// denormal) component gets a huge finite stand-in, which keeps (bound - origin) * inv
+// from ever being 0 * infinity = NaN.
+inline Real exactInverse(Real d)
+{
+    const Real inv = 1 / d;
+    return std::isfinite(inv) ? inv : std::copysign(std::numeric_limits<Real>::max(), d);
+}
+
+// Where in a node each axis's entry and exit faces are, in bytes: its low faces where
+// the ray's direction is positive, else its high ones. The box tests load them from
+// there, with no branch per node.
+struct FaceOrder
+{
+    std::size_t m_NearAt[3], m_FarAt[3];
+
+    explicit FaceOrder(const vec3 &d)
+    {
+        for (int a = 0; a < 3; a++) {
+            const std::size_t low = offsetof(BvhNode, m_Lo) + sizeof(BvhNode::m_Lo[0]) * a,
+                              high = offsetof(BvhNode, m_Hi) + sizeof(BvhNode::m_Hi[0]) * a;
+            m_NearAt[a] = std::signbit(d[a]) ? high : low;
+            m_FarAt[a] = std::signbit(d[a]) ? low : high;
+        }
+    }
+
+    // The faces at byte at of node n, from child g on.
+    static const float *faces(const BvhNode &n, std::size_t at, int g)
+    {
+        return reinterpret_cast<const float *>(reinterpret_cast<const char *>(&n) + at) + g;
+    }
+};
+
 // The exact box test, P::kLanes children at a time, in double precision:
 //     t = (bound - origin) * inverse direction
 // for the entry and exit face of each axis; entered if the latest entry is not after
@@ -320,20 +331,13 @@ struct DoubleBoxes
     struct Ray
     {
         typename P::V m_O[3], m_Inv[3];
-        bool m_Negative[3];
+        FaceOrder m_Faces;
 
-        explicit Ray(const ::Ray &r)
+        explicit Ray(const ::Ray &r) : m_Faces(r.m_Direction)
         {
             for (int a = 0; a < 3; a++) {
-                const Real d = r.m_Direction[a];
-                Real inv = 1 / d;
-                // A zero (or denormal) component: the huge finite stand-in keeps
-                // (bound - origin) * inv from ever being 0 * infinity = NaN.
-                if (!std::isfinite(inv))
-                    inv = std::copysign(std::numeric_limits<Real>::max(), d);
-                m_Negative[a] = std::signbit(d);
                 m_O[a] = P::set1(r.m_Origin[a]);
-                m_Inv[a] = P::set1(inv);
+                m_Inv[a] = P::set1(exactInverse(r.m_Direction[a]));
             }
         }
     };
@@ -349,8 +353,8 @@ struct DoubleBoxes
         for (int g = 0; g < BvhNode::kWidth; g += P::kLanes) {
             V tNear = P::set1(tmin), tFar = P::set1(tmax);
             for (int a = 0; a < 3; a++) {
-                const V nearFace = P::loadFloats((ray.m_Negative[a] ? n.m_Hi[a] : n.m_Lo[a]) + g);
-                const V farFace = P::loadFloats((ray.m_Negative[a] ? n.m_Lo[a] : n.m_Hi[a]) + g);
+                const V nearFace = P::loadFloats(FaceOrder::faces(n, ray.m_Faces.m_NearAt[a], g));
+                const V farFace = P::loadFloats(FaceOrder::faces(n, ray.m_Faces.m_FarAt[a], g));
                 tNear = P::max(tNear, P::mul(P::sub(nearFace, ray.m_O[a]), ray.m_Inv[a]));
                 tFar = P::min(tFar, P::mul(P::sub(farFace, ray.m_O[a]), ray.m_Inv[a]));
             }
@@ -395,15 +399,13 @@ struct FloatBoxes
     {
         // Per axis (the last lane unused), each broadcast to every lane where the test
         // uses it.
-        float m_O[4], m_InvNear[4], m_InvFar[4];
-        float m_ONear[4], m_OFar[4]; // F::kFused: origin * inverse, slack included
-        float m_Slack;
-        // Where in a node axis a's entry and exit faces are, in bytes: its low faces
-        // where the direction is positive, else its high ones (no branch per node).
-        std::size_t m_NearAt[3], m_FarAt[3];
+        float m_InvNear[4], m_InvFar[4];
+        float m_O[4], m_Slack;       // without F::kFused
+        float m_ONear[4], m_OFar[4]; // with F::kFused: origin * inverse, slack included
+        FaceOrder m_Faces;
 
         // The three axes at once.
-        explicit Ray(const ::Ray &r)
+        explicit Ray(const ::Ray &r) : m_Faces(r.m_Direction)
         {
             const vec3 &o = r.m_Origin, &d = r.m_Direction;
             const Float4 of(float(o.x), float(o.y), float(o.z), 0);
@@ -419,14 +421,10 @@ struct FloatBoxes
                 .store(moved);
             // (2^-100: room for a product that lands among float's denormals)
             m_Slack = 4 * std::max({moved[0], moved[1], moved[2]}) + 0x1p-100f;
-            const Float4 slack(m_Slack), oNear = of * invNear, oFar = of * invFar;
-            (oNear + slack + abs(oNear) * Float4(0x1p-21f)).store(m_ONear);
-            (oFar - slack - abs(oFar) * Float4(0x1p-21f)).store(m_OFar);
-            for (int a = 0; a < 3; a++) {
-                const std::size_t low = offsetof(BvhNode, m_Lo) + sizeof(BvhNode::m_Lo[0]) * a,
-                                  high = offsetof(BvhNode, m_Hi) + sizeof(BvhNode::m_Hi[0]) * a;
-                m_NearAt[a] = std::signbit(d[a]) ? high : low;
-                m_FarAt[a] = std::signbit(d[a]) ? low : high;
+            if constexpr (F::kFused) {
+                const Float4 slack(m_Slack), oNear = of * invNear, oFar = of * invFar;
+                (oNear + slack + abs(oNear) * Float4(0x1p-21f)).store(m_ONear);
+                (oFar - slack - abs(oFar) * Float4(0x1p-21f)).store(m_OFar);
             }
         }
     };
@@ -460,11 +458,9 @@ struct FloatBoxes
         int mask = 0;
         for (int g = 0; g < BvhNode::kWidth; g += F::kLanes) {
             V tNear[3], tFar[3];
-            const char *node = reinterpret_cast<const char *>(&n) + g * sizeof(float);
             for (int a = 0; a < 3; a++) {
-                tNear[a] =
-                    faceDistances(F::load(reinterpret_cast<const float *>(node + ray.m_NearAt[a])), ray, a, true);
-                tFar[a] = faceDistances(F::load(reinterpret_cast<const float *>(node + ray.m_FarAt[a])), ray, a, false);
+                tNear[a] = faceDistances(F::load(FaceOrder::faces(n, ray.m_Faces.m_NearAt[a], g)), ray, a, true);
+                tFar[a] = faceDistances(F::load(FaceOrder::faces(n, ray.m_Faces.m_FarAt[a], g)), ray, a, false);
             }
             // (as a tree, not a chain: the walk waits for this)
             V entered = F::max(F::max(tNear[0], tNear[1]), F::max(tNear[2], F::set1(tmin)));
@@ -486,11 +482,10 @@ struct FloatBoxes
 template <class P, class F>
 struct PackKernel
 {
-    using Ray = PackRay<P>;
     using FastBoxes = FloatBoxes<F>;
     using ExactBoxes = DoubleBoxes<P>;
 
-    static int hits(const BvhLeafBlock &b, unsigned count, const Ray &ray, Real tmin, Real tmax,
+    static int hits(const BvhLeafBlock &b, unsigned count, const ::Ray &ray, Real tmin, Real tmax,
                     Real t[BvhLeafBlock::kLanes])
     {
         const typename P::V lo = P::set1(tmin), hi = P::set1(tmax);

@@ -5,9 +5,9 @@
 // The number is moved out by 2^-23 of itself (and 2^-126, for numbers near 0) before
 // the rounding to float, which moves it back by at most 2^-24 of itself (or 2^-150
 // among float's denormals). A number beyond float's range on the far side becomes
-// float's largest (or infinity on the near side). No branches: a ray rounds a dozen
-// numbers. floatAtOrAbove(+infinity) is +infinity, floatAtOrBelow(-infinity) is
-// -infinity.
+// float's largest (or infinity on the near side). No branches: the walk rounds each
+// new nearest hit, and the build every triangle's box. floatAtOrAbove(+infinity) is
+// +infinity, floatAtOrBelow(-infinity) is -infinity.
 #pragma once
 
 #include <algorithm>
